@@ -1,0 +1,1 @@
+"""Thin models of the mechanisms studied by the papers; they call the generic methods."""

@@ -1,0 +1,217 @@
+"""What each paper *prints*, kept as data — one source of truth for notebooks, tests and errata.
+
+Every number a paper prints is a :class:`Printed` record (where it is printed, the printed
+digits as a string, and what kind of value it is).  A computed value is compared with a record
+by :func:`compare`, which decides — from the printed digits alone — whether the computation
+
+* ``"reproduced"``: rounds to the printed digits (``round(computed, d) == printed``);
+* ``"truncated"``: does not round to them but truncates (chops) to them, i.e. the author
+  truncated instead of rounding;
+* ``"differs"``: neither — a misprint or an error, which must then have an :class:`Erratum`.
+
+Every misprint is an :class:`Erratum` record.  The book's errata appendix is generated from
+these records (:func:`errata_markdown`), so an erratum is written exactly once; the proof of
+each one is a computation in the chapter notebook and a test named in ``Erratum.test``.
+
+Examples
+--------
+>>> r = Printed("eq. (16)", "omega_1", "1.234")
+>>> compare(r, 1.23449).verdict
+'reproduced'
+>>> compare(r, 1.2349).verdict
+'truncated'
+>>> compare(r, 1.3).verdict
+'differs'
+>>> compare(Printed("Table 1", "x", "-0.05"), -0.0559).verdict
+'truncated'
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from decimal import ROUND_DOWN, ROUND_HALF_EVEN, ROUND_HALF_UP, Decimal, InvalidOperation
+
+__all__ = [
+    "Printed",
+    "Erratum",
+    "Comparison",
+    "compare",
+    "assert_printed",
+    "comparison_table",
+    "errata_markdown",
+]
+
+_VERDICTS = ("reproduced", "truncated", "differs")
+
+
+@dataclass(frozen=True)
+class Printed:
+    """One number as a paper prints it.
+
+    Parameters
+    ----------
+    where : str
+        Location in the paper, e.g. ``"eq. (16)"``, ``"Table 4 [6;1] G"``, ``"§7, k3"``.
+    quantity : str
+        What it is (``"omega_1"``, ``"rho_k"``...), in the paper's notation.
+    value : str
+        The printed digits, **as a string** (``"0.0348"``; ``"1.2e-3"``), so that the printed
+        precision is kept.  Use a decimal point, not a comma.
+    expected : str
+        What our computation is expected to give against it: ``"reproduced"`` (default),
+        ``"truncated"`` or ``"differs"`` (then ``erratum`` must name the :class:`Erratum`).
+    erratum : str
+        Key of the erratum that explains a ``"differs"`` record.
+    note : str
+        Free text (e.g. which normalisation a table row uses).
+    """
+
+    where: str
+    quantity: str
+    value: str
+    expected: str = "reproduced"
+    erratum: str = ""
+    note: str = ""
+
+    def __post_init__(self) -> None:
+        if self.expected not in _VERDICTS:
+            raise ValueError(f"expected must be one of {_VERDICTS}, got {self.expected!r}")
+        if self.expected == "differs" and not self.erratum:
+            raise ValueError(f"record {self.where} {self.quantity}: 'differs' needs an erratum key")
+        try:
+            Decimal(self.value)
+        except InvalidOperation as exc:
+            raise ValueError(f"value must be a printed decimal string, got {self.value!r}") from exc
+
+    @property
+    def decimal(self) -> Decimal:
+        return Decimal(self.value)
+
+    @property
+    def quantum(self) -> Decimal:
+        """The unit of the last printed digit (``"0.0348"`` → ``0.0001``)."""
+        return Decimal(1).scaleb(self.decimal.as_tuple().exponent)
+
+
+@dataclass(frozen=True)
+class Erratum:
+    """One misprint or error of a paper, with its correction and its proof.
+
+    Parameters
+    ----------
+    key : str
+        Short unique identifier, e.g. ``"bendrikov-eq9-ci-index"``.
+    where : str
+        Location in the paper.
+    printed : str
+        What the paper prints (MyST markdown, ``$...$`` math allowed).
+    correct : str
+        The corrected form or value.
+    proof : str
+        The computation that proves it (one or two sentences; where in the chapter it is done).
+    effect : str
+        Its effect on the paper's conclusions ("none — typographical", "changes ρ_k by 10×"...).
+    test : str
+        Name of the test that re-does the computation (``tests/...::test_name``).
+    """
+
+    key: str
+    where: str
+    printed: str
+    correct: str
+    proof: str
+    effect: str
+    test: str = ""
+
+
+@dataclass(frozen=True)
+class Comparison:
+    record: Printed
+    computed: float
+    verdict: str
+
+    @property
+    def ok(self) -> bool:
+        """Whether the verdict is the one the record expects."""
+        return self.verdict == self.record.expected
+
+
+def _round(x: Decimal, q: Decimal, mode: str) -> Decimal:
+    return x.quantize(q, rounding=mode)
+
+
+def compare(record: Printed, computed: float | complex) -> Comparison:
+    """Compare a computed value with a printed record, at the printed precision.
+
+    The verdict is ``"reproduced"`` if the computed value, rounded (half-up or half-even) to
+    the last printed digit, equals the printed value; ``"truncated"`` if it does not but
+    chopping it there does; ``"differs"`` otherwise.
+    """
+    if isinstance(computed, complex):
+        if computed.imag != 0:
+            raise TypeError("computed must be real; compare real and imaginary parts separately")
+        computed = computed.real
+    c = float(computed)
+    if not math.isfinite(c):
+        raise ValueError(f"computed must be finite, got {computed!r}")
+    printed, q = record.decimal, record.quantum
+    x = Decimal(repr(c))
+    if printed in (_round(x, q, ROUND_HALF_UP), _round(x, q, ROUND_HALF_EVEN)):
+        verdict = "reproduced"
+    elif _round(x, q, ROUND_DOWN) == printed:
+        verdict = "truncated"
+    else:
+        verdict = "differs"
+    return Comparison(record, c, verdict)
+
+
+def assert_printed(record: Printed, computed: float) -> Comparison:
+    """Assert that ``computed`` compares with ``record`` as the record expects.
+
+    Raises ``AssertionError`` with both values if not; returns the :class:`Comparison`.
+    """
+    cmp = compare(record, computed)
+    if not cmp.ok:
+        raise AssertionError(
+            f"{record.where} {record.quantity}: printed {record.value}, computed {cmp.computed!r}"
+            f" -> {cmp.verdict}, expected {record.expected}"
+        )
+    return cmp
+
+
+def comparison_table(comparisons: list[Comparison]) -> str:
+    """A MyST/markdown table of comparisons (where, quantity, printed, computed, verdict)."""
+    lines = ["| where | quantity | printed | computed | verdict |", "|---|---|---|---|---|"]
+    for c in comparisons:
+        verdict = c.verdict + (f" ({c.record.erratum})" if c.record.erratum else "")
+        lines.append(
+            f"| {c.record.where} | {c.record.quantity} | {c.record.value} | {c.computed:.10g} "
+            f"| {verdict} |"
+        )
+    return "\n".join(lines)
+
+
+@dataclass
+class _ErrataSection:
+    title: str
+    errata: list[Erratum] = field(default_factory=list)
+
+
+def errata_markdown(errata: list[Erratum]) -> str:
+    """Render errata records as a markdown table for the errata appendix."""
+    keys = [e.key for e in errata]
+    dup = {k for k in keys if keys.count(k) > 1}
+    if dup:
+        raise ValueError(f"duplicate erratum keys: {sorted(dup)}")
+    if not errata:
+        return "_No errata recorded yet._"
+    lines = [
+        "| # | where | printed | correct | proof | effect |",
+        "|---|---|---|---|---|---|",
+    ]
+    for i, e in enumerate(errata, 1):
+        cells = [str(i), e.where, e.printed, e.correct, e.proof, e.effect]
+        lines.append("| " + " | ".join(c.replace("|", "\\|").replace("\n", " ") for c in cells)
+                     + " |")
+    return "\n".join(lines)
