@@ -1,0 +1,74 @@
+# rootstab — jupyter-book 1.0.4.post1 (Sphinx) configuration.
+title: "rootstab: stability of linear and linearised systems"
+author: "The rootstab authors"
+copyright: "2026"
+logo: ""
+only_build_toc_files: true
+exclude_patterns: [_build, vendor, "**.ipynb_checkpoints", "notebooks/.ipynb_checkpoints"]
+
+execute:
+  # `make book` reuses a cache of executed notebooks (re-executes only what changed);
+  # the test suite builds with execute_notebooks: force (tests/test_book.py).
+  execute_notebooks: cache
+  cache: ""
+  timeout: 600
+  allow_errors: false
+  stderr_output: show
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - colon_fence
+    - deflist
+    - dollarmath
+    - substitution
+  myst_dmath_double_inline: true
+
+bibtex_bibfiles:
+  - references.bib
+
+html:
+  use_download_button: true
+  use_repository_button: false
+  home_page_in_navbar: true
+  use_multitoc_numbering: true
+  extra_footer: "Built offline: every script of these pages is served by the book itself."
+
+launch_buttons:
+  thebe: false
+  binderhub_url: ""
+  colab_url: ""
+
+repository:
+  url: ""
+
+sphinx:
+  local_extensions:
+    rootstab_ext: _ext
+  config:
+    html_theme: sphinx_book_theme
+    html_static_path: [vendor]
+    # Vendored browser scripts (npm, see package.json) instead of CDNs:
+    mathjax_path: mathjax/tex-chtml.js
+    nb_ipywidgets_js:
+      require.js: {}
+      html-manager/embed-amd.js:
+        data-jupyter-widgets-cdn: "_static/html-manager/"
+        data-jupyter-widgets-cdn-only: "true"
+    nb_execution_raise_on_error: true
+    nb_execution_timeout: 600
+    nb_render_markdown_format: myst
+    nb_merge_streams: true
+    numfig: true
+    math_numfig: true
+    math_eqref_format: "({number})"
+    numfig_secnum_depth: 1
+    bibtex_reference_style: author_year
+    bibtex_default_style: plain
+    suppress_warnings: ["mystnb.unknown_mime_type"]
+    html_theme_options:
+      use_download_button: true
+      show_toc_level: 2
+      navigation_with_keys: false
+      search_bar_text: "Search the book…"
+    html_show_sourcelink: false

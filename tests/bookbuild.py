@@ -1,0 +1,76 @@
+"""Helpers to build the book (or a one-chapter book) the way the tests and `make nbcheck` do.
+
+Not a test module (no ``test_`` prefix): imported by ``tests/test_book.py`` and run as a script
+by ``make nbcheck NB=notebooks/0N_….ipynb``.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+BOOK = ROOT / "book"
+BIN = Path(sys.executable).parent
+
+
+def build(out: Path, *, execute: str = "force", toc: Path | None = None,
+          timeout: float = 1500) -> subprocess.CompletedProcess[str]:
+    """Build the book into ``out`` with warnings as errors, executing notebooks ``execute``.
+
+    The book's own ``_config.yml`` is used with two overrides: the execution mode, and the
+    execution cache (kept inside ``out``, so a test never reuses ``make book``'s cache).
+    """
+    config = yaml.safe_load((BOOK / "_config.yml").read_text())
+    config["execute"]["execute_notebooks"] = execute
+    config["execute"]["cache"] = str(out / "jupyter_cache")
+    out.mkdir(parents=True, exist_ok=True)
+    cfg = out / "_config.yml"
+    cfg.write_text(yaml.safe_dump(config, sort_keys=False))
+    cmd = [str(BIN / "jupyter-book"), "build", str(BOOK), "--config", str(cfg),
+           "--path-output", str(out), "-W", "-n", "--keep-going"]
+    if toc is not None:
+        cmd += ["--toc", str(toc)]
+    env = dict(os.environ, PYDEVD_DISABLE_FILE_VALIDATION="1")
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, env=env,
+                          cwd=ROOT)
+
+
+def nbcheck(notebook: str) -> int:
+    """Build a book holding only the front matter and ``notebook`` (warnings as errors)."""
+    nb = Path(notebook)
+    if not nb.is_absolute():
+        nb = (Path.cwd() / nb).resolve()
+    if nb.parent != (ROOT / "notebooks").resolve():
+        print(f"NB must be a notebook in notebooks/, got {notebook!r}", file=sys.stderr)
+        return 2
+    out = Path(tempfile.gettempdir()) / f"rootstab-nbcheck-{nb.stem}"
+    shutil.rmtree(out, ignore_errors=True)
+    out.mkdir(parents=True)
+    toc = yaml.safe_load((BOOK / "_toc.yml").read_text())
+    toc["parts"] = [
+        {"caption": "Front matter", "chapters": [{"file": "notation"}]},
+        {"caption": "Chapter", "numbered": True, "chapters": [{"file": f"notebooks/{nb.stem}"}]},
+        {"caption": "Appendices", "numbered": False,
+         "chapters": [{"file": "errata"}, {"file": "bibliography"}]},
+    ]
+    toc_path = out / "_toc.yml"
+    toc_path.write_text(yaml.safe_dump(toc, sort_keys=False))
+    res = build(out, execute="force", toc=toc_path)
+    print(res.stdout[-6000:])
+    print(res.stderr[-6000:], file=sys.stderr)
+    print(f"\nnbcheck: exit {res.returncode}; HTML in {out / '_build' / 'html'}")
+    return res.returncode
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2 or not sys.argv[1]:
+        print("usage: make nbcheck NB=notebooks/0N_name.ipynb", file=sys.stderr)
+        sys.exit(2)
+    sys.exit(nbcheck(sys.argv[1]))
