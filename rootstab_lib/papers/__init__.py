@@ -40,7 +40,18 @@ __all__ = [
     "assert_printed",
     "comparison_table",
     "errata_markdown",
+    "PAPERS",
+    "load_paper",
+    "errata_report",
 ]
+
+#: The papers of the book: module name → (short citation, chapter number).
+PAPERS: dict[str, tuple[str, int]] = {
+    "bendrikov1971": ("Bendrikov & Fonseca Araujo 1971", 1),
+    "borovoy1990": ("Borovoy 1990", 2),
+    "golubev2003": ("Golubev 2003", 3),
+    "koryukin2014": ("Koryukin & Voevoda 2014", 4),
+}
 
 _VERDICTS = ("reproduced", "truncated", "differs")
 
@@ -215,3 +226,29 @@ def errata_markdown(errata: list[Erratum]) -> str:
         lines.append("| " + " | ".join(c.replace("|", "\\|").replace("\n", " ") for c in cells)
                      + " |")
     return "\n".join(lines)
+
+
+def load_paper(paper: str):  # noqa: ANN201 - returns a module
+    """Import ``rootstab_lib.papers.<paper>``; ``None`` if that chapter's records do not exist yet.
+
+    Raises ``ValueError`` for a name that is not one of :data:`PAPERS`.
+    """
+    import importlib
+    import importlib.util
+
+    if paper not in PAPERS:
+        raise ValueError(f"paper must be one of {sorted(PAPERS)}, got {paper!r}")
+    name = f"{__name__}.{paper}"
+    if importlib.util.find_spec(name) is None:
+        return None
+    return importlib.import_module(name)
+
+
+def errata_report(paper: str) -> str:
+    """Markdown of a paper's errata section (for the book's errata appendix)."""
+    module = load_paper(paper)
+    if module is None:
+        return "_The chapter on this paper is not in the book yet; no errata are recorded._"
+    errata = list(getattr(module, "ERRATA", []))
+    head = f"{len(errata)} errata recorded.\n\n" if errata else ""
+    return head + errata_markdown(errata)
