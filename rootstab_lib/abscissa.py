@@ -1,0 +1,441 @@
+r"""Spectral abscissa of polynomials and of affinely constrained polynomial families.
+
+The **spectral abscissa** of a polynomial is the largest real part of its roots,
+:math:`\alpha(p) = \max\{\operatorname{Re}\lambda : p(\lambda) = 0\}`; :math:`-\alpha` is
+the *degree of stability* (степень устойчивости) of Koryukin & Voevoda 2014.  Minimising
+:math:`\alpha` over a family of polynomials is the problem of chapter 4.
+
+This module is generic:
+
+* :func:`abscissa` — one polynomial, in double precision (through
+  :func:`rootstab_lib.polynomials.spectral_abscissa`) or to any precision with mpmath (needed
+  at multiple roots: a root of multiplicity m of a double-precision polynomial is only
+  determined to about :math:`\varepsilon^{1/m}`);
+* :func:`abscissa_batch` — many polynomials of one degree at once (stacked companion
+  matrices, one vectorised eigenvalue call);
+* :func:`taylor_shift` — the coefficients of :math:`p(s + h)`; :math:`\alpha(p) < h` iff
+  :math:`p(s+h)` is Hurwitz, which turns an abscissa bound into a Hurwitz test;
+* :class:`AffinePolynomialFamily` — polynomials whose coefficients are affine in parameters
+  :math:`\theta` (a closed loop with the controller parameters as :math:`\theta`), or monic
+  polynomials with affine constraints :math:`A c = r` on the coefficients (the links (6) of
+  Koryukin & Voevoda 2014), parametrised by the null space of A;
+* :func:`minimize_abscissa` — the **direct numerical minimiser**, a *cross-check* and not the
+  method: many random starts of the derivative-free Nelder–Mead simplex, each restarted
+  from its result.  :math:`\alpha(\theta)` is continuous but not Lipschitz where roots
+  coincide, and its minimisers are typically exactly such points, so a local method can
+  stall; a minimiser therefore only gives an *upper bound* of the true minimum.  Its use
+  in the book is to show that nothing it finds beats the algebraic optimum.
+
+Examples
+--------
+>>> abscissa([1, 3, 2])          # (s+1)(s+2)
+-1.0
+>>> x = abscissa([1, 4, 6, 4, 1], dps=40)   # (s+1)^4: 40/4 = 10 correct digits
+>>> abs(float(x) + 1) < 1e-9
+True
+>>> abscissa_batch([[1, 3, 2], [1, 0, 1]]).round(12).tolist()
+[-1.0, 0.0]
+>>> taylor_shift([1, 3, 2], -1.0).tolist()     # p(s-1) = s^2 + s + 0
+[1.0, 1.0, 0.0]
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from rootstab_lib import polynomials as _poly
+
+__all__ = [
+    "abscissa",
+    "abscissa_batch",
+    "taylor_shift",
+    "AffinePolynomialFamily",
+    "MinimizationResult",
+    "minimize_abscissa",
+]
+
+
+def _float_coeffs(coeffs: Any, name: str) -> np.ndarray:
+    if isinstance(coeffs, (str, bytes)):
+        raise TypeError(f"{name}: must be a sequence of numbers, got str")
+    try:
+        arr = np.asarray(coeffs, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"{name}: must be a sequence of real numbers ({exc})") from None
+    if arr.ndim != 1:
+        raise ValueError(f"{name}: must be one-dimensional, got shape {arr.shape}")
+    if arr.size == 0:
+        raise ValueError(f"{name}: must not be empty")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name}: coefficients must be finite (no NaN/inf)")
+    if arr[0] == 0:
+        raise ValueError(f"{name}: leading coefficient must be nonzero")
+    if arr.size < 2:
+        raise ValueError(f"{name}: a constant has no roots (degree must be >= 1)")
+    return arr
+
+
+def abscissa(coeffs: Sequence[Any], *, dps: int | None = None) -> Any:
+    r"""Spectral abscissa :math:`\max \operatorname{Re}\lambda` of ``coeffs`` (highest first).
+
+    Parameters
+    ----------
+    coeffs : sequence of numbers
+        Polynomial coefficients, highest power first (degree ≥ 1, nonzero leading one).
+    dps : int, optional
+        If given, the roots are computed by ``mpmath.polyroots`` with ``dps`` decimal digits
+        (and extra working precision) and an ``mpmath.mpf`` is returned.  The coefficients are
+        taken as exact (their float values, or exact if given as strings / mpf / Fraction).
+        Use it at multiple roots: with ``dps`` digits a root of multiplicity m is
+        resolved to about ``dps/m`` digits.  mpmath's Durand–Kerner iteration is tried first;
+        if it does not converge (it stalls at multiple roots) the eigenvalues of the
+        companion matrix are computed in the same precision.
+
+    Returns
+    -------
+    float or mpmath.mpf
+
+    Notes
+    -----
+    The double-precision route is :func:`rootstab_lib.polynomials.spectral_abscissa`
+    (eigenvalues of the companion matrix: backward stable, so the computed roots are exact
+    for a polynomial within a few ulps of the given one; at an m-fold root this moves the
+    root by :math:`O(\varepsilon^{1/m})`).
+
+    Examples
+    --------
+    >>> round(abscissa([1, 2, 5]), 12)   # -1 ± 2j
+    -1.0
+    """
+    if dps is None:
+        arr = _float_coeffs(coeffs, "coeffs")
+        return float(_poly.spectral_abscissa(arr.tolist()))
+    import mpmath as mp
+
+    if not isinstance(dps, int) or isinstance(dps, bool) or dps < 15:
+        raise ValueError("dps: must be an integer >= 15")
+    if isinstance(coeffs, (str, bytes)):
+        raise TypeError("coeffs: must be a sequence of numbers, got str")
+    vals = list(coeffs)
+    if not vals:
+        raise ValueError("coeffs: must not be empty")
+    with mp.workdps(dps + 20):
+        c = []
+        for v in vals:
+            if hasattr(v, "numerator") and hasattr(v, "denominator") and not isinstance(
+                    v, float):
+                c.append(mp.mpf(v.numerator) / v.denominator)
+            else:
+                c.append(mp.mpf(v))
+        if any(not mp.isfinite(v) for v in c):
+            raise ValueError("coeffs: coefficients must be finite (no NaN/inf)")
+        if c[0] == 0:
+            raise ValueError("coeffs: leading coefficient must be nonzero")
+        if len(c) < 2:
+            raise ValueError("coeffs: a constant has no roots (degree must be >= 1)")
+        try:
+            roots = mp.polyroots(c, maxsteps=100 + 30 * len(c), extraprec=2 * (dps + 20))
+        except mp.libmp.NoConvergence:
+            # Durand-Kerner stalls at (near-)multiple roots: use the companion matrix's
+            # eigenvalues in the same precision instead (QR, backward stable).
+            n = len(c) - 1
+            A = mp.zeros(n)
+            for j in range(n):
+                A[0, j] = -c[j + 1] / c[0]
+            for i in range(1, n):
+                A[i, i - 1] = 1
+            roots = mp.eig(A, left=False, right=False)
+        res = max(mp.re(r) for r in roots)
+    with mp.workdps(dps):
+        return +res
+
+
+def abscissa_batch(coeff_rows: Any) -> np.ndarray:
+    """Spectral abscissae of many polynomials of the same degree (one per row).
+
+    Builds the stack of companion matrices and calls ``numpy.linalg.eigvals`` once —
+    vectorised, for grids and for the minimiser.  Rows must have a nonzero first entry.
+
+    Examples
+    --------
+    >>> abscissa_batch(np.array([[2.0, 6.0, 4.0], [1.0, -1.0, 0.0]])).round(12).tolist()
+    [-1.0, 1.0]
+    """
+    C = np.asarray(coeff_rows, dtype=float)
+    if C.ndim != 2:
+        raise ValueError(f"coeff_rows: must be a 2-D array (one polynomial per row), "
+                         f"got shape {C.shape}")
+    if C.shape[0] == 0 or C.shape[1] < 2:
+        raise ValueError("coeff_rows: need at least one row of degree >= 1")
+    if not np.all(np.isfinite(C)):
+        raise ValueError("coeff_rows: coefficients must be finite (no NaN/inf)")
+    if np.any(C[:, 0] == 0):
+        raise ValueError("coeff_rows: leading coefficients must be nonzero")
+    n = C.shape[1] - 1
+    monic = C[:, 1:] / C[:, :1]
+    comp = np.zeros((C.shape[0], n, n))
+    comp[:, 0, :] = -monic
+    if n > 1:
+        idx = np.arange(n - 1)
+        comp[:, idx + 1, idx] = 1.0
+    return np.linalg.eigvals(comp).real.max(axis=1)
+
+
+def taylor_shift(coeffs: Sequence[float], h: float) -> np.ndarray:
+    """Coefficients (highest first) of :math:`p(s + h)`, by repeated synthetic division.
+
+    The roots of :math:`p(s+h)` are those of p minus h, so :math:`\\alpha(p) < h` exactly when
+    ``taylor_shift(p, h)`` is Hurwitz (:func:`rootstab_lib.polynomials.is_hurwitz`).  Horner's
+    scheme applied n times (O(n²)) gives the Taylor coefficients at h.
+
+    Examples
+    --------
+    >>> taylor_shift([1, 0, 0], 2.0).tolist()   # (s+2)^2
+    [1.0, 4.0, 4.0]
+    """
+    a = _float_coeffs(coeffs, "coeffs").copy()
+    hv = float(h)
+    if not math.isfinite(hv):
+        raise ValueError("h: must be finite")
+    n = a.size - 1
+    for i in range(n):
+        for j in range(1, n - i + 1):
+            a[j] += hv * a[j - 1]
+    return a
+
+
+@dataclass(frozen=True)
+class AffinePolynomialFamily:
+    r"""Polynomials :math:`c(\theta) = c_0 + B\theta` (coefficient vectors, highest first).
+
+    Parameters
+    ----------
+    offset : array (n+1,)
+        :math:`c_0`; its first entry is the (fixed, nonzero) leading coefficient.
+    basis : array (n+1, k)
+        :math:`B`; its first row must be zero (the leading coefficient does not vary).
+    names : sequence of str, optional
+        Names of the k parameters.
+
+    Examples
+    --------
+    >>> fam = AffinePolynomialFamily([1, 0, 0], [[0], [1], [0]] , names=("c1",))
+    >>> fam.coeffs([2.0]).tolist(), fam.abscissa([2.0])
+    ([1.0, 2.0, 0.0], 0.0)
+    """
+
+    offset: np.ndarray
+    basis: np.ndarray
+    names: tuple[str, ...] = ()
+
+    def __init__(self, offset: Any, basis: Any, names: Sequence[str] = ()) -> None:
+        off = _float_coeffs(offset, "offset")
+        B = np.asarray(basis, dtype=float)
+        if B.ndim != 2 or B.shape[0] != off.size:
+            raise ValueError(f"basis: must have shape ({off.size}, k), got {B.shape}")
+        if not np.all(np.isfinite(B)):
+            raise ValueError("basis: entries must be finite")
+        if np.any(B[0] != 0):
+            raise ValueError("basis: first row must be zero (fixed leading coefficient)")
+        names = tuple(names) if names else tuple(f"theta{i}" for i in range(B.shape[1]))
+        if len(names) != B.shape[1]:
+            raise ValueError(f"names: need {B.shape[1]} names, got {len(names)}")
+        object.__setattr__(self, "offset", off)
+        object.__setattr__(self, "basis", B)
+        object.__setattr__(self, "names", names)
+
+    @property
+    def n_params(self) -> int:
+        return self.basis.shape[1]
+
+    @property
+    def degree(self) -> int:
+        return self.offset.size - 1
+
+    def _theta(self, theta: Any) -> np.ndarray:
+        th = np.asarray(theta, dtype=float)
+        if th.shape[-1:] != (self.n_params,):
+            raise ValueError(f"theta: last dimension must be {self.n_params}, got {th.shape}")
+        if not np.all(np.isfinite(th)):
+            raise ValueError("theta: must be finite")
+        return th
+
+    def coeffs(self, theta: Any) -> np.ndarray:
+        """:math:`c_0 + B\\theta` (``theta`` may be a stack, shape (..., k))."""
+        th = self._theta(theta)
+        return self.offset + th @ self.basis.T
+
+    def abscissa(self, theta: Any) -> Any:
+        """Spectral abscissa of :math:`c(\\theta)` (vectorised over a stack of θ)."""
+        c = self.coeffs(theta)
+        if c.ndim == 1:
+            return float(abscissa_batch(c[None, :])[0])
+        return abscissa_batch(c.reshape(-1, c.shape[-1])).reshape(c.shape[:-1])
+
+    @classmethod
+    def from_constraints(cls, degree: int, A: Any, rhs: Any) -> AffinePolynomialFamily:
+        r"""Monic polynomials :math:`s^n + c_{n-1}s^{n-1} + \dots + c_0` with :math:`A c = r`.
+
+        ``A`` has one row per constraint and n columns for :math:`(c_{n-1}, \dots, c_0)`
+        (coefficient order, highest first, without the leading 1).  The family is
+        parametrised by :math:`c = c^* + N\theta` with a least-squares particular solution
+        :math:`c^*` and an orthonormal null-space basis N of A (SVD), so
+        :math:`\theta \in \mathbb R^{n-\operatorname{rank}A}` covers the constraint set
+        exactly once.
+
+        Examples
+        --------
+        >>> fam = AffinePolynomialFamily.from_constraints(2, [[1.0, 0.0]], [3.0])  # c1 = 3
+        >>> fam.n_params, fam.coeffs([0.5])[:2].round(12).tolist()
+        (1, [1.0, 3.0])
+        """
+        if isinstance(degree, bool) or not isinstance(degree, int | np.integer) or degree < 1:
+            raise ValueError("degree: must be an integer >= 1")
+        Am = np.atleast_2d(np.asarray(A, dtype=float))
+        r = np.atleast_1d(np.asarray(rhs, dtype=float))
+        if Am.shape[1] != degree:
+            raise ValueError(f"A: must have {degree} columns, got {Am.shape[1]}")
+        if r.shape != (Am.shape[0],):
+            raise ValueError(f"rhs: must have {Am.shape[0]} entries, got {r.shape}")
+        if not (np.all(np.isfinite(Am)) and np.all(np.isfinite(r))):
+            raise ValueError("A, rhs: must be finite")
+        c_star, *_ = np.linalg.lstsq(Am, r, rcond=None)
+        if not np.allclose(Am @ c_star, r, rtol=1e-10, atol=1e-12):
+            raise ValueError("A, rhs: the constraints are inconsistent")
+        _, sv, Vt = np.linalg.svd(Am)
+        rank = int(np.sum(sv > 1e-12 * max(1.0, sv.max(initial=0.0))))
+        N = Vt[rank:].T
+        offset = np.concatenate([[1.0], c_star])
+        basis = np.vstack([np.zeros((1, N.shape[1])), N])
+        return cls(offset, basis)
+
+
+@dataclass(frozen=True)
+class MinimizationResult:
+    """Result of :func:`minimize_abscissa`.
+
+    ``theta`` and ``abscissa`` are the best point and its (double-precision) abscissa;
+    ``runs`` the final abscissa of each start (in start order); ``evaluations`` the total
+    number of objective evaluations.
+    """
+
+    theta: np.ndarray
+    abscissa: float
+    runs: np.ndarray = field(repr=False)
+    evaluations: int = 0
+    coeffs: np.ndarray = field(repr=False, default_factory=lambda: np.zeros(0))
+
+
+def minimize_abscissa(
+    family: AffinePolynomialFamily,
+    *,
+    n_starts: int = 8,
+    seed: int = 0,
+    center: Sequence[float] | None = None,
+    scale: Sequence[float] | float = 1.0,
+    spread: float = 1.0,
+    maxfev: int = 3000,
+    restarts: int = 2,
+    starts: Any = None,
+    objective: Callable[[np.ndarray], float] | None = None,
+) -> MinimizationResult:
+    r"""Direct minimisation of :math:`\alpha(c(\theta))` — a numerical **check**.
+
+    Works in scaled coordinates :math:`\theta = \theta_c + \mathrm{diag}(s)\,u`; the starts
+    are :math:`u \sim \mathcal N(0, \text{spread}^2 I)` (seeded, so results are reproducible),
+    or the given ``starts`` (θ values).  Each start runs scipy's Nelder–Mead (adaptive
+    coefficients, for dimension ≥ 5) and is restarted ``restarts`` times from its own result
+    with a fresh simplex (a standard remedy for simplex collapse on non-smooth functions).
+
+    Why only a check: the objective is non-smooth and non-convex; Nelder–Mead may stop at a
+    non-optimal point, so the result is an upper bound of :math:`\min\alpha`.  The algebraic
+    solution of chapter 4 is the method; this function tests that the minimiser finds
+    nothing better.
+
+    Parameters
+    ----------
+    family : AffinePolynomialFamily
+    n_starts, seed : int
+        Number of random starts and the random seed (ignored if ``starts`` is given).
+    center, scale : array-like, optional
+        :math:`\theta_c` (default 0) and the scale vector s (or a scalar).
+    spread : float
+        Standard deviation of the random starts in u units.
+    maxfev : int
+        Evaluations per Nelder–Mead run.
+    restarts : int
+        Restarts of each run from its result.
+    starts : array (m, k), optional
+        Explicit starting points θ.
+    objective : callable, optional
+        Replace :math:`\alpha(c(\theta))` (e.g. by a penalised variant); takes θ.
+
+    Examples
+    --------
+    >>> fam = AffinePolynomialFamily([1, 0, 1], [[0], [1], [0]])   # s^2 + θ s + 1
+    >>> res = minimize_abscissa(fam, n_starts=3, seed=1)
+    >>> round(res.abscissa, 3), round(float(res.theta[0]), 2)      # double root at -1
+    (-1.0, 2.0)
+    """
+    from scipy.optimize import minimize
+
+    if not isinstance(family, AffinePolynomialFamily):
+        raise TypeError(f"family: must be an AffinePolynomialFamily, got "
+                        f"{type(family).__name__}")
+    k = family.n_params
+    for nm, v in (("n_starts", n_starts), ("maxfev", maxfev), ("restarts", restarts),
+                  ("seed", seed)):
+        if isinstance(v, bool) or not isinstance(v, int | np.integer) or v < 0:
+            raise ValueError(f"{nm}: must be a non-negative integer, got {v!r}")
+    th_c = np.zeros(k) if center is None else np.asarray(center, dtype=float)
+    sc = np.broadcast_to(np.asarray(scale, dtype=float), (k,)).copy()
+    if th_c.shape != (k,) or not np.all(np.isfinite(th_c)):
+        raise ValueError(f"center: must be {k} finite numbers")
+    if not np.all(np.isfinite(sc)) or np.any(sc <= 0):
+        raise ValueError("scale: must be positive and finite")
+    if not (math.isfinite(spread) and spread > 0):
+        raise ValueError("spread: must be positive and finite")
+    if starts is None:
+        if n_starts < 1:
+            raise ValueError("n_starts: must be >= 1")
+        rng = np.random.default_rng(seed)
+        U0 = rng.normal(0.0, spread, size=(n_starts, k))
+    else:
+        S0 = np.atleast_2d(np.asarray(starts, dtype=float))
+        if S0.shape[1] != k or not np.all(np.isfinite(S0)):
+            raise ValueError(f"starts: must be finite with {k} columns")
+        U0 = (S0 - th_c) / sc
+    nev = 0
+
+    def f(u: np.ndarray) -> float:
+        nonlocal nev
+        nev += 1
+        th = th_c + sc * u
+        if objective is not None:
+            return float(objective(th))
+        c = family.offset + family.basis @ th
+        if not np.all(np.isfinite(c)):
+            return math.inf
+        return float(abscissa_batch(c[None, :])[0])
+
+    best_u, best_f = None, math.inf
+    runs = []
+    for u0 in U0:
+        u, fu = u0, f(u0)
+        for _ in range(restarts + 1):
+            r = minimize(f, u, method="Nelder-Mead",
+                         options={"maxfev": maxfev, "xatol": 1e-10, "fatol": 1e-12,
+                                  "adaptive": k >= 5})
+            if r.fun <= fu:
+                u, fu = r.x, float(r.fun)
+        runs.append(fu)
+        if fu < best_f:
+            best_u, best_f = u, fu
+    assert best_u is not None
+    theta = th_c + sc * best_u
+    return MinimizationResult(theta, best_f, np.array(runs), nev, family.coeffs(theta))
