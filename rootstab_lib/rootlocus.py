@@ -1,0 +1,1158 @@
+r"""Root trajectories of the family :math:`F(p) = \Phi(p) + \rho\Psi(p)` (Bendrikov 1971).
+
+This module implements the analytic root-locus method of Bendrikov & Fonseca Araujo (1971):
+the stability region of a one-parameter family
+
+.. math::  F(p) = \Phi_n(p) + \rho\,\Psi_m(p) = 0, \qquad                                  (1)
+
+   \Phi_n(p) = a_0 p^n + a_1 p^{n-1} + \dots + a_n, \quad
+   \Psi_m(p) = b_0 p^m + b_1 p^{m-1} + \dots + b_m \quad (n \ge m)                          (2)
+
+is found *without drawing the locus*: only the points where a root crosses the imaginary axis
+(the critical frequencies :math:`\omega_k` and critical parameters :math:`\rho_k`), and the value
+of ρ at which a root passes through infinity, can change the number of right-half-plane roots.
+
+Notation (the paper's): class :math:`[n; m]`, coefficients **highest power first**, ρ > 0 is
+negative feedback (:math:`1 + \rho G = 0` with :math:`G = \Psi/\Phi`).
+
+Even and odd parts
+------------------
+Write :math:`x = \omega^2`.  On the imaginary axis
+
+.. math::  \Phi(j\omega) = U_a(x) + j\omega V_a(x), \qquad
+           U_a(x) = \sum_i (-1)^i a_{n-2i} x^i, \quad V_a(x) = \sum_i (-1)^i a_{n-2i-1} x^i,
+
+and likewise :math:`\Psi(j\omega) = U_b(x) + j\omega V_b(x)`; these are the numerators and
+denominators of the paper's eq. (9).  :math:`F(j\omega) = 0` with real ρ and ω > 0 means
+:math:`U_a + \rho U_b = 0` *and* :math:`V_a + \rho V_b = 0`; eliminating ρ gives the equation of
+critical frequencies (the paper's (5), (8))
+
+.. math::  T(x) = U_a(x) V_b(x) - U_b(x) V_a(x) = \sum_{i=0}^{f} c_i x^i = 0,
+
+with exactly the sign of the paper's (5) (its constant term is :math:`a_n b_{m-1} - a_{n-1} b_m`).
+Equivalently :math:`\Phi(p)\Psi(-p) - \Phi(-p)\Psi(p) = -2p\,T(-p^2)`.  Expanding,
+
+.. math::  c_i = (-1)^i \sum_{j=0}^{2i+1} (-1)^j a_{n-j}\, b_{m-2i-1+j}
+
+(coefficients with an index outside :math:`0..n` resp. :math:`0..m` are zero).  The paper prints
+the index of *b* as :math:`(m+i)-(2i+1)`, independent of *j* — a misprint (see
+:func:`critical_frequency_coefficients`).  The paper's Tables 3 and 4 list :math:`-T` for some
+classes (e.g. [3; 2]): a normalisation, not an error, since only the roots matter.
+
+Examples
+--------
+The paper's example а), class [3; 1]: :math:`p^3 + 6p^2 + 11p + 6 + \rho p`.
+
+>>> rl = RootLocus([1, 6, 11, 6], [1, 0])
+>>> rl.degrees
+(3, 1)
+>>> [(pt.omega_exact, pt.rho_exact) for pt in rl.critical_points()]
+[(1, -10)]
+>>> rl.stability_intervals()
+[StabilityInterval(lower=-10, upper=oo)]
+
+Example д): :math:`p^3 + 3p^2 + 2p + \rho(p + 5)` loses stability at ω = √5, ρ = 3.
+
+>>> rl = RootLocus([1, 3, 2, 0], [1, 5])
+>>> [(pt.omega_exact, pt.rho_exact) for pt in rl.critical_points()]
+[(0, 0), (sqrt(5), 3)]
+>>> rl.stability_intervals()
+[StabilityInterval(lower=0, upper=3)]
+>>> rl.asymptotes().centre
+1.0
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from fractions import Fraction
+from typing import Any
+
+import mpmath
+import numpy as np
+import sympy as sp
+from scipy.optimize import linear_sum_assignment
+
+from rootstab_lib.polynomials import as_coeffs, count_rhp_roots, is_hurwitz
+
+__all__ = [
+    "RootLocus",
+    "CriticalPoint",
+    "InfinityCrossing",
+    "Asymptotes",
+    "StabilityInterval",
+    "critical_frequency_coefficients",
+    "critical_frequency_degree",
+    "critical_parameter_ratios",
+]
+
+_X = sp.Symbol("x")
+_Y = sp.Symbol("y")
+_P = sp.Symbol("p")
+#: Working precision (decimal digits) for evaluating exact algebraic numbers.
+_DPS = 60
+
+
+# --------------------------------------------------------------------------------------------
+# coefficient handling
+# --------------------------------------------------------------------------------------------
+def _scalar(v: Any, name: str) -> tuple[Any, bool]:
+    """Normalise one coefficient; return (value, is_exact).
+
+    Exact values are returned as ``sympy.Rational``; inexact ones as Python ``float``.
+    """
+    if isinstance(v, bool | np.bool_):
+        raise TypeError(f"{name}: coefficients must be real numbers, got a bool")
+    if isinstance(v, sp.Basic):
+        if not v.is_number:
+            raise TypeError(f"{name}: coefficients must be numbers, got the expression {v}")
+        if v.is_Rational:
+            return sp.Rational(v), True
+        if v.is_Float:
+            f = float(v)
+        elif v.is_real:
+            raise TypeError(
+                f"{name}: exact irrational coefficient {v} is not supported; "
+                "pass rationals (exact) or floats"
+            )
+        else:
+            raise TypeError(f"{name}: coefficients must be real, got {v}")
+    elif isinstance(v, numbers.Integral):
+        return sp.Integer(int(v)), True
+    elif isinstance(v, Fraction):
+        return sp.Rational(v.numerator, v.denominator), True
+    elif isinstance(v, numbers.Real):
+        f = float(v)
+    elif isinstance(v, numbers.Complex):
+        raise TypeError(f"{name}: coefficients must be real, got the complex number {v!r}")
+    else:
+        raise TypeError(f"{name}: coefficients must be real numbers, got {type(v).__name__}")
+    if not math.isfinite(f):
+        raise ValueError(f"{name}: coefficients must be finite, got {v!r}")
+    return f, False
+
+
+def _coeff_list(c: Any, name: str) -> tuple[list[Any], bool]:
+    """Validated coefficients (highest power first) and whether they are exact.
+
+    Validation is :func:`rootstab_lib.polynomials.as_coeffs` (NaN/inf, empty, zero leading
+    coefficient, wrong types); exact irrational or symbolic coefficients are refused here,
+    because the critical points need numbers.
+    """
+    if isinstance(c, np.ndarray) and c.dtype == object:
+        c = list(c)
+    co = as_coeffs(c, name=name)
+    if co.kind == "symbolic":
+        raise TypeError(
+            f"{name}: symbolic or exact irrational coefficients are not supported; "
+            "pass rationals (exact) or floats"
+        )
+    if all(v == 0 for v in co.values):  # pragma: no cover - as_coeffs rejects a zero lead
+        raise ValueError(f"{name}: the polynomial is identically zero")
+    if co.kind == "float":
+        return [float(v) for v in co.values], False
+    return list(co.values), True
+
+
+def _even_odd(c: Sequence[Any]) -> tuple[list[Any], list[Any]]:
+    r"""Ascending coefficients of U(x), V(x) with c(jω) = U(ω²) + jωV(ω²).
+
+    For :math:`c(p) = \sum_k c_{N-k} p^k`, :math:`(j\omega)^{2i} = (-1)^i x^i` and
+    :math:`(j\omega)^{2i+1} = j\omega (-1)^i x^i`, hence :math:`U_i = (-1)^i c_{N-2i}`,
+    :math:`V_i = (-1)^i c_{N-2i-1}` — the sums of the paper's eq. (9).
+    """
+    N = len(c) - 1
+    U = [(-1) ** i * c[N - 2 * i] for i in range(N // 2 + 1)]
+    V = [(-1) ** i * c[N - 2 * i - 1] for i in range((N - 1) // 2 + 1)] if N >= 1 else []
+    return U, V
+
+
+def _conv(u: Sequence[Any], v: Sequence[Any]) -> list[Any]:
+    if not u or not v:
+        return []
+    out = [0] * (len(u) + len(v) - 1)
+    for i, ui in enumerate(u):
+        for j, vj in enumerate(v):
+            out[i + j] = out[i + j] + ui * vj
+    return out
+
+
+def _sub(u: Sequence[Any], v: Sequence[Any]) -> list[Any]:
+    L = max(len(u), len(v))
+    u = list(u) + [0] * (L - len(u))
+    v = list(v) + [0] * (L - len(v))
+    return [a - b for a, b in zip(u, v, strict=True)]
+
+
+def _t_ascending(a: Sequence[Any], b: Sequence[Any]) -> list[Any]:
+    """Ascending coefficients of T = U_a V_b - U_b V_a, trailing zeros trimmed."""
+    Ua, Va = _even_odd(a)
+    Ub, Vb = _even_odd(b)
+    t = _sub(_conv(Ua, Vb), _conv(Ub, Va))
+    while t and t[-1] == 0:
+        t.pop()
+    return t
+
+
+def _to_fraction(v: Any) -> Fraction:
+    if isinstance(v, float):
+        return Fraction(v)
+    return Fraction(int(v.p), int(v.q))
+
+
+def _mp(v: Any) -> mpmath.mpf:
+    """An exact sympy Rational as an mpmath number at the working precision."""
+    return mpmath.mpf(int(v.p)) / int(v.q)
+
+
+def _mpf_to_fraction(v: mpmath.mpf) -> Fraction:
+    sign, man, exp, _bc = v._mpf_
+    return (-1) ** sign * Fraction(int(man)) * (Fraction(2) ** int(exp))
+
+
+def _simplest_between(lo: Fraction, hi: Fraction) -> Fraction:
+    """A rational with a small denominator in the open interval (lo, hi), lo < hi.
+
+    Continued-fraction descent (Stern–Brocot): an integer if one lies inside, otherwise
+    ``floor(lo) + 1/s`` with *s* the simplest rational of the reciprocal interval.  Used to pick
+    short exact sample points.
+    """
+    fl = math.floor(lo)
+    if fl + 1 < hi:
+        return Fraction(fl + 1)
+    lo_f, hi_f = lo - fl, hi - fl  # 0 <= lo_f < hi_f <= 1
+    if lo_f == 0:
+        return fl + Fraction(1, math.floor(1 / hi_f) + 1)
+    return fl + 1 / _simplest_between(1 / hi_f, 1 / lo_f)
+
+
+# --------------------------------------------------------------------------------------------
+# symbolic formulas (the paper's eqs. (5), (8), (9), (11); Tables 1-4)
+# --------------------------------------------------------------------------------------------
+def _check_class(n: Any, m: Any) -> tuple[int, int]:
+    for name, v in (("n", n), ("m", m)):
+        if isinstance(v, bool) or not isinstance(v, numbers.Integral):
+            raise TypeError(f"{name}: must be an integer, got {type(v).__name__}")
+    n, m = int(n), int(m)
+    if n < 1:
+        raise ValueError(f"n: degree of Phi must be >= 1, got {n}")
+    if m < 0:
+        raise ValueError(f"m: degree of Psi must be >= 0, got {m}")
+    if m > n:
+        raise ValueError(f"m: class [n; m] needs m <= n, got n={n}, m={m}")
+    return n, m
+
+
+def critical_frequency_degree(n: int, m: int) -> int:
+    r"""Degree *f* in :math:`x=\omega^2` of the critical-frequency polynomial of class [n; m].
+
+    The paper's eq. (11): :math:`f = (n+m-2)/2` for even :math:`n+m`, :math:`(n+m-1)/2` for
+    odd :math:`n+m`, i.e. :math:`f = \lfloor (n+m-1)/2 \rfloor`.
+
+    Derivation (why it is right): from :math:`\Phi(p)\Psi(-p) - \Phi(-p)\Psi(p) = -2pT(-p^2)`,
+    an odd polynomial of degree at most :math:`n+m`.  For odd :math:`n+m` its
+    :math:`p^{n+m}` coefficient is :math:`a_0b_0((-1)^m - (-1)^n) = \pm 2a_0b_0 \ne 0`, so
+    :math:`\deg T = (n+m-1)/2` always.  For even :math:`n+m` the top term cancels and the
+    :math:`p^{n+m-1}` coefficient is :math:`2(-1)^m(a_1b_0 - a_0b_1)`, so
+    :math:`c_f = (-1)^{m+f}(a_0b_1 - a_1b_0)` and the degree is :math:`(n+m-2)/2` *unless*
+    :math:`a_1/a_0 = b_1/b_0` (for m = n: equal sums of poles and zeros; for m = 0 and even n:
+    :math:`a_1 = 0`), when it is lower.  The value returned is the generic degree.
+
+    Parameters
+    ----------
+    n, m : int
+        The class [n; m], :math:`1 \le n`, :math:`0 \le m \le n`.
+
+    Returns
+    -------
+    int
+
+    Examples
+    --------
+    >>> critical_frequency_degree(12, 0), critical_frequency_degree(3, 1)
+    (5, 1)
+    >>> [critical_frequency_degree(k, k) for k in range(1, 5)]  # Table 1, first row: n - 1
+    [0, 1, 2, 3]
+    """
+    n, m = _check_class(n, m)
+    return (n + m - 1) // 2
+
+
+def _symbols(n: int, m: int) -> tuple[list[sp.Symbol], list[sp.Symbol]]:
+    return list(sp.symbols(f"a0:{n + 1}")), list(sp.symbols(f"b0:{m + 1}"))
+
+
+def critical_frequency_coefficients(n: int, m: int) -> tuple[sp.Expr, ...]:
+    r"""Coefficients :math:`c_0, \dots, c_f` of :math:`T(x)` for class [n; m], symbolically.
+
+    :math:`T(x) = \sum_{i=0}^f c_i x^i` (the paper's eq. (8)), **ascending**: entry *i* is the
+    coefficient of :math:`x^i`, as a sympy expression in the symbols ``a0..an``, ``b0..bm``.
+    Derived by expanding :math:`U_a V_b - U_b V_a` (module docstring), not from the paper's
+    printed general formula, whose index of *b* is misprinted; the correct closed form is
+
+    .. math:: c_i = (-1)^i \sum_{j=0}^{2i+1} (-1)^j a_{n-j}\, b_{m-2i-1+j}.
+
+    This regenerates the paper's Tables 2-4 (up to the overall sign the tables use) for any
+    class.
+
+    Parameters
+    ----------
+    n, m : int
+        The class [n; m].
+
+    Returns
+    -------
+    tuple of sympy.Expr
+        :math:`(c_0, \dots, c_f)`, ``f = critical_frequency_degree(n, m)``.
+
+    Examples
+    --------
+    >>> critical_frequency_coefficients(3, 1)   # Table 2 [3; 1]: x = (a3b0 - a2b1)/(a1b0 - a0b1)
+    (-a2*b1 + a3*b0, a0*b1 - a1*b0)
+    >>> critical_frequency_coefficients(3, 0)   # Table 2, [3; 0]: x = a2/a0
+    (-a2*b0, a0*b0)
+    """
+    n, m = _check_class(n, m)
+    a, b = _symbols(n, m)
+    t = _t_ascending(a, b)
+    f = critical_frequency_degree(n, m)
+    t = [sp.expand(c) for c in t] + [sp.Integer(0)] * (f + 1 - len(t))
+    return tuple(t[: f + 1])
+
+
+def critical_parameter_ratios(n: int, m: int) -> tuple[sp.Expr, sp.Expr]:
+    r"""The two expressions of :math:`-\rho_k` of the paper's eq. (9), in :math:`x = \omega^2`.
+
+    :math:`-\rho_k = U_a(x)/U_b(x) = V_a(x)/V_b(x)`: the real and the imaginary part of
+    :math:`\Phi(j\omega) + \rho\Psi(j\omega) = 0` (the second divided by ω).  At a root of
+    :math:`T` the two agree wherever both denominators are nonzero.  For m = 0, :math:`V_b
+    \equiv 0` and only the first is defined; the second is then returned as ``sympy.zoo``.
+
+    Examples
+    --------
+    >>> critical_parameter_ratios(3, 1)
+    ((-a1*x + a3)/b1, (-a0*x + a2)/b0)
+    """
+    n, m = _check_class(n, m)
+    a, b = _symbols(n, m)
+    Ua, Va = _even_odd(a)
+    Ub, Vb = _even_odd(b)
+
+    def ev(c: list[Any]) -> sp.Expr:
+        return sp.Add(*[ci * _X**i for i, ci in enumerate(c)])
+
+    second = ev(Va) / ev(Vb) if Vb else sp.zoo
+    return ev(Ua) / ev(Ub), second
+
+
+# --------------------------------------------------------------------------------------------
+# result records
+# --------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class CriticalPoint:
+    r"""A point where a root of :math:`F` lies on the imaginary axis: :math:`F(\pm j\omega)=0`.
+
+    Attributes
+    ----------
+    omega : float
+        Critical frequency :math:`\omega_k \ge 0` (the roots are :math:`\pm j\omega_k`).
+    rho : float
+        Critical parameter :math:`\rho_k` (eqs. (6), (7), (9)).
+    omega_exact, rho_exact : sympy.Expr or None
+        Exact algebraic values (``Rational``, ``sqrt``, ``CRootOf``) when the family is exact.
+    """
+
+    omega: float
+    rho: float
+    omega_exact: Any = field(default=None, compare=False)
+    rho_exact: Any = field(default=None, compare=False)
+
+    @property
+    def x(self) -> float:
+        r""":math:`x = \omega^2`, the root of :math:`T(x)` (0 for the aperiodic crossing)."""
+        return self.omega**2
+
+    def __repr__(self) -> str:
+        if self.omega_exact is not None:
+            return f"CriticalPoint(omega={self.omega_exact}, rho={self.rho_exact})"
+        return f"CriticalPoint(omega={self.omega!r}, rho={self.rho!r})"
+
+
+@dataclass(frozen=True)
+class InfinityCrossing:
+    r"""Class [n; n]: at :math:`\rho = -a_0/b_0` the degree drops and a real root passes
+    through infinity (it changes the number of right-half-plane roots by one)."""
+
+    rho: float
+    rho_exact: Any = field(default=None, compare=False)
+
+
+@dataclass(frozen=True)
+class Asymptotes:
+    r"""Asymptotes of the root locus (the paper's eqs. (3), (4)).
+
+    Attributes
+    ----------
+    centre : float or None
+        :math:`a^* = (-a_1/a_0 + b_1/b_0)/(n-m)` (eq. (3)); None for m = n (no asymptotes).
+    centre_exact : sympy.Rational or None
+    angles_positive, angles_negative : tuple of float
+        Angles (radians, in :math:`[0, 2\pi)`) of the :math:`n-m` asymptotes for ρ > 0 and for
+        ρ < 0.  For large :math:`|p|`, :math:`F = 0` reads :math:`p^{n-m} \approx
+        -\rho b_0/a_0`, so the angles are :math:`(2k+1)\pi/(n-m)` when
+        :math:`\rho b_0/a_0 > 0` and :math:`2k\pi/(n-m)` when :math:`\rho b_0/a_0 < 0`; the
+        paper's eq. (4), :math:`N\pi/(n-m)`, lists both signs together.
+    """
+
+    centre: float | None
+    centre_exact: Any
+    angles_positive: tuple[float, ...]
+    angles_negative: tuple[float, ...]
+
+    def degrees(self, sign: int = 1) -> tuple[float, ...]:
+        """The angles for ρ > 0 (``sign=1``) or ρ < 0 (``sign=-1``) in degrees."""
+        if sign not in (1, -1):
+            raise ValueError(f"sign: must be 1 or -1, got {sign!r}")
+        ang = self.angles_positive if sign == 1 else self.angles_negative
+        return tuple(math.degrees(a) for a in ang)
+
+
+def _fmt_exact(v: Any) -> str:
+    return str(v)
+
+
+@dataclass(frozen=True)
+class StabilityInterval:
+    """An open interval ``(lower, upper)`` of ρ on which F is Hurwitz.
+
+    ``lower``/``upper`` are exact (``sympy`` Rational, algebraic ``CRootOf``, ``±oo``) for an
+    exact family, floats otherwise; ``lower_float``/``upper_float`` are float views.
+    """
+
+    lower: Any
+    upper: Any
+
+    @property
+    def lower_float(self) -> float:
+        return float(self.lower)
+
+    @property
+    def upper_float(self) -> float:
+        return float(self.upper)
+
+    def __contains__(self, rho: object) -> bool:
+        return bool(self.lower < rho < self.upper)  # type: ignore[operator]
+
+    def __repr__(self) -> str:
+        return f"StabilityInterval(lower={_fmt_exact(self.lower)}, upper={_fmt_exact(self.upper)})"
+
+
+# --------------------------------------------------------------------------------------------
+# the family
+# --------------------------------------------------------------------------------------------
+def _is_transfer_function(obj: Any) -> bool:
+    return type(obj).__name__ == "TransferFunction" and hasattr(obj, "num") and hasattr(obj, "den")
+
+
+class RootLocus:
+    r"""The one-parameter family :math:`F(p) = \Phi(p) + \rho\Psi(p)` (the paper's eq. (1)).
+
+    Parameters
+    ----------
+    phi : sequence of real numbers, numpy array, sympy Poly, or a python-control TransferFunction
+        Coefficients :math:`a_0, \dots, a_n` of :math:`\Phi`, highest power first.  ints,
+        ``Fraction`` and sympy Rationals keep the family exact; any float makes it a float
+        family.  A SISO ``TransferFunction`` G (with ``psi`` omitted) gives the family
+        ``den + ρ num`` (see :meth:`from_transfer_function`).
+    psi : sequence of real numbers, numpy array or sympy Poly
+        Coefficients :math:`b_0, \dots, b_m` of :math:`\Psi`, :math:`m \le n`.
+    exact : bool, optional
+        Force exact arithmetic (floats are then taken as the exact binary rationals they are)
+        or float arithmetic.  Default: exact iff every coefficient is exact.
+
+    Raises
+    ------
+    TypeError
+        Non-numeric, complex or boolean coefficients, or a wrong container type.
+    ValueError
+        Empty input, NaN/inf, zero leading coefficient, Ψ ≡ 0, deg Ψ > deg Φ, deg Φ < 1.
+
+    Examples
+    --------
+    The paper's [12; 0] example, eq. (15):
+
+    >>> import math
+    >>> phi = [1]
+    >>> for k in range(12):
+    ...     phi = [c + k * d for c, d in zip(phi + [0], [0] + phi)]   # multiply by (p + k)
+    >>> rl = RootLocus(phi, [1])
+    >>> rl.degrees
+    (12, 0)
+    >>> rl.critical_frequency_polynomial(monic=True)[:3]          # eq. (16), first terms
+    [1, -495, 39963]
+    >>> [round(pt.omega, 3) for pt in rl.critical_points()]
+    [0.0, 0.538, 1.97, 4.293, 8.554, 19.981]
+    >>> iv = rl.stability_intervals()
+    >>> len(iv), iv[0].lower, round(iv[0].upper_float / 1e6, 3)
+    (1, 0, 26.406)
+    """
+
+    def __init__(self, phi: Any, psi: Any = None, *, exact: bool | None = None) -> None:
+        if _is_transfer_function(phi):
+            if psi is not None:
+                raise TypeError("psi: must be omitted when phi is a TransferFunction")
+            den, num = _tf_coeffs(phi)
+            phi, psi = den, num
+        elif psi is None:
+            raise TypeError("psi: missing (give Psi's coefficients, or a TransferFunction as phi)")
+        if _is_transfer_function(psi):
+            raise TypeError("psi: a TransferFunction is accepted only as the single argument")
+        if exact is not None and not isinstance(exact, bool):
+            raise TypeError(f"exact: must be a bool or None, got {type(exact).__name__}")
+        a, ea = _coeff_list(phi, "phi")
+        b, eb = _coeff_list(psi, "psi")
+        if len(a) < 2:
+            raise ValueError("phi: degree of Phi must be >= 1 (a constant has no roots)")
+        if len(b) > len(a):
+            raise ValueError(
+                f"psi: deg Psi = {len(b) - 1} exceeds deg Phi = {len(a) - 1} "
+                "(class [n; m] needs m <= n)"
+            )
+        self._exact = (ea and eb) if exact is None else exact
+        if self._exact:
+            self._a = [v if not isinstance(v, float) else sp.Rational(Fraction(v)) for v in a]
+            self._b = [v if not isinstance(v, float) else sp.Rational(Fraction(v)) for v in b]
+        else:
+            self._a = [float(v) for v in a]
+            self._b = [float(v) for v in b]
+        self._af = np.array([float(v) for v in a])
+        self._bf = np.array([float(v) for v in b])
+        self._cache: dict[str, Any] = {}
+
+    # ---------------------------------------------------------------- constructors / basics
+    @classmethod
+    def from_transfer_function(cls, G: Any, *, exact: bool | None = None) -> RootLocus:
+        r"""The closed-loop family :math:`\mathrm{den}(p) + \rho\,\mathrm{num}(p)` of a SISO G.
+
+        With ρ > 0 this is the characteristic polynomial of negative feedback ``1 + ρG = 0``
+        (python-control's convention in ``root_locus_map``/``stability_margins``).
+
+        Parameters
+        ----------
+        G : control.TransferFunction
+            Continuous-time, SISO, proper (deg num <= deg den).
+        exact : bool, optional
+            python-control stores floats; ``exact=True`` converts them to the exact binary
+            rationals they are (integer-valued coefficients become integers).
+
+        Examples
+        --------
+        >>> import control
+        >>> rl = RootLocus.from_transfer_function(control.tf([1, 5], [1, 3, 2, 0]), exact=True)
+        >>> rl.stability_intervals()
+        [StabilityInterval(lower=0, upper=3)]
+        """
+        if not _is_transfer_function(G):
+            raise TypeError(
+                f"G: expected a python-control TransferFunction, got {type(G).__name__}"
+            )
+        den, num = _tf_coeffs(G)
+        return cls(den, num, exact=exact)
+
+    @property
+    def degrees(self) -> tuple[int, int]:
+        """The class ``(n, m)``: degrees of Φ and Ψ."""
+        return len(self._a) - 1, len(self._b) - 1
+
+    @property
+    def exact(self) -> bool:
+        """Whether the family is handled in exact (rational) arithmetic."""
+        return self._exact
+
+    @property
+    def phi(self) -> tuple[Any, ...]:
+        """Coefficients of Φ (sympy Rationals if exact, floats otherwise)."""
+        return tuple(self._a)
+
+    @property
+    def psi(self) -> tuple[Any, ...]:
+        """Coefficients of Ψ (sympy Rationals if exact, floats otherwise)."""
+        return tuple(self._b)
+
+    def __repr__(self) -> str:
+        n, m = self.degrees
+        return f"RootLocus(class [{n}; {m}], exact={self._exact})"
+
+    def coefficients(self, rho: Any) -> list[Any]:
+        r"""Coefficients of :math:`F = \Phi + \rho\Psi` (highest first) at one value of ρ.
+
+        Exact (sympy Rationals) for an exact family and exact ρ, floats otherwise.
+        """
+        r, r_exact = _scalar(rho, "rho")
+        n, m = self.degrees
+        if self._exact and r_exact:
+            bb = [sp.Integer(0)] * (n - m) + list(self._b)
+            return [ai + r * bi for ai, bi in zip(self._a, bb, strict=True)]
+        bb = np.concatenate([np.zeros(n - m), self._bf])
+        return list(self._af + float(r) * bb)
+
+    # ---------------------------------------------------------------- asymptotes, eq. (3), (4)
+    def asymptotes(self) -> Asymptotes:
+        r"""Centre and angles of the asymptotes (the paper's eqs. (3) and (4)).
+
+        Centre :math:`a^* = (-a_1/a_0 + b_1/b_0)/(n-m) = (\sum p_\nu - \sum z_\mu)/(n-m)`
+        (eq. (3), :math:`b_1 = 0` for m = 0), the point from which the :math:`n-m` far branches
+        radiate.  Why: for large |p|, :math:`\Phi/\Psi = (a_0/b_0) p^{n-m}(1 + (a_1/a_0 -
+        b_1/b_0)/p + \dots) = -\rho`, i.e. :math:`(p - a^*)^{n-m} \approx -\rho b_0/a_0`.
+        The angles follow from the sign of :math:`-\rho b_0/a_0` (see :class:`Asymptotes`).
+
+        Examples
+        --------
+        >>> asy = RootLocus([1, 6, 11, 6], [1, 0]).asymptotes()    # the paper's case а)
+        >>> asy.centre, asy.degrees(1), asy.degrees(-1)
+        (-3.0, (90.0, 270.0), (0.0, 180.0))
+        """
+        n, m = self.degrees
+        N = n - m
+        if N == 0:
+            return Asymptotes(None, None, (), ())
+        a, b = self._a, self._b
+        b1 = b[1] if m >= 1 else 0
+        centre = (-a[1] / a[0] + b1 / b[0]) / N
+        odd = tuple(((2 * k + 1) * math.pi / N) % (2 * math.pi) for k in range(N))
+        even = tuple((2 * k * math.pi / N) % (2 * math.pi) for k in range(N))
+        s = (float(b[0]) / float(a[0])) > 0
+        pos, neg = (odd, even) if s else (even, odd)
+        return Asymptotes(float(centre), centre if self._exact else None, pos, neg)
+
+    # ---------------------------------------------------------------- T(x), eqs. (5), (8)
+    def critical_frequency_polynomial(self, monic: bool = False) -> list[Any]:
+        r"""Coefficients of :math:`T(x) = U_a V_b - U_b V_a`, :math:`x=\omega^2`, highest first.
+
+        The sign is that of the paper's eq. (5) (constant term :math:`a_nb_{m-1} -
+        a_{n-1}b_m`); ``monic=True`` divides by the leading coefficient, the normalisation of
+        the paper's eq. (16).  Exact (sympy Rationals) for an exact family.  Positive roots
+        :math:`x_k` give the critical frequencies :math:`\omega_k = \sqrt{x_k}` (ω > 0); ω = 0
+        is handled by eq. (7), since the imaginary part vanishes there identically.
+
+        Returns ``[]`` if :math:`T \equiv 0` (Φ/Ψ is an even function of p).
+
+        Examples
+        --------
+        >>> RootLocus([1, 3, 2, 0], [1, 5]).critical_frequency_polynomial()   # д): x = 5
+        [2, -10]
+        """
+        t = _t_ascending(self._a, self._b)
+        if not self._exact:
+            t = [float(v) for v in t]
+        t = t[::-1]
+        if monic and t:
+            t = [v / t[0] for v in t]
+        return t
+
+    # ---------------------------------------------------------------- critical points
+    def infinity_crossing(self) -> InfinityCrossing | None:
+        r"""For class [n; n]: the ρ at which a root passes through infinity, :math:`-a_0/b_0`.
+
+        There the degree of F drops, a real root leaves through infinity and re-enters from the
+        other side of the plane, changing the right-half-plane count; ``None`` for m < n.
+
+        Examples
+        --------
+        >>> RootLocus([1, 2], [1, -1]).infinity_crossing()
+        InfinityCrossing(rho=-1.0, rho_exact=-1)
+        """
+        n, m = self.degrees
+        if m < n:
+            return None
+        r = -self._a[0] / self._b[0]
+        return InfinityCrossing(float(r), r if self._exact else None)
+
+    def critical_points(self, exact: bool | None = None) -> list[CriticalPoint]:
+        r"""Every real :math:`(\omega \ge 0, \rho)` with a root of F at :math:`j\omega`, by ω.
+
+        * ω = 0 (aperiodic boundary): :math:`F(0) = a_n + \rho b_m = 0`, so
+          :math:`\rho = -a_n/b_m` (the paper's eq. (7)); none if :math:`b_m = 0`.
+        * ω > 0: :math:`x = \omega^2` is a positive root of :math:`T(x)` (eq. (8)) and
+          :math:`\rho = -U_a(x)/U_b(x) = -V_a(x)/V_b(x)` (eqs. (6), (9)).  Conversely at a
+          positive root of T with :math:`\Psi(j\omega) \ne 0` this ρ makes both the real and
+          the imaginary part of :math:`F(j\omega)` vanish (:math:`V_a + \rho V_b =
+          -T/U_b = 0`), so the list is complete and has no spurious points.  Roots of T with
+          :math:`\Psi(j\omega) = 0` correspond to no finite ρ (a branch ends at a zero of Ψ on
+          the axis) and are skipped; if also :math:`\Phi(j\omega) = 0` the root is common to
+          every member of the family (:attr:`fixed_axis_frequencies`).
+
+        Exact path: T is factored over ℚ; the positive real roots of each factor q are
+        isolated exactly (``CRootOf``); :math:`\rho_k` is given as a root of its minimal
+        polynomial, the square-free part of :math:`\mathrm{Res}_x(q(x), A(x) + yB(x))`
+        (:math:`(A, B) = (U_a, U_b)` or :math:`(V_a, V_b)`), whose roots are exactly the
+        values :math:`-A/B` at the roots of q.  Float path: ``numpy.roots`` of T, one Newton
+        step, and :math:`\rho = -\mathrm{Re}(\Phi\bar\Psi)/|\Psi|^2` at :math:`j\omega`.
+
+        Parameters
+        ----------
+        exact : bool, optional
+            Default: the family's own mode.  ``False`` on an exact family gives the fast float
+            path (values only).
+
+        Raises
+        ------
+        ValueError
+            If :math:`T \equiv 0` (Φ/Ψ even in p): then the crossings form a continuum.
+
+        Examples
+        --------
+        >>> RootLocus([1, 6, 11, 6], [1, 0]).critical_points()
+        [CriticalPoint(omega=1, rho=-10)]
+        >>> RootLocus([1.0, 6, 11, 6], [1, 0]).critical_points()
+        [CriticalPoint(omega=1.0, rho=-10.0)]
+        """
+        use_exact = self._exact if exact is None else bool(exact)
+        if use_exact and not self._exact:
+            raise ValueError("exact: this is a float family; build it with exact=True")
+        key = f"cp{use_exact}"
+        if key not in self._cache:
+            self._cache[key] = self._critical_exact() if use_exact else self._critical_float()
+        return list(self._cache[key])
+
+    @property
+    def fixed_axis_frequencies(self) -> list[float]:
+        r"""Frequencies ω ≥ 0 with :math:`\Phi(j\omega) = \Psi(j\omega) = 0` (every ρ).
+
+        A root common to Φ and Ψ on the imaginary axis belongs to every member of the family,
+        which is then never Hurwitz.  Exact families only are analysed (empty for floats).
+        """
+        if not self._exact:
+            return []
+        if _t_ascending(self._a, self._b):
+            self.critical_points()
+        elif self._a[-1] == 0 and self._b[-1] == 0:
+            return [0.0]
+        return list(self._cache.get("fixed", []))
+
+    def _critical_exact(self) -> list[CriticalPoint]:
+        a, b = self._a, self._b
+        n, m = self.degrees
+        pts: list[CriticalPoint] = []
+        fixed: list[float] = []
+        if b[-1] != 0:
+            r0 = -a[-1] / b[-1]
+            pts.append(CriticalPoint(0.0, float(r0), sp.Integer(0), r0))
+        elif a[-1] == 0:
+            fixed.append(0.0)
+        t = _t_ascending(a, b)
+        if not t:
+            raise ValueError(
+                "phi, psi: T(x) vanishes identically (Phi/Psi is an even function of p); the "
+                "crossings of the imaginary axis form a continuum"
+            )
+        T = sp.Poly(t[::-1], _X, domain=sp.QQ)
+        Ua, Va = _even_odd(a)
+        Ub, Vb = _even_odd(b)
+        PUa, PVa, PUb, PVb = (
+            sp.Poly(c[::-1] if c else [0], _X, domain=sp.QQ) for c in (Ua, Va, Ub, Vb)
+        )
+        for q, _mult in T.factor_list()[1]:
+            if q.degree() < 1 or q.count_roots(0, None) - (1 if q.eval(0) == 0 else 0) == 0:
+                continue
+            if not PUb.rem(q).is_zero:
+                A, B = PUa, PUb
+            elif not PVb.rem(q).is_zero:
+                A, B = PVa, PVb
+            else:  # Psi(j omega) = 0 on the roots of q
+                if PUa.rem(q).is_zero and PVa.rem(q).is_zero:
+                    fixed.extend(float(mpmath.sqrt(r.evalf(30))) for r in q.real_roots() if r > 0)
+                continue
+            xs = [r for r in q.real_roots() if r.is_positive]
+            if not xs:
+                continue
+            if q.degree() == 1:
+                for r in xs:
+                    rho = -A.eval(r) / B.eval(r)
+                    pts.append(CriticalPoint(float(mpmath.sqrt(mpmath.mpf(r.p) / r.q)), float(rho),
+                                             sp.sqrt(r), rho))
+                continue
+            # minimal polynomial of rho = -A(x)/B(x) over the roots x of q
+            R = sp.Poly(sp.resultant(q.as_expr(), A.as_expr() + _Y * B.as_expr(), _X), _Y)
+            M = sp.Poly(sp.sqf_part(R), _Y)
+            if M.degree() == 1:
+                rho_vals = [(-M.nth(0) / M.nth(1), None)]
+            else:
+                mroots = M.real_roots()
+                rho_vals = [(c, sp.N(c, _DPS)) for c in mroots]
+            with mpmath.workdps(_DPS):
+                for r in xs:
+                    xv = mpmath.mpf(str(sp.N(r, _DPS)))
+                    Av = mpmath.polyval([_mp(c) for c in A.all_coeffs()], xv)
+                    Bv = mpmath.polyval([_mp(c) for c in B.all_coeffs()], xv)
+                    rv = -Av / Bv
+                    if len(rho_vals) == 1:
+                        rho_exact = rho_vals[0][0]
+                    else:
+                        rho_exact = min(
+                            rho_vals, key=lambda c: abs(mpmath.mpf(str(c[1])) - rv)
+                        )[0]
+                    pts.append(
+                        CriticalPoint(float(mpmath.sqrt(xv)), float(rv), sp.sqrt(r), rho_exact)
+                    )
+        pts.sort(key=lambda pt: pt.omega)
+        self._cache["fixed"] = sorted(fixed)
+        return pts
+
+    def _critical_float(self) -> list[CriticalPoint]:
+        a, b = self._af, self._bf
+        pts: list[CriticalPoint] = []
+        if b[-1] != 0:
+            pts.append(CriticalPoint(0.0, float(-a[-1] / b[-1])))
+        t = np.array(
+            [float(v) for v in _t_ascending(list(self._a), list(self._b))], dtype=float
+        ) if self._exact else np.array(_t_ascending(list(a), list(b)), dtype=float)
+        if t.size == 0 or not np.any(t):
+            raise ValueError(
+                "phi, psi: T(x) vanishes identically (Phi/Psi is an even function of p); the "
+                "crossings of the imaginary axis form a continuum"
+            )
+        td = t[::-1]
+        if td.size > 1:
+            z = np.roots(td)
+            keep = (np.abs(z.imag) <= 1e-7 * np.maximum(np.abs(z), 1e-300)) & (z.real > 0)
+            x = z.real[keep]
+            if x.size:
+                # one Newton step on T polishes the eigenvalue roots (quadratic convergence)
+                dt = np.polyder(td)
+                d = np.polyval(dt, x)
+                with np.errstate(divide="ignore", invalid="ignore"):
+                    step = np.where(d != 0, np.polyval(td, x) / d, 0.0)
+                xn = x - step
+                x = np.where((xn > 0) & np.isfinite(xn), xn, x)
+                x.sort()
+                # a double root of T (a tangency) comes out as two nearly equal roots
+                x = x[np.concatenate([[True], np.diff(x) > 1e-9 * x[1:]])]
+                w = np.sqrt(x)
+                Phi = np.polyval(a, 1j * w)
+                Psi = np.polyval(b, 1j * w)
+                scale = np.polyval(np.abs(b), w)
+                ok = np.abs(Psi) > 1e-13 * np.maximum(scale, 1e-300)
+                rho = -(Phi * np.conj(Psi)).real / np.abs(Psi) ** 2
+                for wi, ri, oi in zip(w, rho, ok, strict=True):
+                    if oi:
+                        pts.append(CriticalPoint(float(wi), float(ri)))
+        pts.sort(key=lambda pt: pt.omega)
+        return pts
+
+    # ---------------------------------------------------------------- stability
+    def _split_points(self, use_exact: bool) -> list[Any]:
+        """Distinct critical ρ (axis crossings and the degree drop), ascending."""
+        try:
+            pts = self.critical_points(exact=use_exact)
+        except ValueError:
+            if not use_exact:
+                raise
+            pts = []  # T == 0: only omega = 0 and the degree drop can split (see docstring)
+            if self._b[-1] != 0:
+                r0 = -self._a[-1] / self._b[-1]
+                pts = [CriticalPoint(0.0, float(r0), sp.Integer(0), r0)]
+        inf = self.infinity_crossing()
+        if use_exact:
+            vals = [pt.rho_exact for pt in pts] + ([inf.rho_exact] if inf else [])
+            with mpmath.workdps(_DPS):
+                keyed = sorted(
+                    ((mpmath.mpf(str(sp.N(v, _DPS))), v) for v in vals), key=lambda kv: kv[0]
+                )
+                # equal algebraic numbers (e.g. two crossings at one rho) agree to ~_DPS digits;
+                # distinct ones of these small heights are separated by far more than 1e-40
+                merged: list[tuple[Any, Any]] = []
+                for k, v in keyed:
+                    if merged and abs(k - merged[-1][0]) <= mpmath.mpf(10) ** -40 * max(
+                        abs(k), abs(merged[-1][0]), 1
+                    ):
+                        continue
+                    merged.append((k, v))
+            return merged
+        vals = sorted({pt.rho for pt in pts} | ({inf.rho} if inf else set()))
+        merged: list[float] = []
+        for v in vals:
+            if merged and abs(v - merged[-1]) <= 1e-12 * max(abs(v), abs(merged[-1])):
+                continue
+            merged.append(v)
+        return merged
+
+    def stability_intervals(self, exact: bool | None = None) -> list[StabilityInterval]:
+        r"""The open intervals of ρ (on the whole real line) on which F is Hurwitz.
+
+        Method (why it is exact): the roots of F depend continuously on ρ while the degree is
+        constant, so the number of right-half-plane roots can change only where a root crosses
+        the imaginary axis (a critical point, eqs. (6)-(9)) or passes through infinity (class
+        [n; n], :math:`\rho = -a_0/b_0`).  These split values cut the real line into open
+        pieces on each of which the count is constant; F is not Hurwitz at the split values
+        themselves.  Each piece is decided by the Routh criterion at one rational ρ inside it,
+        which is exact in rational arithmetic (a zero pivot proves non-Hurwitz).  Adjacent
+        stable pieces are never merged, since the split point between them has a root on the
+        axis (a tangency) or a degree drop.  The same argument covers degenerate families
+        (common factors of Φ and Ψ; T ≡ 0): they only make more pieces unstable.
+
+        Parameters
+        ----------
+        exact : bool, optional
+            Default: the family's mode.  ``False`` gives the fast float path (float
+            endpoints; pieces decided by a vectorised float Routh test with an eigenvalue
+            fallback when a pivot is below ``1e-9`` of its row's scale).
+
+        Returns
+        -------
+        list of StabilityInterval
+            Sorted; endpoints exact (``Rational``, ``CRootOf`` or ``±oo``) on the exact path.
+
+        Examples
+        --------
+        >>> RootLocus([1, 3, 2, 0], [1, 3]).stability_intervals()   # case г): stable for ρ > 0
+        [StabilityInterval(lower=0, upper=oo)]
+        >>> RootLocus([1, -1], [1, 1]).stability_intervals()       # [1; 1]: p - 1 + ρ(p + 1)
+        [StabilityInterval(lower=-oo, upper=-1), StabilityInterval(lower=1, upper=oo)]
+
+        (for ρ < −1 the root :math:`(1-\rho)/(1+\rho)` has come back from infinity into the
+        left half-plane.)
+        """
+        use_exact = self._exact if exact is None else bool(exact)
+        if use_exact and not self._exact:
+            raise ValueError("exact: this is a float family; build it with exact=True")
+        key = f"si{use_exact}"
+        if key not in self._cache:
+            self._cache[key] = self._intervals_exact() if use_exact else self._intervals_float()
+        return list(self._cache[key])
+
+    def _intervals_exact(self) -> list[StabilityInterval]:
+        keyed = self._split_points(True)
+        bounds: list[Any] = [-sp.oo] + [v for _, v in keyed] + [sp.oo]
+        nums = [None] + [k for k, _ in keyed] + [None]
+        samples: list[Fraction] = []
+        for i in range(len(bounds) - 1):
+            lo, hi = nums[i], nums[i + 1]
+            if lo is None and hi is None:
+                samples.append(Fraction(0))
+            elif lo is None:
+                samples.append(Fraction(int(mpmath.floor(hi))) - 1)
+            elif hi is None:
+                samples.append(Fraction(int(mpmath.ceil(lo))) + 1)
+            else:
+                flo, fhi = _mpf_to_fraction(lo), _mpf_to_fraction(hi)
+                w = fhi - flo
+                samples.append(_simplest_between(flo + w / 4, fhi - w / 4))
+        af = [_to_fraction(v) for v in self._a]
+        n, m = self.degrees
+        bf = [Fraction(0)] * (n - m) + [_to_fraction(v) for v in self._b]
+        out = []
+        for i, s in enumerate(samples):
+            c = [x + s * y for x, y in zip(af, bf, strict=True)]
+            if is_hurwitz(c):
+                out.append(StabilityInterval(bounds[i], bounds[i + 1]))
+        return out
+
+    def _intervals_float(self) -> list[StabilityInterval]:
+        sp_vals = self._split_points(False)
+        bounds = [-math.inf] + list(sp_vals) + [math.inf]
+        samples = []
+        for lo, hi in zip(bounds[:-1], bounds[1:], strict=True):
+            if math.isinf(lo) and math.isinf(hi):
+                samples.append(0.0)
+            elif math.isinf(lo):
+                samples.append(hi - max(1.0, abs(hi)))
+            elif math.isinf(hi):
+                samples.append(lo + max(1.0, abs(lo)))
+            else:
+                samples.append(0.5 * (lo + hi))
+        ok = self._hurwitz_float(np.array(samples))
+        return [
+            StabilityInterval(bounds[i], bounds[i + 1]) for i in range(len(samples)) if ok[i]
+        ]
+
+    def _coeff_matrix(self, rho: np.ndarray) -> np.ndarray:
+        n, m = self.degrees
+        bb = np.concatenate([np.zeros(n - m), self._bf])
+        return self._af[None, :] + rho[:, None] * bb[None, :]
+
+    def _hurwitz_float(self, rho: np.ndarray) -> np.ndarray:
+        """Vectorised float Routh test at many ρ; eigenvalue fallback on tiny pivots."""
+        C = self._coeff_matrix(rho)
+        ok, unsure = _routh_float_batch(C)
+        if np.any(unsure):
+            idx = np.nonzero(unsure)[0]
+            for i in idx:
+                c = C[i]
+                scale = np.max(np.abs(c))
+                r = np.roots(c)
+                ok[i] = bool(r.size == 0 or np.max(r.real) < -1e-12 * max(1.0, np.max(np.abs(r)))) \
+                    and abs(c[0]) > 1e-14 * scale
+        return ok
+
+    # ---------------------------------------------------------------- pointwise queries
+    def rhp_count(self, rho: Any) -> int:
+        r"""Number of roots of :math:`F(p;\rho)` with :math:`\mathrm{Re}\,p > 0`.
+
+        Exact (Routh–Hurwitz, via :func:`rootstab_lib.polynomials.count_rhp_roots`) for an
+        exact family and exact ρ; float arithmetic otherwise.  At ρ = −a0/b0 (class [n; n])
+        the degree drops and the count refers to the lower-degree polynomial.
+        """
+        c = self.coefficients(rho)
+        while len(c) > 1 and c[0] == 0:
+            c = c[1:]
+        if len(c) == 1:
+            return 0
+        return int(count_rhp_roots(c))
+
+    def is_stable(self, rho: Any) -> bool:
+        r"""Whether :math:`F(p;\rho)` is Hurwitz (all roots in Re p < 0) as a degree-n polynomial.
+
+        Exact for an exact family and exact ρ (Routh in rational arithmetic); otherwise the
+        float rule of :func:`rootstab_lib.polynomials.is_hurwitz` (every root must satisfy
+        :math:`\mathrm{Re}\,z < -10^{-10}R`, R a bound on the root moduli).  False at
+        ρ = −a0/b0 of class [n; n] (the system changes order there).
+
+        Examples
+        --------
+        >>> rl = RootLocus([1, 3, 2, 0], [1, 5])
+        >>> rl.is_stable(1), rl.is_stable(3), rl.is_stable(4)
+        (True, False, False)
+        """
+        c = self.coefficients(rho)
+        if c[0] == 0:
+            return False
+        return bool(is_hurwitz(c if not isinstance(c[0], float) else np.array(c, dtype=float)))
+
+    # ---------------------------------------------------------------- branches
+    def branches(self, rho_values: Any) -> np.ndarray:
+        r"""Roots of F along a path of ρ values, continued smoothly, shape ``(len(rho), n)``.
+
+        All companion matrices are built at once and their eigenvalues computed in one batched
+        ``numpy.linalg.eigvals`` call; the columns are then matched between consecutive steps
+        by the assignment that minimises the total displacement
+        (``scipy.optimize.linear_sum_assignment``), so column *k* follows one branch as long
+        as the step is small compared with the distance between roots.  Where the degree
+        drops (ρ = −a0/b0, class [n; n]) the missing root is ``nan``+``nan j``.
+
+        Parameters
+        ----------
+        rho_values : array_like of float
+            A path of ρ values (monotone for a meaningful continuation), finite.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> br = RootLocus([1, 3, 2, 0], [1, 5]).branches([0.0, 3.0])
+        >>> br.shape
+        (2, 3)
+        >>> bool(np.isclose(np.abs(br[1].real).min(), 0, atol=1e-9))
+        True
+        """
+        try:
+            rho = np.asarray(rho_values, dtype=float)
+        except (TypeError, ValueError) as exc:
+            raise TypeError("rho_values: must be an array of real numbers") from exc
+        if rho.ndim == 0:
+            rho = rho[None]
+        if rho.ndim != 1:
+            raise ValueError(f"rho_values: must be one-dimensional, got shape {rho.shape}")
+        if rho.size == 0:
+            raise ValueError("rho_values: empty")
+        if not np.all(np.isfinite(rho)):
+            raise ValueError("rho_values: must be finite")
+        n, _ = self.degrees
+        roots = _batch_roots(self._coeff_matrix(rho), n)
+        out = np.empty_like(roots)
+        out[0] = _sort_nan_last(roots[0])
+        prev = out[0]
+        for k in range(1, len(rho)):
+            cur = roots[k]
+            pv = np.where(np.isnan(prev), 1e300, prev)
+            cv = np.where(np.isnan(cur), 1e300, cur)
+            cost = np.abs(pv[:, None] - cv[None, :])
+            cost = np.where(np.isfinite(cost), cost, 1e300)
+            _, col = linear_sum_assignment(cost)
+            out[k] = cur[col]
+            prev = np.where(np.isnan(out[k]), prev, out[k])
+        return out
+
+
+def _sort_nan_last(r: np.ndarray) -> np.ndarray:
+    key = np.where(np.isnan(r), np.inf, r.real)
+    return r[np.argsort(key, kind="stable")]
+
+
+def _batch_roots(C: np.ndarray, n: int) -> np.ndarray:
+    """Roots of many degree-n polynomials (rows of C, highest first) via batched companions.
+
+    A row whose leading coefficient is negligible (below 1e-13 of the row's scale) loses its
+    largest root(s): its companion is built for the lower degree and the lost roots are nan.
+    """
+    K = C.shape[0]
+    out = np.full((K, n), np.nan + 1j * np.nan, dtype=complex)
+    scale = np.max(np.abs(C), axis=1)
+    lead_ok = np.abs(C[:, 0]) > 1e-13 * scale
+    if np.any(lead_ok):
+        Cn = C[lead_ok]
+        comp = np.zeros((Cn.shape[0], n, n))
+        comp[:, 0, :] = -Cn[:, 1:] / Cn[:, :1]
+        if n > 1:
+            idx = np.arange(n - 1)
+            comp[:, idx + 1, idx] = 1.0
+        out[lead_ok] = np.linalg.eigvals(comp)
+    for i in np.nonzero(~lead_ok)[0]:
+        c = np.trim_zeros(np.where(np.abs(C[i]) > 1e-13 * scale[i], C[i], 0.0), "f")
+        r = np.roots(c) if c.size > 1 else np.array([])
+        out[i, : r.size] = r
+    return out
+
+
+def _routh_float_batch(C: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Float Routh test for many polynomials at once (rows of C, highest first).
+
+    Returns (hurwitz, unsure): ``hurwitz[i]`` is True if all first-column entries of row i
+    have the sign of its leading coefficient; ``unsure[i]`` if some pivot is below 1e-9 of
+    the largest entry of its row (then the caller decides by eigenvalues).
+    """
+    K, L = C.shape
+    width = (L + 1) // 2
+    r0 = np.zeros((K, width))
+    r1 = np.zeros((K, width))
+    r0[:, : len(range(0, L, 2))] = C[:, 0::2]
+    r1[:, : len(range(1, L, 2))] = C[:, 1::2]
+    sign = np.sign(C[:, 0])
+    ok = np.ones(K, dtype=bool)
+    unsure = np.zeros(K, dtype=bool)
+    for _ in range(L - 1):
+        piv = r1[:, 0]
+        rowscale = np.maximum(np.max(np.abs(r1), axis=1), np.max(np.abs(r0), axis=1))
+        tiny = np.abs(piv) <= 1e-9 * rowscale
+        unsure |= tiny
+        ok &= sign * piv > 0
+        safe = np.where(tiny, 1.0, piv)
+        new = np.zeros_like(r0)
+        new[:, :-1] = (piv[:, None] * r0[:, 1:] - r0[:, :1] * r1[:, 1:]) / safe[:, None]
+        r0, r1 = r1, new
+    return ok & ~unsure, unsure
+
+
+def _tf_coeffs(G: Any) -> tuple[list[float], list[float]]:
+    """(den, num) coefficient lists of a continuous-time SISO python-control TF."""
+    if getattr(G, "ninputs", 1) != 1 or getattr(G, "noutputs", 1) != 1:
+        raise ValueError("G: only SISO transfer functions define a family den + rho*num")
+    dt = getattr(G, "dt", 0)
+    if dt not in (0, None) and dt is not False:
+        raise ValueError("G: must be continuous-time (dt = 0); Hurwitz stability is for s-domain")
+    num = np.atleast_1d(np.asarray(G.num[0][0], dtype=float))
+    den = np.atleast_1d(np.asarray(G.den[0][0], dtype=float))
+    for name, arr in (("G (numerator)", num), ("G (denominator)", den)):
+        if not np.all(np.isfinite(arr)):
+            raise ValueError(f"{name}: coefficients must be finite")
+    num = np.trim_zeros(num, "f")
+    den = np.trim_zeros(den, "f")
+    if num.size == 0:
+        raise ValueError("G (numerator): G is identically zero")
+    if den.size == 0:
+        raise ValueError("G (denominator): identically zero")
+    if num.size > den.size:
+        raise ValueError("G: improper transfer function (deg num > deg den)")
+    return [float(v) for v in den], [float(v) for v in num]
