@@ -1,0 +1,399 @@
+"""What Bendrikov & Fonseca Araujo (1971) *print*, as data, and the paper's errata.
+
+G. A. Bendrikov, U. Fonseca Araujo, «Исследование области устойчивости линейных и
+линеаризованных систем с помощью аналитического метода траекторий корней» (Investigation of
+the stability region of linear and linearised systems by the analytic method of root
+trajectories), Vestnik Moskovskogo Universiteta, Fizika, Astronomiya, 1971 (received
+8.11.1971).  Transcript: ``../shared/papers/001_fe8e86606ba49f16.txt``.
+
+* :data:`PRINTED` — one :class:`~rootstab_lib.papers.Printed` record per number the paper
+  prints in its worked examples (keys ``"<example>.<quantity>"``); the printed digits are kept
+  as strings so the printed precision is known.
+* :data:`TABLE1` — Table 1 as printed (the degree ``f`` of T(x) per class, ``h`` for [n; 0]).
+* :data:`STABILITY_CLAIMS` — the stability statements of the examples, as printed.
+* :data:`ERRATA` — every misprint found (the 18 substantive ones first, then the typographical
+  ones), each with the test that re-does the computation.
+
+The printed *formulas* of Tables 2–4 and of eq. (9) are sympy data in
+:mod:`rootstab_lib.models.bendrikov1971` (they are expressions, not numbers).
+
+Examples
+--------
+>>> PRINTED["ex12_0.rho_k1"].value
+'26.4e6'
+>>> from rootstab_lib.papers import compare
+>>> compare(PRINTED["ex12_0.rho_k1"], 26405544.16).verdict
+'reproduced'
+>>> len([e for e in ERRATA if not e.effect.startswith("Typographical")])
+18
+"""
+
+from __future__ import annotations
+
+from rootstab_lib.papers import Erratum, Printed
+
+__all__ = ["PAPER", "PRINTED", "TABLE1", "STABILITY_CLAIMS", "ERRATA", "errata_by_key",
+           "records"]
+
+PAPER = "bendrikov_1971"
+_T = "tests/test_bendrikov1971_examples.py::"
+
+
+def _p(where: str, quantity: str, value: str, expected: str = "reproduced", erratum: str = "",
+       note: str = "") -> Printed:
+    return Printed(where, quantity, value, expected=expected, erratum=erratum, note=note)
+
+
+#: Every number printed in the worked examples.  Keys: ``<example>.<quantity>``.
+#: Examples: ``ex31a`` … ``ex31e`` are the five [3; 1] systems а)–д) (Fig. 1); ``ex12_0`` the
+#: [12; 0] system (15)–(16) (Fig. 2); ``ex41`` the conditionally stable [4; 1] system (Fig. 3);
+#: ``ex32`` the [3; 2] system (Fig. 4).
+PRINTED: dict[str, Printed] = {
+    # ---- the five [3;1] systems, text after eq. (9) and Fig. 1 ----
+    "ex31a.a_star": _p("[3;1] case а)", "a* (centre of asymptotes)", "-3"),
+    "ex31a.omega_k": _p("[3;1] case а)", "omega_k", "1"),
+    "ex31a.rho_k": _p("[3;1] case а)", "rho_k", "-10"),
+    "ex31b.a_star": _p("[3;1] case б)", "a* (vertical asymptote delta)", "-2"),
+    "ex31c.a_star": _p("[3;1] case в)", "a* (vertical asymptote delta)", "-1"),
+    "ex31d.a_star": _p("[3;1] case г)", "a* (vertical asymptote delta)", "0"),
+    "ex31e.a_star": _p("[3;1] case д)", "a*", "1"),
+    "ex31e.omega_k2": _p("[3;1] case д)", "omega_k^2", "5", note="printed as ω_k = ±√5"),
+    "ex31e.rho_k": _p("[3;1] case д)", "rho_k", "3"),
+    # ---- [12;0], eqs. (15), (16), Fig. 2 ----
+    "ex12_0.eq16_den": _p("eq. (16)", "common denominator (= a_1)", "66"),
+    "ex12_0.eq16_c4": _p("eq. (16)", "66 × coefficient of ω^8", "-32670"),
+    "ex12_0.eq16_c3": _p("eq. (16)", "66 × coefficient of ω^6", "2637558"),
+    "ex12_0.eq16_c2": _p("eq. (16)", "66 × coefficient of ω^4", "-45995730"),
+    "ex12_0.eq16_c1": _p("eq. (16)", "66 × coefficient of ω^2", "150917976"),
+    "ex12_0.eq16_c0": _p("eq. (16)", "66 × constant term", "-39816800", "differs",
+                         "bendrikov-eq16-constant"),
+    "ex12_0.a_star": _p("[12;0] text after (16)", "a*", "-5.5"),
+    "ex12_0.phi_1": _p("[12;0] text after (16)", "asymptote angle 1 (deg)", "15"),
+    "ex12_0.phi_2": _p("[12;0] text after (16)", "asymptote angle 2 (deg)", "30"),
+    "ex12_0.phi_3": _p("[12;0] text after (16)", "asymptote angle 3 (deg)", "45"),
+    "ex12_0.phi_4": _p("[12;0] text after (16)", "asymptote angle 4 (deg)", "60"),
+    "ex12_0.phi_5": _p("[12;0] text after (16)", "asymptote angle 5 (deg)", "75"),
+    "ex12_0.omega_k1": _p("[12;0] text after (16)", "omega_k1", "0.538"),
+    "ex12_0.omega_k2": _p("[12;0] text after (16)", "omega_k2", "1.969", "truncated"),
+    "ex12_0.omega_k3": _p("[12;0] text after (16)", "omega_k3", "4.293"),
+    "ex12_0.omega_k4": _p("[12;0] text after (16)", "omega_k4", "8.553", "truncated"),
+    "ex12_0.omega_k5": _p("[12;0] text after (16)", "omega_k5", "19.976", "differs",
+                          "bendrikov-12-0-omega5"),
+    "ex12_0.rho_k1": _p("[12;0] text after (16)", "rho_k1", "26.4e6",
+                        note="printed 26,4·10^6"),
+    "ex12_0.rho_k2": _p("[12;0] text after (16)", "rho_k2", "-4.17e8"),
+    "ex12_0.rho_k3": _p("[12;0] text after (16)", "rho_k3", "1.27e9", "differs",
+                        "bendrikov-12-0-rho3"),
+    "ex12_0.rho_k4": _p("[12;0] text after (16)", "rho_k4", "-1.68e12", "truncated"),
+    "ex12_0.rho_k5": _p("[12;0] text after (16)", "rho_k5", "7.22e15", "truncated"),
+    # ---- conditionally stable [4;1] (Cannon's example), Fig. 3 ----
+    "ex41.a1": _p("[4;1] example, expanded Φ", "a_1", "19"),
+    "ex41.a2": _p("[4;1] example, expanded Φ", "a_2", "80"),
+    "ex41.a3": _p("[4;1] example, expanded Φ", "a_3", "-100"),
+    "ex41.T_B": _p("[4;1] example, T(x)", "coefficient of x", "-61"),
+    "ex41.T_C": _p("[4;1] example, T(x)", "constant term", "100"),
+    "ex41.rho_c0": _p("[4;1] example, ρ_k = c0 + c1 ω_k²", "c0", "-100", "differs",
+                      "bendrikov-4-1-rho-formula"),
+    "ex41.rho_c1": _p("[4;1] example, ρ_k = c0 + c1 ω_k²", "c1", "-19", "differs",
+                      "bendrikov-4-1-rho-formula"),
+    "ex41.omega_k1": _p("[4;1] example", "omega_k1", "1.3"),
+    "ex41.omega_k2": _p("[4;1] example", "omega_k2", "7.7"),
+    "ex41.rho_k1": _p("[4;1] example", "rho_k1", "132"),
+    "ex41.rho_k2": _p("[4;1] example", "rho_k2", "1222", "differs", "bendrikov-4-1-rho2"),
+    # ---- [3;2] with the double crossing, Fig. 4 ----
+    "ex32.a1": _p("[3;2] example, expanded Φ", "a_1", "-0.4"),
+    "ex32.a2": _p("[3;2] example, expanded Φ", "a_2", "0.72"),
+    "ex32.a3": _p("[3;2] example, expanded Φ", "a_3", "-0.832"),
+    "ex32.b1": _p("[3;2] example, expanded Ψ", "b_1", "2.4"),
+    "ex32.b2": _p("[3;2] example, expanded Ψ", "b_2", "5.44"),
+    "ex32.T_B": _p("[3;2] example, T", "coefficient of ω²", "-7.12"),
+    "ex32.T_C": _p("[3;2] example, T", "constant term", "5.9936", "differs",
+                   "bendrikov-3-2-C"),
+    "ex32.omega_k1": _p("[3;2] example", "omega_k1", "0.979", "truncated"),
+    "ex32.omega_k2": _p("[3;2] example", "omega_k2", "2.481", "truncated"),
+    "ex32.rho_k1": _p("[3;2] example", "rho_k1", "0.1"),
+    "ex32.rho_k2": _p("[3;2] example", "rho_k2", "2.666", "differs", "bendrikov-3-2-rho2"),
+    "ex32.rho_omega0": _p("[3;2] example, by (7)", "rho(omega=0)", "0.152", "truncated"),
+}
+
+
+def records(prefix: str) -> dict[str, Printed]:
+    """The records of one example: ``records("ex32")`` → ``{"T_B": ..., ...}``."""
+    if not isinstance(prefix, str) or not prefix:
+        raise TypeError("prefix must be a non-empty string")
+    out = {k.split(".", 1)[1]: v for k, v in PRINTED.items() if k.split(".", 1)[0] == prefix}
+    if not out:
+        raise ValueError(f"prefix: no records for example {prefix!r}")
+    return out
+
+
+#: Table 1 as printed: for each row ``n - m`` (0…12) the printed number in the cells of the
+#: columns [n; 0] (that is h), [n; 1] … [n; 7] (that is f); ``None`` for the empty cell
+#: ([0; 0]); then the last two columns: f as a function of n (printed string) and h.
+TABLE1: dict[int, tuple[tuple[int | None, ...], str, int]] = {
+    0: ((None, 0, 1, 2, 3, 4, 5, 6), "n-1", 0),
+    1: ((0, 1, 2, 3, 4, 5, 6, 7), "n-1", 0),
+    2: ((0, 1, 2, 3, 4, 5, 6, 7), "n-2", 0),
+    3: ((1, 2, 3, 4, 5, 6, 7, 8), "n-2", 1),
+    4: ((1, 2, 3, 4, 5, 6, 7, 8), "n-3", 1),
+    5: ((2, 3, 4, 5, 6, 7, 8, 9), "n-3", 2),
+    6: ((2, 3, 4, 5, 6, 7, 8, 9), "n-4", 2),
+    7: ((3, 4, 5, 6, 7, 8, 9, 10), "n-4", 3),
+    8: ((3, 4, 5, 6, 7, 8, 9, 10), "n-5", 3),
+    9: ((4, 5, 6, 7, 8, 9, 10, 11), "n-5", 4),
+    10: ((4, 5, 6, 7, 8, 9, 10, 11), "n-6", 4),
+    11: ((5, 6, 7, 8, 9, 10, 11, 12), "n-6", 5),
+    12: ((5, 6, 7, 8, 9, 10, 11, 12), "n-7", 5),
+}
+
+#: Stability statements as printed: example → (lower, upper) bound of the printed stable
+#: range in ρ ("rho_k1" etc. name a printed record of the same example; None = unbounded),
+#: plus the printed words.  Where the paper gives no interval the bounds are absent.
+STABILITY_CLAIMS: dict[str, dict[str, object]] = {
+    "ex31a": {"text": "unstable oscillatorily for positive feedback (ω_k = ±1, ρ_k = −10); "
+                      "absolutely stable for all 0 < ρ < ∞", "contains": (0, None),
+              "boundary": "rho_k"},
+    "ex31b": {"text": "absolutely stable for ρ > 0, unstable for ρ < 0", "interval": (0, None)},
+    "ex31c": {"text": "absolutely stable for ρ > 0, unstable for ρ < 0", "interval": (0, None)},
+    "ex31d": {"text": "absolutely stable for ρ > 0, unstable for ρ < 0", "interval": (0, None)},
+    "ex31e": {"text": "oscillatory loss of stability for ρ > 0 (ω_k = ±√5, ρ_k = 3)",
+              "interval": (0, "rho_k")},
+    "ex12_0": {"text": "stable for 0 < ρ < ρ_k1", "interval": (0, "rho_k1")},
+    "ex41": {"text": "conditionally stable (ρ_k1, ρ_k2 of the same sign)",
+             "interval": ("rho_k1", "rho_k2")},
+    "ex32": {"text": "stable with negative feedback only for +∞ > ρ > ρ_k2",
+             "interval": ("rho_k2", None)},
+}
+
+ERRATA: list[Erratum] = [
+    Erratum(
+        key="bendrikov-eq9-ci-index",
+        where="eq. (9), general coefficient $c_i$ of $T(x)$",
+        printed=r"$c_i=(-1)^i\sum_{j=0}^{2i+1}(-1)^j a_{n-j}\,b_{(m+i)-(2i+1)}$",
+        correct=r"$c_i=(-1)^i\sum_{j=0}^{2i+1}(-1)^j a_{n-j}\,b_{(m+j)-(2i+1)}$ "
+                r"(index of $b$ runs with $j$, not $i$)",
+        proof="Elimination of ρ from Re F(jω) = Im F(jω) = 0 in sympy gives "
+              "T = U_Φ V_Ψ − U_Ψ V_Φ; its coefficients equal the corrected c_i for every class "
+              "n ≤ 8, m ≤ n; the printed c_i already fail for [2;1] (c_0 = (a_2 − a_1) b_0 "
+              "instead of a_2 b_0 − a_1 b_1).",
+        effect="The general formula (8)–(9) is unusable as printed; the paper's own (5) and "
+               "Tables 2–4 use the correct indices.",
+        test=_T + "test_bendrikov_eq9_ci_misprint",
+    ),
+    Erratum(
+        key="bendrikov-negative-indices",
+        where="sentence after eq. (9)",
+        printed="«для заданных n и m все индексы коэффициентов уравнений (5)–(9) отрицательны» "
+                "(all indices of the coefficients of (5)–(9) are negative)",
+        correct="coefficients whose index is negative (or exceeds n, resp. m) are zero",
+        proof="With that rule the sums (5), (9) reproduce the sympy elimination for every "
+              "class (same test as the c_i check); read literally the sentence is false "
+              "(a_n, b_m have nonnegative indices).",
+        effect="Needed to apply (5)/(9) at all; no numerical effect.",
+        test=_T + "test_bendrikov_eq9_ci_misprint",
+    ),
+    Erratum(
+        key="bendrikov-t4-44-rho",
+        where="Table 4, row [4;4], column $-\\rho_k$, second fraction",
+        printed=r"$\dfrac{a_3-a_1\omega_k^2}{b_3-a_1\omega_k^2}$",
+        correct=r"$\dfrac{a_3-a_1\omega_k^2}{b_3-b_1\omega_k^2}$",
+        proof="Im F(jω)/ω = (a_3 − a_1ω²) + ρ(b_3 − b_1ω²); the printed fraction differs from "
+              "the first one at the critical frequencies of a concrete [4;4] system.",
+        effect="Wrong ρ_k if the second fraction is used.",
+        test=_T + "test_bendrikov_table4_rho_misprints",
+    ),
+    Erratum(
+        key="bendrikov-t4-52-rho",
+        where="Table 4, row [5;2], column $-\\rho_k$, second fraction",
+        printed=r"$\dfrac{a_4-a_2\omega_k^2+a_0\omega_k^{2}}{b_1}$",
+        correct=r"$\dfrac{a_4-a_2\omega_k^2+a_0\omega_k^{4}}{b_1}$",
+        proof="Im F(jω)/ω = a_4 − a_2ω² + a_0ω⁴ + ρ b_1 (sympy); the printed fraction "
+              "disagrees with the first at the critical frequencies of a concrete system.",
+        effect="Wrong ρ_k if the second fraction is used.",
+        test=_T + "test_bendrikov_table4_rho_misprints",
+    ),
+    Erratum(
+        key="bendrikov-t4-53-E",
+        where="Table 4, row [5;3], coefficient $E$",
+        printed=r"$a_0b_3+a_1b_2-a_2b_1+a_3b_0$",
+        correct=r"$-a_0b_3+a_1b_2-a_2b_1+a_3b_0$",
+        proof="Coefficient of x² of the eliminant (sympy, row factor +1); on a concrete [5;3] "
+              "system the printed cubic has a positive root at which no root of F lies on the "
+              "imaginary axis.",
+        effect="Spurious/missed critical frequencies for [5;3] systems.",
+        test=_T + "test_bendrikov_table4_row_misprints_give_false_crossings",
+    ),
+    Erratum(
+        key="bendrikov-t4-61-F",
+        where="Table 4, row [6;1], coefficient $F$",
+        printed=r"$a_3b_1-a_4b_0$",
+        correct=r"$a_4b_0-a_3b_1$ (the row is $-1$ times the eliminant)",
+        proof="Row factor −1 fixed by D = a_0b_0 and E; coefficient of x of the eliminant is "
+              "a_3b_1 − a_4b_0, so F must be its negative; concrete counter-example system.",
+        effect="Wrong critical frequencies for [6;1] systems.",
+        test=_T + "test_bendrikov_table4_row_misprints_give_false_crossings",
+    ),
+    Erratum(
+        key="bendrikov-t4-61-G",
+        where="Table 4, row [6;1], coefficient $G$",
+        printed=r"$-a_6b_6+a_5b_1$",
+        correct=r"$-a_6b_0+a_5b_1$ (a [6;1] system has no $b_6$)",
+        proof="Constant term of the eliminant a_6b_0 − a_5b_1, times the row factor −1.",
+        effect="Formula undefined as printed.",
+        test=_T + "test_bendrikov_table4_row_misprints_give_false_crossings",
+    ),
+    Erratum(
+        key="bendrikov-t4-71-F",
+        where="Table 4, row [7;1], coefficient $F$",
+        printed=r"$a_3b_0-a_4b_1$",
+        correct=r"$a_5b_0-a_4b_1$",
+        proof="Coefficient of x of the eliminant is a_4b_1 − a_5b_0 (sympy); row factor −1.",
+        effect="Wrong critical frequencies for [7;1] systems.",
+        test=_T + "test_bendrikov_table4_row_misprints_give_false_crossings",
+    ),
+    Erratum(
+        key="bendrikov-t4-71-G",
+        where="Table 4, row [7;1], coefficient $G$",
+        printed=r"$a_7b_0-a_6b_1$",
+        correct=r"$a_6b_1-a_7b_0$",
+        proof="Constant term of the eliminant a_7b_0 − a_6b_1 times the row factor −1 "
+              "(fixed by D = a_1b_0 − a_0b_1 and E).",
+        effect="Wrong critical frequencies for [7;1] systems.",
+        test=_T + "test_bendrikov_table4_row_misprints_give_false_crossings",
+    ),
+    Erratum(
+        key="bendrikov-t4-71-rho",
+        where="Table 4, row [7;1], column $-\\rho_k$, first numerator",
+        printed=r"$a_7-a_5\omega_k^2-a_3\omega_k^4-a_1\omega_k^6$",
+        correct=r"$a_7-a_5\omega_k^2+a_3\omega_k^4-a_1\omega_k^6$",
+        proof="Re Φ(jω) = a_7 − a_5ω² + a_3ω⁴ − a_1ω⁶ (sympy); the two printed fractions "
+              "disagree at the critical frequencies of a concrete system.",
+        effect="Wrong ρ_k if the first fraction is used.",
+        test=_T + "test_bendrikov_table4_rho_misprints",
+    ),
+    Erratum(
+        key="bendrikov-eq16-constant",
+        where="eq. (16), constant term",
+        printed=r"$-\dfrac{39816800}{66}$",
+        correct=r"$-\dfrac{39916800}{66}$ ($39916800 = 11!$ = coefficient of p in "
+                r"$p(p+1)\cdots(p+11)$)",
+        proof="Exact expansion of p(p+1)…(p+11); the printed ω_k were computed with the "
+              "correct constant (with the misprinted one ω_k1 would be 0.5374, printed 0.538).",
+        effect="None on the results — a typesetting slip.",
+        test=_T + "test_bendrikov_12_0_eq16",
+    ),
+    Erratum(
+        key="bendrikov-12-0-omega5",
+        where="[12;0] example, $\\omega_{k5}$",
+        printed="$\\omega_{k5} = 19{,}976$",
+        correct="$\\omega_{k5} = 19.981$ (19.98095)",
+        proof="Largest root of (16) with the correct constant, float64 and 50-digit mpmath "
+              "agree to 1e-12; neither constant gives 19.976.",
+        effect="None on the stability range (ω_k5 is a crossing at a much larger ρ).",
+        test=_T + "test_bendrikov_12_0_critical_points",
+    ),
+    Erratum(
+        key="bendrikov-12-0-rho3",
+        where="[12;0] example, $\\rho_{k3}$",
+        printed="$\\rho_{k3} = 1{,}27\\cdot10^9$",
+        correct="$\\rho_{k3} = 1.28\\cdot10^{10}$ (1.27886·10¹⁰) — **a factor of ten**",
+        proof="ρ_k = −Re Φ(jω_k)/Ψ at ω_k3 = 4.2928 (exact polynomial, 50 digits); a root of "
+              "F sits on the imaginary axis at the corrected ρ and not at the printed one.",
+        effect="Misstates the third crossing by 10×; no effect on the stability range "
+               "0 < ρ < ρ_k1.",
+        test=_T + "test_bendrikov_12_0_critical_points",
+    ),
+    Erratum(
+        key="bendrikov-4-1-rho-formula",
+        where="[4;1] example, formula for $\\rho_k$",
+        printed="$\\rho_k = -100 - 19\\omega_k^2$",
+        correct="$\\rho_k = 100 + 19\\omega_k^2$ (the printed right side is $-\\rho_k$)",
+        proof="(6): −ρ_k = (a_3 − a_1ω²)/b_0 = −100 − 19ω²; the printed formula would give "
+              "ρ_k1 = −132, contradicting the printed ρ_k1 = 132.",
+        effect="Sign only; the printed ρ_k values use the correct sign.",
+        test=_T + "test_bendrikov_4_1_conditionally_stable",
+    ),
+    Erratum(
+        key="bendrikov-4-1-rho2",
+        where="[4;1] example, $\\rho_{k2}$",
+        printed="$\\rho_{k2} = 1222$",
+        correct="$\\rho_{k2} = (1359 + 19\\sqrt{3321})/2 = 1226.97$",
+        proof="ρ_k2 = 100 + 19 x_2 with x_2 = (61 + √3321)/2; exact Routh: F is Hurwitz "
+              "exactly for (1359 − 19√3321)/2 < ρ < (1359 + 19√3321)/2.",
+        effect="Upper end of the conditional-stability interval understated by 5.",
+        test=_T + "test_bendrikov_4_1_conditionally_stable",
+    ),
+    Erratum(
+        key="bendrikov-3-2-table-ref",
+        where="[3;2] example, «Согласно табл. 2»",
+        printed="according to Table 2",
+        correct="according to Table 3 (the [3;2] row; Table 2 holds only first-degree T)",
+        proof="Table 2 lists [2;1], [2;2], [3;0], [3;1], [4;0]; the quadratic of the example is "
+              "Table 3's [3;2] row evaluated on the system (computed).",
+        effect="Cross-reference only.",
+        test=_T + "test_bendrikov_3_2_double_crossing",
+    ),
+    Erratum(
+        key="bendrikov-3-2-C",
+        where="[3;2] example, critical-frequency equation",
+        printed="$\\omega_k^4 - 7{,}12\\omega_k^2 + 5{,}9936 = 0$",
+        correct="$\\omega_k^4 - 7.12\\omega_k^2 + 5.9136 = 0$ "
+                "($C = a_2b_2 - a_3b_1 = 0.72\\cdot5.44 + 0.832\\cdot2.4$)",
+        proof="Exact rationals: C = 3.9168 + 1.9968 = 5.9136; roots x = 0.96 and 6.16 "
+              "(discriminant 27.04 = 5.2²). The printed ω_k (0.979, 2.481) are the truncated "
+              "roots of the corrected equation; 5.9936 would give 0.9877, 2.4788.",
+        effect="None on the printed frequencies (computed with the right C).",
+        test=_T + "test_bendrikov_3_2_double_crossing",
+    ),
+    Erratum(
+        key="bendrikov-3-2-rho2",
+        where="[3;2] example, $\\rho_{k2}$ and the stability range",
+        printed="$\\rho_{k2} = 2{,}666$; stable only for $+\\infty>\\rho>\\rho_{k2}$",
+        correct="$\\rho_{k2} = 34/15 = 2.2667$; stable exactly for $\\rho > 34/15$",
+        proof="−ρ_k = (a_2 − a_0ω²)/b_1 = (0.72 − 6.16)/2.4 = −34/15; exact Routh: Hurwitz iff "
+              "2.4ρ² − 5.68ρ + 0.544 > 0, ρ > 0.4, i.e. ρ > 34/15; brute-force root scan agrees.",
+        effect="The printed stability range is too small: 34/15 < ρ ≤ 2.666 (e.g. ρ = 2.5) is "
+               "stable but excluded.",
+        test=_T + "test_bendrikov_3_2_double_crossing",
+    ),
+    # ---- typographical (listed for completeness, not counted among the 18) ----
+    Erratum(
+        key="bendrikov-typo-eq5-alpha",
+        where="eq. (5), first bracket",
+        printed="$(\\alpha_n b_{m-1} - a_{n-1}b_m)$",
+        correct="$(a_n b_{m-1} - a_{n-1}b_m)$",
+        proof="Constant term of the eliminant (same check as eq. (9)).",
+        effect="Typographical.",
+        test=_T + "test_bendrikov_eq5_matches_elimination",
+    ),
+    Erratum(
+        key="bendrikov-typo-table2-header",
+        where="Table 2, column header; text before Table 2 («ω_h»)",
+        printed="$a_k^2$; $\\omega_h$",
+        correct="$\\omega_k^2$; $\\omega_k$",
+        proof="The column holds the critical frequency squared (Table 2 check).",
+        effect="Typographical.",
+        test=_T + "test_bendrikov_table2_rows",
+    ),
+    Erratum(
+        key="bendrikov-typo-p-rho",
+        where="[4;1] and [3;2] examples, characteristic equations",
+        printed="$\\rho(\\rho-1)(\\rho+10)^2+\\rho(\\rho+1)$, "
+                "$(\\rho-0{,}8)[(\\rho+0{,}2)^2+1]+\\rho[\\ldots]$",
+        correct="$p(p-1)(p+10)^2+\\rho(p+1)$, $(p-0.8)[(p+0.2)^2+1]+\\rho[(p+1.2)^2+4]$",
+        proof="Expanding the corrected products gives the printed expanded coefficients "
+              "(19, 80, −100; −0.4, 0.72, −0.832; 2.4, 5.44).",
+        effect="Typographical (p and ρ confused).",
+        test=_T + "test_bendrikov_examples_expand_as_printed",
+    ),
+]
+
+
+def errata_by_key() -> dict[str, Erratum]:
+    """The errata keyed by :attr:`Erratum.key` (raises on duplicate keys)."""
+    out: dict[str, Erratum] = {}
+    for e in ERRATA:
+        if e.key in out:
+            raise ValueError(f"duplicate erratum key {e.key!r}")
+        out[e.key] = e
+    return out
