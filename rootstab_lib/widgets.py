@@ -17,6 +17,10 @@ Bad parameters never show a traceback: :func:`safe_compute` turns a ``ValueError
 into an empty frame whose message explains the problem.  Any other exception is a bug and
 propagates (so nbval fails).
 
+Messages, trace names and axis titles are plain text (use unicode: ω, ρ, ², ₖ, ≤), never
+LaTeX: the book's MathJax (CHTML) does not typeset inside plotly figures, so plotly's math
+typesetting is switched off.
+
 Figures are displayed through :func:`show`, which emits the plotly JSON (rendered by JupyterLab)
 *and* an HTML ``<div>`` that uses the ``Plotly`` object the book serves once from its own static
 files (plotly.js is never inlined per figure and never loaded from a CDN).
@@ -313,7 +317,8 @@ class _PlotlyDisplay:
             f"var fig = {fig_json};"
             f"var el = document.getElementById('{div_id}');"
             "function draw(){ if (window.Plotly) { window.Plotly.newPlot(el, fig.data, fig.layout,"
-            " {responsive: true, displaylogo: false}); } else { setTimeout(draw, 50); } }"
+            " {responsive: true, displaylogo: false, typesetMath: false}); }"
+            " else { setTimeout(draw, 50); } }"
             "draw();})();</script>"
         )
         return {

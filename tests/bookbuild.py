@@ -30,6 +30,9 @@ def build(out: Path, *, execute: str = "force", toc: Path | None = None,
     config = yaml.safe_load((BOOK / "_config.yml").read_text())
     config["execute"]["execute_notebooks"] = execute
     config["execute"]["cache"] = str(out / "jupyter_cache")
+    # paths in _config.yml are relative to the book folder; this copy lives elsewhere
+    sphinx = config["sphinx"]
+    sphinx["local_extensions"] = {k: str(BOOK / v) for k, v in sphinx["local_extensions"].items()}
     out.mkdir(parents=True, exist_ok=True)
     cfg = out / "_config.yml"
     cfg.write_text(yaml.safe_dump(config, sort_keys=False))

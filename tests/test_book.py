@@ -14,6 +14,7 @@ the browser checks open every page in headless Debian Chromium (driven by Playwr
 from __future__ import annotations
 
 import functools
+import json
 import http.server
 import re
 import shutil
@@ -41,7 +42,11 @@ def built_book(tmp_path_factory: pytest.TempPathFactory) -> Path:
     log = res.stdout + res.stderr
     assert res.returncode == 0, f"jupyter-book build -W failed:\n{log[-8000:]}"
     assert "build succeeded" in log
-    assert not re.search(r"\bWARNING\b", log), log[-8000:]
+    # Sphinx warnings ("file: WARNING: ..."); -W already makes them fatal. The kernel's own
+    # "[IPKernelApp] WARNING | ..." notices on stderr are not Sphinx warnings.
+    sphinx_warnings = [ln for ln in log.splitlines()
+                       if "WARNING:" in ln and not ln.startswith("[IPKernelApp]")]
+    assert not sphinx_warnings, sphinx_warnings[:20]
     return out / "_build" / "html"
 
 
@@ -183,7 +188,7 @@ def test_every_page_offline_typeset_images_load(built_book: Path, server: str, b
                              "raw_math": math["raw"][:5], "broken_images": broken[:5],
                              "js_errors": errors[:5]}
         page.close()
-    assert not problems, problems
+    assert not problems, json.dumps(problems, indent=1)
 
 
 _SLIDER_STATE = """() => {

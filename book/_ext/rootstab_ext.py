@@ -1,27 +1,77 @@
-"""Sphinx extension of the rootstab book.
+"""Sphinx extension of the rootstab book: every page works with no network.
 
-Adds the vendored plotly.js (``_static/plotly.min.js``, from the npm package
-``plotly.js-dist-min``) to exactly the pages that contain a plotly figure written by
-:func:`rootstab_lib.widgets.show`, once per page, *before* require.js: loaded after require.js,
-plotly's UMD wrapper would register an AMD module instead of ``window.Plotly``.
+On each HTML page (``html-page-context``, run after myst-nb and sphinx-thebe have added their
+scripts):
+
+* adds the vendored plotly.js (``_static/plotly.min.js``, npm ``plotly.js-dist-min``) to exactly
+  the pages holding a figure written by :func:`rootstab_lib.widgets.show`, once, and *before*
+  require.js — loaded after it, plotly's UMD wrapper registers an AMD module instead of
+  ``window.Plotly``;
+* on pages with ipywidgets, configures require.js (a global ``require`` object read by
+  require.js when it loads) so the vendored html-manager's module path points into
+  ``_static/html-manager/``: webpack derives its public path (fonts) from that module URL, which
+  would otherwise resolve to ``<page>/@jupyter-widgets/html-manager/dist/`` and 404;
+* on pages with ipywidgets, installs a MathJax 2 → 3 shim: the html-manager typesets widget
+  labels with ``MathJax.Hub.Queue(["Typeset", MathJax.Hub, el])`` (the MathJax 2 API), which
+  throws under the MathJax 3 the book serves. The shim gives every object assigned to
+  ``window.MathJax`` (Sphinx's config, then MathJax 3 itself) a ``Hub.Queue`` that calls
+  ``MathJax.typesetPromise``;
+* drops sphinx-thebe's scripts: the book does not use thebe (``launch_buttons.thebe: false``),
+  yet they are added twice (a JS error on every page) and name a CDN.
 """
 
 from __future__ import annotations
 
+import json
 from typing import Any
 
 from sphinx.application import Sphinx
 
 MARKER = 'class="rootstab-plotly"'
 
+MATHJAX2_SHIM = """(function () {
+  var store;
+  function queue() {
+    var els = [].slice.call(arguments).filter(function (a) {
+      return Array.isArray(a) && a[0] === "Typeset" && a[2];
+    }).map(function (a) { return a[2]; });
+    (function go() {
+      var M = store;
+      if (M && M.typesetPromise) { M.typesetPromise(els).catch(function () {}); }
+      else { setTimeout(go, 100); }
+    })();
+  }
+  Object.defineProperty(window, "MathJax", {
+    configurable: true, enumerable: true,
+    get: function () { return store; },
+    set: function (v) {
+      if (v && typeof v === "object" && !v.Hub) { v.Hub = {Queue: queue}; }
+      store = v;
+    }
+  });
+})();"""
 
-def _add_plotly(app: Sphinx, pagename: str, templatename: str, context: dict[str, Any],
-                doctree: Any) -> None:
-    body = context.get("body", "")
-    if MARKER in body:
+
+def _is_thebe(js: Any) -> bool:
+    return "sphinx-thebe" in str(js.filename or "") or "THEBE_JS_URL" in js.attributes.get(
+        "body", "")
+
+
+def _page_scripts(app: Sphinx, pagename: str, templatename: str, context: dict[str, Any],
+                  doctree: Any) -> None:
+    scripts = context.get("script_files")
+    if scripts is None:
+        return
+    scripts[:] = [js for js in scripts if not _is_thebe(js)]
+    if MARKER in context.get("body", ""):
         app.add_js_file("plotly.min.js", priority=100)
+    if any(str(js.filename or "").endswith("embed-amd.js") for js in scripts):
+        base = context["pathto"]("_static/html-manager", 1)
+        config = {"paths": {"@jupyter-widgets/html-manager/dist": base}}
+        app.add_js_file(None, body=f"var require = {json.dumps(config)};", priority=499)
+        app.add_js_file(None, body=MATHJAX2_SHIM, priority=1)
 
 
 def setup(app: Sphinx) -> dict[str, Any]:
-    app.connect("html-page-context", _add_plotly)
+    app.connect("html-page-context", _page_scripts, priority=900)
     return {"parallel_read_safe": True, "parallel_write_safe": True, "version": "0.1"}
