@@ -881,3 +881,65 @@ def _default_system(n: int, m: int) -> tuple[tuple[int, ...], tuple[int, ...]]:
     phi = tuple([1] + [((3 * k + 1) % 7) + 1 for k in range(n)])
     psi = tuple([1] + [((2 * k + 3) % 5) - 1 for k in range(m)])
     return phi, psi
+
+
+# ------------------------------------------------------------------------------------------
+# Every printed number, recomputed
+# ------------------------------------------------------------------------------------------
+def _crit(key: str) -> list[Any]:
+    """Critical points with ω > 0 of example ``key`` (exact path), sorted by ω."""
+    return [pt for pt in root_locus(key).critical_points() if pt.omega > 0]
+
+
+def reproduce_printed() -> dict[str, float]:
+    """Recompute every number of :data:`rootstab_lib.papers.bendrikov1971.PRINTED`.
+
+    Each value comes from the generic library applied to :data:`SYSTEMS` (asymptotes, T(x),
+    critical points), never from the printed digits; keys are those of ``PRINTED``.  The
+    ``ex12_0.eq16_*`` values are 66 × the monic T (eq. (16)'s normalisation), the ``ex41``/
+    ``ex32`` ``T_*`` values the coefficients of the monic T, ``ex41.rho_c*`` the coefficients of
+    ρ_k = c0 + c1 ω_k² from eq. (6) (−ρ = (a3 − a1 ω²)/b0).
+    """
+    out: dict[str, float] = {}
+    # [3;1] cases
+    for k in ("ex31a", "ex31b", "ex31c", "ex31d", "ex31e"):
+        out[f"{k}.a_star"] = float(root_locus(k).asymptotes().centre)
+    pa = _crit("ex31a")
+    out["ex31a.omega_k"], out["ex31a.rho_k"] = pa[0].omega, pa[0].rho
+    pe = _crit("ex31e")
+    out["ex31e.omega_k2"], out["ex31e.rho_k"] = pe[0].x, pe[0].rho
+    # [12;0]
+    rl = root_locus("ex12_0")
+    t = rl.critical_frequency_polynomial(monic=True)
+    a1 = SYSTEMS["ex12_0"].phi[1]
+    out["ex12_0.eq16_den"] = float(a1)
+    for i, name in enumerate(("c4", "c3", "c2", "c1", "c0")):
+        out[f"ex12_0.eq16_{name}"] = float(t[i + 1] * a1)
+    asy = rl.asymptotes()
+    out["ex12_0.a_star"] = asy.centre
+    first_quadrant = sorted(d for sgn in (1, -1) for d in asy.degrees(sgn) if 0 < d < 90)
+    for i, d in enumerate(first_quadrant[:5], 1):
+        out[f"ex12_0.phi_{i}"] = d
+    for i, pt in enumerate(_crit("ex12_0"), 1):
+        out[f"ex12_0.omega_k{i}"], out[f"ex12_0.rho_k{i}"] = pt.omega, pt.rho
+    # [4;1]
+    s41 = SYSTEMS["ex41"]
+    out["ex41.a1"], out["ex41.a2"], out["ex41.a3"] = (float(c) for c in s41.phi[1:4])
+    t41 = root_locus("ex41").critical_frequency_polynomial(monic=True)
+    out["ex41.T_B"], out["ex41.T_C"] = float(t41[1]), float(t41[2])
+    a, b = s41.phi, s41.psi
+    # ρ_k = −(a3 − a1 ω²)/b0 (eq. (6), second fraction): c0 = −a3/b0, c1 = a1/b0
+    out["ex41.rho_c0"], out["ex41.rho_c1"] = -float(a[3]) / float(b[0]), float(a[1]) / float(b[0])
+    for i, pt in enumerate(_crit("ex41"), 1):
+        out[f"ex41.omega_k{i}"], out[f"ex41.rho_k{i}"] = pt.omega, pt.rho
+    # [3;2]
+    s32 = SYSTEMS["ex32"]
+    out["ex32.a1"], out["ex32.a2"], out["ex32.a3"] = (float(c) for c in s32.phi[1:4])
+    out["ex32.b1"], out["ex32.b2"] = (float(c) for c in s32.psi[1:3])
+    t32 = root_locus("ex32").critical_frequency_polynomial(monic=True)
+    out["ex32.T_B"], out["ex32.T_C"] = float(t32[1]), float(t32[2])
+    for i, pt in enumerate(_crit("ex32"), 1):
+        out[f"ex32.omega_k{i}"], out[f"ex32.rho_k{i}"] = pt.omega, pt.rho
+    zero = [pt for pt in root_locus("ex32").critical_points() if pt.omega == 0]
+    out["ex32.rho_omega0"] = zero[0].rho
+    return out
