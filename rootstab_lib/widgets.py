@@ -67,6 +67,8 @@ __all__ = [
     "static_slider",
     "live",
     "show",
+    "locus_traces",
+    "root_locus_frame",
     "HTML_NOTE_LIVE",
 ]
 
@@ -333,3 +335,86 @@ def show(fig: go.Figure) -> _PlotlyDisplay:
     if not isinstance(fig, go.Figure):
         raise TypeError(f"fig must be a plotly Figure, got {type(fig).__name__}")
     return _PlotlyDisplay(fig)
+
+
+# --------------------------------------------------------------------------------------------
+# A generic widget: a root locus with the roots at the current ρ and the stability verdict
+# --------------------------------------------------------------------------------------------
+def locus_traces(rl: Any, rho_max: float, *, n_pts: int = 120) -> list[dict[str, Any]]:
+    """Root-locus branches of ``rl`` (a :class:`~rootstab_lib.rootlocus.RootLocus`) as traces.
+
+    ρ runs over ``[0, rho_max]`` (solid, blue) and ``[-rho_max, 0]`` (dashed, orange) on a
+    geometric grid (dense near ρ = 0, where the roots move fastest), continued smoothly by
+    :meth:`RootLocus.branches`.
+    """
+    rho_max = float(rho_max)
+    if not (math.isfinite(rho_max) and rho_max > 0):
+        raise ValueError(f"rho_max: must be a positive finite number, got {rho_max!r}")
+    traces: list[dict[str, Any]] = []
+    for sign, dash, colour, name in ((1.0, "solid", "#0072B2", "ρ > 0"),
+                                     (-1.0, "dash", "#D55E00", "ρ < 0")):
+        rhos = np.concatenate([[0.0], sign * rho_max * np.geomspace(1e-4, 1.0, n_pts)])
+        br = np.asarray(rl.branches(rhos))
+        for k in range(br.shape[1]):
+            traces.append(line(br[:, k].real, br[:, k].imag, name=name if k == 0 else "",
+                               showlegend=k == 0, line={"dash": dash, "color": colour},
+                               hoverinfo="skip"))
+    return traces
+
+
+def root_locus_frame(rl: Any, rho: float, *, rho_max: float,
+                     xrange: Sequence[float] | None = None,
+                     yrange: Sequence[float] | None = None) -> Frame:
+    """Widget frame: the root locus of ``rl``, the roots at ``rho``, the number of roots in
+    the right half-plane and the stability verdict (exact for an exact family: ρ is turned
+    into a nearby rational, and the count comes from the exact Routh test).
+
+    The verdict text also gives the exact stability intervals in ρ, so a reader sees where the
+    current ρ sits.
+
+    Examples
+    --------
+    >>> from rootstab_lib.rootlocus import RootLocus
+    >>> rl = RootLocus([1, 3, 2, 0], [1, 5])      # Bendrikov's [3;1] case д): ρ_k = 3
+    >>> root_locus_frame(rl, 1.0, rho_max=20).data["rhp"]
+    0
+    >>> root_locus_frame(rl, 4.0, rho_max=20).data["rhp"]
+    2
+    >>> root_locus_frame(rl, 3.0, rho_max=20).data["verdict"]
+    'on the stability boundary (2 roots on the jω axis)'
+    """
+    from fractions import Fraction
+
+    from rootstab_lib.polynomials import count_imaginary_axis_roots, count_rhp_roots
+
+    rho_f = float(rho)
+    if not math.isfinite(rho_f):
+        raise ValueError(f"rho: must be finite, got {rho!r}")
+    rho_q: Any = Fraction(rho_f).limit_denominator(10**9) if rl.exact else rho_f
+    c = rl.coefficients(rho_q)
+    if c[0] == 0:
+        raise ValueError(f"rho: at ρ = {rho_f:g} the leading coefficient of F vanishes "
+                         "(a root passes through infinity)")
+    rhp, axis = int(count_rhp_roots(c)), int(count_imaginary_axis_roots(c))
+    roots = np.roots(np.asarray([float(v) for v in c]))
+    if rhp == 0 and axis == 0:
+        verdict = "stable"
+    elif rhp == 0:
+        verdict = f"on the stability boundary ({axis} root{'s' if axis > 1 else ''} on the jω axis)"
+    else:
+        verdict = f"unstable: {rhp} root{'s' if rhp > 1 else ''} in the right half-plane"
+    intervals = rl.stability_intervals()
+    ivs = ", ".join(f"({iv.lower_float:.6g}, {iv.upper_float:.6g})" for iv in intervals)
+    traces = locus_traces(rl, rho_max)
+    traces.append(markers(roots.real, roots.imag, name=f"roots at ρ = {rho_f:.4g}",
+                          marker={"size": 11, "color": "black"}))
+    layout: dict[str, Any] = {"xaxis": {"title": {"text": "Re p"}},
+                              "yaxis": {"title": {"text": "Im p"}}}
+    if xrange is not None:
+        layout["xaxis"]["range"] = list(xrange)
+    if yrange is not None:
+        layout["yaxis"]["range"] = list(yrange)
+    msg = (f"ρ = {rho_f:.4g}: {verdict}. Stable for ρ in " + (ivs or "no interval"))
+    return Frame(traces, message=msg, layout=layout,
+                 data={"rhp": rhp, "axis": axis, "roots": roots, "verdict": verdict,
+                       "intervals": intervals})

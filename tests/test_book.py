@@ -14,9 +14,8 @@ the browser checks open every page in headless Debian Chromium (driven by Playwr
 from __future__ import annotations
 
 import functools
-import json
 import http.server
-import re
+import json
 import shutil
 import threading
 from pathlib import Path

@@ -95,3 +95,33 @@ def test_figure_applies_frame_layout_and_escapes_the_message() -> None:
     fig = W.figure(fr)
     assert fig.layout.title.text == "&lt;b&gt;" and fig.layout.yaxis.type == "log"
     assert np.isclose(fig.layout.height, 460)
+
+
+def test_root_locus_frame_counts_rhp_roots_exactly_around_the_crossings() -> None:
+    from rootstab_lib.rootlocus import RootLocus
+
+    rl = RootLocus([1, 3, 2, 0], [1, 5])  # stable for 0 < ρ < 3 (Bendrikov [3;1] д))
+    counts = {r: root_locus_frame_rhp(rl, r) for r in (-2.0, -0.01, 0.01, 2.99, 3.01, 8.0)}
+    assert counts == {-2.0: 1, -0.01: 1, 0.01: 0, 2.99: 0, 3.01: 2, 8.0: 2}
+    fr = W.root_locus_frame(rl, 0.0, rho_max=10)
+    assert fr.data["axis"] == 1 and fr.data["verdict"].startswith("on the stability boundary")
+    assert "(0, 3)" in fr.message
+
+
+def root_locus_frame_rhp(rl, rho: float) -> int:
+    return W.root_locus_frame(rl, rho, rho_max=10.0).data["rhp"]
+
+
+def test_root_locus_frame_singular_and_bad_values_give_messages() -> None:
+    from rootstab_lib.rootlocus import RootLocus
+
+    rl = RootLocus([1, 2, 1], [1, 0, 4])  # class [2;2]: at ρ = -1 the degree drops
+    fr = safe_compute(W.root_locus_frame, rl=rl, rho=-1.0, rho_max=10.0)
+    assert fr.traces == [] and "leading coefficient" in fr.message and "rho" in fr.message
+    fr = safe_compute(W.root_locus_frame, rl=rl, rho=float("nan"), rho_max=10.0)
+    assert fr.message.startswith("⚠ rho")
+    fr = safe_compute(W.root_locus_frame, rl=rl, rho=1.0, rho_max=0.0)
+    assert fr.message.startswith("⚠ rho_max")
+    # slider extremes: very large |ρ| still works (the roots approach the zeros ±2j)
+    fr = W.root_locus_frame(rl, 1e6, rho_max=10.0)
+    assert np.allclose(np.sort(np.abs(fr.data["roots"].imag)), [2, 2], atol=1e-3)
