@@ -20,9 +20,9 @@ This module is generic:
   polynomials with affine constraints :math:`A c = r` on the coefficients (the links (6) of
   Koryukin & Voevoda 2014), parametrised by the null space of A;
 * :func:`minimize_abscissa` — the **direct numerical minimiser**, a *cross-check* and not the
-  method: many random starts of the derivative-free Nelder–Mead simplex, each restarted
-  from its result.  :math:`\alpha(\theta)` is continuous but not Lipschitz where roots
-  coincide, and its minimisers are typically exactly such points, so a local method can
+  method: many random starts of BFGS with a weak-Wolfe line search (Lewis & Overton 2013),
+  optionally polished by the derivative-free Nelder–Mead simplex.  :math:`\alpha(\theta)`
+  is continuous but not Lipschitz where roots coincide, and its minimisers are typically exactly such points, so a local method can
   stall; a minimiser therefore only gives an *upper bound* of the true minimum.  Its use
   in the book is to show that nothing it finds beats the algebraic optimum.
 
@@ -56,6 +56,7 @@ __all__ = [
     "taylor_shift",
     "AffinePolynomialFamily",
     "MinimizationResult",
+    "abscissa_and_gradient",
     "minimize_abscissa",
 ]
 
@@ -320,8 +321,8 @@ class MinimizationResult:
     """Result of :func:`minimize_abscissa`.
 
     ``theta`` and ``abscissa`` are the best point and its (double-precision) abscissa;
-    ``runs`` the final abscissa of each start (in start order); ``evaluations`` the total
-    number of objective evaluations.
+    ``coeffs`` its polynomial; ``runs`` the final abscissa of each start (in start order);
+    ``evaluations`` the total number of objective evaluations.
     """
 
     theta: np.ndarray
@@ -329,6 +330,90 @@ class MinimizationResult:
     runs: np.ndarray = field(repr=False)
     evaluations: int = 0
     coeffs: np.ndarray = field(repr=False, default_factory=lambda: np.zeros(0))
+
+
+def abscissa_and_gradient(family: AffinePolynomialFamily, theta: Any
+                          ) -> tuple[float, np.ndarray]:
+    r""":math:`\alpha(c(\theta))` and its gradient where the rightmost root is simple.
+
+    For a simple root λ of :math:`p = \sum_k c_k s^{n-k}`, implicit differentiation of
+    :math:`p(\lambda) = 0` gives :math:`\partial\lambda/\partial c_k = -\lambda^{n-k}/p'(\lambda)`;
+    a conjugate pair gives the same real part, so :math:`\nabla_\theta\alpha =
+    \operatorname{Re}(\partial\lambda/\partial c)\,B`.  At a multiple rightmost root
+    (:math:`p'(\lambda) = 0`) α is not differentiable; the gradient returned is then NaN.
+
+    Examples
+    --------
+    >>> fam = AffinePolynomialFamily([1, 0, 1], [[0], [1], [0]])   # s^2 + θ s + 1
+    >>> f, g = abscissa_and_gradient(fam, [1.0])                    # α = -θ/2 for θ < 2
+    >>> round(f, 12), round(float(g[0]), 12)
+    (-0.5, -0.5)
+    """
+    th = family._theta(theta)
+    c = family.offset + family.basis @ th
+    roots = np.roots(c)
+    lam = roots[np.argmax(roots.real)]
+    n = family.degree
+    dp = np.polyval(np.polyder(c), lam)
+    with np.errstate(all="ignore"):
+        g = -(lam ** np.arange(n, -1, -1)) / dp
+        grad = g.real @ family.basis
+    if not np.all(np.isfinite(grad)):
+        grad = np.full(family.n_params, np.nan)
+    return float(lam.real), grad
+
+
+def _bfgs_weak_wolfe(fg: Callable[[np.ndarray], tuple[float, np.ndarray]], x: np.ndarray,
+                     maxiter: int) -> tuple[np.ndarray, float, int]:
+    """BFGS with the weak-Wolfe bisection line search of Lewis & Overton (2013).
+
+    On non-smooth functions (like the spectral abscissa) BFGS with this line search is known
+    to converge to non-smooth local minimisers in practice (Lewis & Overton 2013; the HIFOO
+    controller-design code of Burke, Henrion, Lewis & Overton 2006 rests on it), whereas a
+    strong-Wolfe line search fails near the kinks.  Stops when the line search fails (at a
+    kink it cannot resolve), on a tiny step, or after ``maxiter`` iterations.
+    """
+    k = x.size
+    f, g = fg(x)
+    nev = 1
+    if not (math.isfinite(f) and np.all(np.isfinite(g))):
+        return x, f, nev
+    H = np.eye(k)
+    for _ in range(maxiter):
+        d = -H @ g
+        gd = float(g @ d)
+        if gd >= 0:
+            H = np.eye(k)
+            d = -g
+            gd = float(g @ d)
+        if gd == 0:
+            break
+        lo, hi, step = 0.0, math.inf, 1.0
+        ok = False
+        for _ in range(60):
+            f1, g1 = fg(x + step * d)
+            nev += 1
+            if not math.isfinite(f1) or f1 > f + 1e-4 * step * gd:
+                hi = step
+            elif not np.all(np.isfinite(g1)) or float(g1 @ d) < 0.9 * gd:
+                lo = step
+            else:
+                ok = True
+                break
+            step = (lo + hi) / 2 if hi < math.inf else 2 * lo
+        if not ok:
+            break
+        s_ = step * d
+        y = g1 - g
+        sy = float(s_ @ y)
+        if sy > 0:
+            rho = 1.0 / sy
+            V = np.eye(k) - rho * np.outer(s_, y)
+            H = V @ H @ V.T + rho * np.outer(s_, s_)
+        x, f, g = x + s_, f1, g1
+        if np.linalg.norm(s_) < 1e-13 * (1 + np.linalg.norm(x)):
+            break
+    return x, f, nev
 
 
 def minimize_abscissa(
@@ -339,23 +424,26 @@ def minimize_abscissa(
     center: Sequence[float] | None = None,
     scale: Sequence[float] | float = 1.0,
     spread: float = 1.0,
-    maxfev: int = 3000,
-    restarts: int = 2,
+    method: str = "bfgs",
+    maxiter: int = 1000,
+    polish: bool = False,
     starts: Any = None,
-    objective: Callable[[np.ndarray], float] | None = None,
 ) -> MinimizationResult:
-    r"""Direct minimisation of :math:`\alpha(c(\theta))` — a numerical **check**.
+    r"""Direct minimisation of :math:`\alpha(c(\theta))` from many starts — a numerical **check**.
 
     Works in scaled coordinates :math:`\theta = \theta_c + \mathrm{diag}(s)\,u`; the starts
-    are :math:`u \sim \mathcal N(0, \text{spread}^2 I)` (seeded, so results are reproducible),
-    or the given ``starts`` (θ values).  Each start runs scipy's Nelder–Mead (adaptive
-    coefficients, for dimension ≥ 5) and is restarted ``restarts`` times from its own result
-    with a fresh simplex (a standard remedy for simplex collapse on non-smooth functions).
+    are :math:`u \sim \mathcal N(0, \text{spread}^2 I)` (seeded, reproducible), or the given
+    ``starts`` (θ values).  ``method="bfgs"``: BFGS with a weak-Wolfe line search on
+    :func:`abscissa_and_gradient` (Lewis & Overton 2013 — the workhorse of non-smooth
+    spectral-abscissa minimisation), then, if ``polish``, a derivative-free Nelder–Mead run
+    from its result; ``method="nelder-mead"``: Nelder–Mead only (derivative-free, adaptive
+    coefficients, restarted twice from its result).
 
-    Why only a check: the objective is non-smooth and non-convex; Nelder–Mead may stop at a
-    non-optimal point, so the result is an upper bound of :math:`\min\alpha`.  The algebraic
-    solution of chapter 4 is the method; this function tests that the minimiser finds
-    nothing better.
+    Why only a check: the objective is non-smooth (not even Lipschitz where roots coincide —
+    exactly where its minimisers lie) and non-convex; a local method may stop at a
+    non-optimal point, so the result is an *upper bound* of :math:`\min\alpha`.  The
+    algebraic solution of chapter 4 is the method; this function tests that the minimiser
+    finds nothing better.
 
     Parameters
     ----------
@@ -366,14 +454,13 @@ def minimize_abscissa(
         :math:`\theta_c` (default 0) and the scale vector s (or a scalar).
     spread : float
         Standard deviation of the random starts in u units.
-    maxfev : int
-        Evaluations per Nelder–Mead run.
-    restarts : int
-        Restarts of each run from its result.
+    method : {"bfgs", "nelder-mead"}
+    maxiter : int
+        Iterations per BFGS run (Nelder–Mead: 3·maxiter evaluations per run).
+    polish : bool
+        Follow each BFGS run by Nelder–Mead (slower; off by default).
     starts : array (m, k), optional
         Explicit starting points θ.
-    objective : callable, optional
-        Replace :math:`\alpha(c(\theta))` (e.g. by a penalised variant); takes θ.
 
     Examples
     --------
@@ -387,9 +474,10 @@ def minimize_abscissa(
     if not isinstance(family, AffinePolynomialFamily):
         raise TypeError(f"family: must be an AffinePolynomialFamily, got "
                         f"{type(family).__name__}")
+    if method not in ("bfgs", "nelder-mead"):
+        raise ValueError(f"method: must be 'bfgs' or 'nelder-mead', got {method!r}")
     k = family.n_params
-    for nm, v in (("n_starts", n_starts), ("maxfev", maxfev), ("restarts", restarts),
-                  ("seed", seed)):
+    for nm, v in (("n_starts", n_starts), ("maxiter", maxiter), ("seed", seed)):
         if isinstance(v, bool) or not isinstance(v, int | np.integer) or v < 0:
             raise ValueError(f"{nm}: must be a non-negative integer, got {v!r}")
     th_c = np.zeros(k) if center is None else np.asarray(center, dtype=float)
@@ -398,7 +486,7 @@ def minimize_abscissa(
         raise ValueError(f"center: must be {k} finite numbers")
     if not np.all(np.isfinite(sc)) or np.any(sc <= 0):
         raise ValueError("scale: must be positive and finite")
-    if not (math.isfinite(spread) and spread > 0):
+    if not (isinstance(spread, int | float) and math.isfinite(spread) and spread > 0):
         raise ValueError("spread: must be positive and finite")
     if starts is None:
         if n_starts < 1:
@@ -407,7 +495,7 @@ def minimize_abscissa(
         U0 = rng.normal(0.0, spread, size=(n_starts, k))
     else:
         S0 = np.atleast_2d(np.asarray(starts, dtype=float))
-        if S0.shape[1] != k or not np.all(np.isfinite(S0)):
+        if S0.ndim != 2 or S0.shape[1] != k or not np.all(np.isfinite(S0)):
             raise ValueError(f"starts: must be finite with {k} columns")
         U0 = (S0 - th_c) / sc
     nev = 0
@@ -415,27 +503,37 @@ def minimize_abscissa(
     def f(u: np.ndarray) -> float:
         nonlocal nev
         nev += 1
-        th = th_c + sc * u
-        if objective is not None:
-            return float(objective(th))
-        c = family.offset + family.basis @ th
+        c = family.offset + family.basis @ (th_c + sc * u)
         if not np.all(np.isfinite(c)):
             return math.inf
         return float(abscissa_batch(c[None, :])[0])
 
-    best_u, best_f = None, math.inf
+    def fg(u: np.ndarray) -> tuple[float, np.ndarray]:
+        th = th_c + sc * u
+        if not np.all(np.isfinite(th)):
+            return math.inf, np.full(k, np.nan)
+        val, grad = abscissa_and_gradient(family, th)
+        return val, grad * sc
+
+    nm_opts = {"maxfev": 3 * maxiter, "xatol": 1e-10, "fatol": 1e-12, "adaptive": k >= 5}
+    best_u, best_f = U0[0], math.inf
     runs = []
     for u0 in U0:
-        u, fu = u0, f(u0)
-        for _ in range(restarts + 1):
-            r = minimize(f, u, method="Nelder-Mead",
-                         options={"maxfev": maxfev, "xatol": 1e-10, "fatol": 1e-12,
-                                  "adaptive": k >= 5})
-            if r.fun <= fu:
-                u, fu = r.x, float(r.fun)
+        if method == "bfgs":
+            u, fu, n_used = _bfgs_weak_wolfe(fg, u0.copy(), maxiter)
+            nev += n_used
+            if polish and math.isfinite(fu):
+                r = minimize(f, u, method="Nelder-Mead", options=nm_opts)
+                if r.fun <= fu:
+                    u, fu = r.x, float(r.fun)
+        else:
+            u, fu = u0, f(u0)
+            for _ in range(3):
+                r = minimize(f, u, method="Nelder-Mead", options=nm_opts)
+                if r.fun <= fu:
+                    u, fu = r.x, float(r.fun)
         runs.append(fu)
         if fu < best_f:
             best_u, best_f = u, fu
-    assert best_u is not None
     theta = th_c + sc * best_u
     return MinimizationResult(theta, best_f, np.array(runs), nev, family.coeffs(theta))

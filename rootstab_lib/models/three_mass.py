@@ -62,6 +62,8 @@ __all__ = [
     "recover_controller",
     "links_residual",
     "t_range_identity",
+    "controller_scales",
+    "direct_minimisation",
 ]
 
 
@@ -659,3 +661,40 @@ def max_stability_degree(masses: Sequence[float], stiffnesses: Sequence[float]
     pair = ra * complex(opt.x, opt.y)
     poles = np.array([pair, pair.conjugate()] * 4 + [complex(ra * opt.z)])
     return MaxStabilityResult(plant, plant.t, opt.case, ra * opt.x, poles, num, den, f, opt)
+
+
+def controller_scales(plant: ThreeMassPlant) -> np.ndarray:
+    """Natural sizes of :math:`(b_3, b_2, b_1, b_0, c_2, c_1, c_0)` for this plant.
+
+    Roots scale like :math:`\sqrt a`, so :math:`K_m \sim a^{(9-m)/2}`; by (5)
+    :math:`c_2 \sim a^{1/2}, c_1 \sim a, c_0 \sim a^{3/2}` and
+    :math:`b_j \sim a^{(9-j)/2}/N_{ob}` … scaled down by :math:`a^{3/2}` (the :math:`s^3`
+    of :math:`D_c`), i.e. :math:`b_3 \sim a^{3}/N_{ob}, \dots, b_0 \sim a^{9/2}/N_{ob}`.
+    Used only to put the random starts of the direct minimiser on the right scale.
+    """
+    a, N = plant.a, plant.gain
+    return np.array([a**3 / N, a**3.5 / N, a**4 / N, a**4.5 / N, a**0.5, a, a**1.5])
+
+
+def direct_minimisation(plant: ThreeMassPlant, *, n_starts: int = 8, seed: int = 0,
+                        spread: float = 0.3, **kw: Any) -> Any:
+    """Minimise the closed-loop spectral abscissa directly over the 7 controller parameters.
+
+    A numerical **check** of :func:`max_stability_degree`, not the method
+    (:func:`rootstab_lib.abscissa.minimize_abscissa`: many seeded random starts around the
+    zero controller on the scale of :func:`controller_scales`, non-smooth BFGS).  The
+    result's ``abscissa`` is an upper bound of the true minimum.
+
+    Examples
+    --------
+    >>> pl = ThreeMassPlant([1, 1, 1], [1, 1, 1])
+    >>> res = direct_minimisation(pl, n_starts=2, seed=0)
+    >>> bool(res.abscissa > max_stability_degree([1, 1, 1], [1, 1, 1]).abscissa - 1e-3)
+    True
+    """
+    from rootstab_lib.abscissa import minimize_abscissa
+
+    if not isinstance(plant, ThreeMassPlant):
+        raise TypeError(f"plant: must be a ThreeMassPlant, got {type(plant).__name__}")
+    return minimize_abscissa(plant.family(), n_starts=n_starts, seed=seed,
+                             scale=controller_scales(plant), spread=spread, **kw)
