@@ -57,6 +57,7 @@ from typing import Any, Literal
 import mpmath
 import numpy as np
 import sympy
+from sympy.polys.fields import field as sympy_field
 
 __all__ = [
     "Coeffs",
@@ -89,6 +90,9 @@ P = sympy.Symbol("p")
 
 #: The positive infinitesimal of the epsilon method in :func:`routh_table`.
 EPS = sympy.Symbol("epsilon", positive=True)
+
+#: The field QQ(epsilon) in which numeric Routh tables are computed (fast exact arithmetic).
+_EPS_FIELD = sympy_field([EPS], sympy.QQ)
 
 Kind = Literal["rational", "float", "symbolic"]
 
@@ -372,6 +376,28 @@ def _routh_regular_fractions(a: list[Fraction]) -> list[Fraction] | None:
         col.append(nxt[0])
         prev, cur = cur, nxt
     return col
+
+
+def _routh_rows_fractions(a: list[Fraction]) -> list[list[Fraction]] | None:
+    """All rows of a regular Routh table in Fractions, or None at the first zero pivot."""
+    n = len(a) - 1
+    rows = [a[0::2]]
+    if n >= 1:
+        rows.append(a[1::2])
+        if rows[1][0] == 0:
+            return None
+    for i in range(2, n + 1):
+        p2, p1 = rows[i - 2], rows[i - 1]
+        b0 = p1[0]
+        new = []
+        for k in range((n - i) // 2 + 1):
+            ak1 = p2[k + 1] if k + 1 < len(p2) else 0
+            bk1 = p1[k + 1] if k + 1 < len(p1) else 0
+            new.append((b0 * ak1 - p2[0] * bk1) / b0)
+        if new[0] == 0:
+            return None
+        rows.append(new)
+    return rows
 
 
 def _hurwitz_exact(a: list[Fraction]) -> bool:
@@ -673,6 +699,15 @@ class RouthTable:
         symmetric about the origin (``z`` and ``-z``), e.g. on the imaginary axis.
     kind : str
         Kind of the input coefficients.
+    limit_zero_rows : list of int
+        Rows that were not zero but tended to zero as ``epsilon -> 0+`` (a zero row hidden by
+        the epsilon perturbation); replaced like zero rows.
+    imaginary_axis_roots : int or None
+        Number of roots on the imaginary axis, with multiplicity (exact, from
+        ``gcd(f(p), f(-p))``, see :func:`root_counts`); 0 for a regular table, because then
+        ``f`` has no pair of roots ``z, -z``; ``None`` for symbolic input.  With
+        ``sign_changes`` it gives the full picture: ``n - sign_changes - imaginary_axis_roots``
+        roots lie in the open left half-plane.
     """
 
     rows: list[list[Any]]
@@ -683,16 +718,18 @@ class RouthTable:
     zero_rows: list[int] = field(default_factory=list)
     auxiliary: list[sympy.Expr] = field(default_factory=list)
     kind: str = "rational"
+    limit_zero_rows: list[int] = field(default_factory=list)
+    imaginary_axis_roots: int | None = None
 
     @property
     def singular(self) -> bool:
         """True if a zero pivot or a zero row occurred."""
-        return bool(self.zero_pivots or self.zero_rows)
+        return bool(self.zero_pivots or self.zero_rows or self.limit_zero_rows)
 
     @property
     def symmetric_roots(self) -> bool:
         """True if a zero row occurred: roots symmetric about the origin (possibly on jR)."""
-        return bool(self.zero_rows)
+        return bool(self.zero_rows or self.limit_zero_rows)
 
     @property
     def regular(self) -> bool:
@@ -700,12 +737,25 @@ class RouthTable:
         return not self.singular
 
 
-def _is_zero(x: sympy.Expr) -> bool:
+def _is_zero(x: Any) -> bool:
     if x == 0:
         return True
-    if isinstance(x, sympy.Rational):
+    if isinstance(x, (sympy.Rational, int, float)):
         return False
     return sympy.cancel(sympy.together(x)) == 0
+
+
+def _ord0(q: Any) -> tuple[int, Any]:
+    """(order, lowest coefficient) of a nonzero polynomial element in epsilon at 0."""
+    mon, coef = min(q.terms())
+    return mon[0], coef
+
+
+def _frac_ord(x: Any) -> tuple[int, Any]:
+    """Order at epsilon = 0 and leading (lowest-order) coefficient of a nonzero QQ(eps) element."""
+    on, cn = _ord0(x.numer)
+    od, cd = _ord0(x.denom)
+    return on - od, cn / cd
 
 
 def _limit_sign(x: sympy.Expr) -> int | None:
@@ -720,17 +770,15 @@ def _limit_sign(x: sympy.Expr) -> int | None:
         tc = next(v for v in sympy.Poly(part, EPS).all_coeffs()[::-1] if v != 0)  # lowest order
         if not tc.is_number or tc.is_real is not True:
             return None
-        if tc > 0:
-            pass
-        elif tc < 0:
+        if tc < 0:
             out = -out
-        else:
+        elif not tc > 0:
             return None
     return out
 
 
 def routh_table(coeffs: Any) -> RouthTable:
-    r"""The Routh table, with the two singular cases handled explicitly.
+    r"""The Routh table, with the two singular cases handled explicitly and exactly.
 
     Rows ``r_0 = (a_0, a_2, ...)``, ``r_1 = (a_1, a_3, ...)`` and
 
@@ -742,22 +790,33 @@ def routh_table(coeffs: Any) -> RouthTable:
     even and odd parts of ``f`` (a Sturm chain), whose sign variations at ``+-inf`` give the
     Cauchy index of ``Im f(jw)/Re f(jw)`` and thus, by the argument principle, ``n_L - n_R``.
 
-    Singular cases (all done exactly, rows are sympy expressions):
+    Singular cases (rows are then exact rational functions of ``epsilon``):
 
     * **zero pivot** (first entry zero, row not zero): the entry is replaced by a positive
-      infinitesimal ``epsilon`` and the table continued with entries that are rational functions
-      of ``epsilon``; signs are the signs of the limits ``epsilon -> 0+`` (sign of the
-      lowest-order coefficients of numerator and denominator).
-    * **zero row** (row of ``p^(m-1)`` identically zero): the row above is the auxiliary
-      polynomial ``A(p) = r_{i,0} p^m + r_{i,1} p^(m-2) + ...``, a divisor of ``f`` whose roots are
-      symmetric about the origin (imaginary-axis roots or pairs ``+-z``); the zero row is
-      replaced by the coefficients of ``A'(p)``.  The sign changes then count the roots with
-      ``Re z > 0``; imaginary-axis roots are not counted (use
-      :func:`count_imaginary_axis_roots` for them).
+      infinitesimal ``epsilon`` and the table is continued in the field ``QQ(epsilon)``; signs
+      are the signs of the limits ``epsilon -> 0+`` (signs of the lowest-order coefficients of
+      numerator and denominator).  The epsilon step is a small perturbation of ``f``; it is
+      sound when ``f`` has no imaginary-axis root, because then no root can cross the axis.
+    * **zero row** (the row of ``p^(m-1)`` is identically zero): the row above is the auxiliary
+      polynomial ``A(p) = r_{i,0} p^m + r_{i,1} p^(m-2) + ...``, the greatest common divisor of
+      the even and odd parts of ``f``: a divisor of ``f`` whose roots are symmetric about the
+      origin (imaginary-axis roots, pairs ``+-x``, quadruples ``+-x +- jy``).  The zero row is
+      replaced by the coefficients of ``A'(p)``; the rest of the table counts the roots of ``A``
+      with ``Re z > 0``; the imaginary-axis roots are not counted (they are reported by
+      :attr:`RouthTable.imaginary_axis_roots`).
+    * **zero row in the limit** (after an epsilon, every entry of a row tends to 0 as
+      ``epsilon -> 0+``): the epsilon perturbation has hidden a zero row (the classical
+      epsilon method miscounts here when ``f`` has imaginary-axis roots, e.g.
+      ``(p+1)(p+3)(p^2-2)(p^2+1)^2``).  The row above is replaced by its limit (scaled by a
+      positive power of ``epsilon`` so that the limit is finite and nonzero; signs are
+      unchanged) and treated as the auxiliary polynomial, as for an exact zero row.
 
-    For float input the table is computed exactly on the binary values of the floats and the
-    rows are returned as floats.  Symbolic coefficients give symbolic rows (entries treated as
-    nonzero unless they simplify to zero identically); signs are then ``None``.
+    The sign count is cross-checked in the tests against the exact count of
+    :func:`count_rhp_roots` (a gcd/Sturm route with no singular cases) on thousands of random
+    singular tables.  For float input the table is computed exactly on the binary values of the
+    floats and the epsilon-free entries are returned as floats.  Symbolic coefficients give
+    symbolic rows (entries treated as nonzero unless they simplify to zero identically; only
+    exact zero rows are detected); signs are then ``None``.
 
     Examples
     --------
@@ -767,40 +826,82 @@ def routh_table(coeffs: Any) -> RouthTable:
     >>> t = routh_table([1, 2, 2, 4, 11, 10])  # zero pivot in row p^3
     >>> t.zero_pivots, t.first_column_signs, t.sign_changes
     ([2], [1, 1, 1, -1, 1, 1], 2)
+    >>> t.rows[3]
+    [(4*epsilon - 12)/epsilon, 10]
     >>> t = routh_table([1, 1, 1, 1])         # (p + 1)(p^2 + 1): zero row p^1
-    >>> t.zero_rows, t.auxiliary, t.sign_changes
-    ([2], [p**2 + 1], 0)
+    >>> t.zero_rows, t.auxiliary, t.sign_changes, t.imaginary_axis_roots
+    ([2], [p**2 + 1], 0, 2)
     >>> k = sympy.Symbol("k")
     >>> routh_table([1, 3, 3, 1 + k]).first_column
     [1, 3, 8/3 - k/3, k + 1]
     """
     c = as_coeffs(coeffs)
     n = c.degree
-    if c.kind == "float":
-        vals = [sympy.Rational(x.numerator, x.denominator) for x in c.to_fractions()]
-    else:
-        vals = list(c.values)
     symbolic = c.kind == "symbolic"
-    simp = sympy.cancel if symbolic else (lambda x: x)
+    if not symbolic:
+        fast = _routh_rows_fractions(c.to_fractions())
+        if fast is not None:  # regular table: plain rational arithmetic
+            signs = [1 if r[0] > 0 else -1 for r in fast]
+            changes = sum(1 for x, y in zip(signs, signs[1:], strict=False) if x != y)
+            if c.kind == "float":
+                out = [[float(x) for x in r] for r in fast]
+            else:
+                out = [[sympy.Rational(x.numerator, x.denominator) for x in r] for r in fast]
+            return RouthTable(out, [r[0] for r in out], signs, changes, kind=c.kind,
+                              imaginary_axis_roots=0)
+    if symbolic:
+        vals: list[Any] = list(c.values)
+        eps: Any = EPS
+
+        def simp(x: Any) -> Any:
+            return sympy.cancel(x)
+
+        iszero = _is_zero
+    else:
+        K, eps = _EPS_FIELD
+        vals = [K(sympy.QQ(x.numerator, x.denominator)) for x in c.to_fractions()]
+
+        def simp(x: Any) -> Any:
+            return x
+
+        def iszero(x: Any) -> bool:
+            return x == 0
+
+    zero = vals[0] * 0
     rows: list[list[Any]] = [vals[0::2]]
     if n >= 1:
-        rows.append(vals[1::2] or [sympy.Integer(0)])
+        rows.append(vals[1::2])
     zero_pivots: list[int] = []
     zero_rows: list[int] = []
-    aux: list[sympy.Expr] = []
+    limit_zero_rows: list[int] = []
+    aux_rows: list[tuple[int, list[Any]]] = []
     uses_eps = False
+
+    def limit_row(row: list[Any]) -> list[Any]:
+        """Limit of ``eps^(-v) * row`` as eps -> 0+, v = lowest order in the row."""
+        ords = [_frac_ord(x) if x != 0 else None for x in row]
+        v = min(o[0] for o in ords if o is not None)
+        return [K(o[1]) if o is not None and o[0] == v else zero for o in ords]
+
+    def replace_by_derivative(i: int) -> None:
+        m = n - i + 1  # power of the row above
+        if uses_eps and not symbolic:
+            rows[i - 1] = limit_row(rows[i - 1])
+        above = rows[i - 1]
+        aux_rows.append((m, list(above)))
+        rows[i] = [simp(x * (m - 2 * k)) for k, x in enumerate(above)][: len(rows[i])]
 
     def fix(i: int) -> None:
         nonlocal uses_eps
         row = rows[i]
-        if all(_is_zero(x) for x in row):
-            m = n - i + 1  # power of the row above
-            above = rows[i - 1]
-            aux.append(sympy.expand(sum(x * P ** (m - 2 * k) for k, x in enumerate(above))))
-            rows[i] = [simp(x * (m - 2 * k)) for k, x in enumerate(above)][: len(row)]
+        if all(iszero(x) for x in row):
+            replace_by_derivative(i)
             zero_rows.append(i)
-        if _is_zero(rows[i][0]):
-            rows[i] = [EPS] + rows[i][1:]
+        elif uses_eps and not symbolic and all(x == 0 or _frac_ord(x)[0] > 0 for x in row):
+            replace_by_derivative(i)
+            limit_zero_rows.append(i)
+        if iszero(rows[i][0]):
+            rows[i] = [eps] + rows[i][1:]
             zero_pivots.append(i)
             uses_eps = True
 
@@ -808,26 +909,40 @@ def routh_table(coeffs: Any) -> RouthTable:
         fix(1)
     for i in range(2, n + 1):
         a, b = rows[i - 2], rows[i - 1]
-        length = (n - i) // 2 + 1
         new = []
-        for k in range(length):
-            ak1 = a[k + 1] if k + 1 < len(a) else 0
-            bk1 = b[k + 1] if k + 1 < len(b) else 0
-            x = (b[0] * ak1 - a[0] * bk1) / b[0]
-            new.append(sympy.cancel(x) if (uses_eps or symbolic) else x)
+        for k in range((n - i) // 2 + 1):
+            ak1 = a[k + 1] if k + 1 < len(a) else zero
+            bk1 = b[k + 1] if k + 1 < len(b) else zero
+            new.append(simp((b[0] * ak1 - a[0] * bk1) / b[0]))
         rows.append(new)
         fix(i)
-    first = [r[0] for r in rows]
+
+    def to_expr(x: Any) -> Any:
+        return x if symbolic else x.as_expr()
+
+    out_rows = [[to_expr(x) for x in r] for r in rows]
+    aux = [
+        sympy.expand(sum(to_expr(x) * P ** (m - 2 * k) for k, x in enumerate(r)))
+        for m, r in aux_rows
+    ]
+    first = [r[0] for r in out_rows]
     if symbolic:
         signs = None
         changes = None
+        axis = None
     else:
-        signs = [_limit_sign(x) for x in first]
+        signs = [1 if _frac_ord(r[0])[1] > 0 else -1 for r in rows]
         changes = sum(1 for x, y in zip(signs, signs[1:], strict=False) if x != y)
+        # a regular table means gcd(even part, odd part) = 1: no roots z, -z, none on jR
+        axis = _exact_counts(c.to_fractions())[1] if (zero_rows or limit_zero_rows
+                                                      or zero_pivots) else 0
     if c.kind == "float":
-        rows = [[float(x) if x.is_number else x.evalf() for x in r] for r in rows]
-        first = [r[0] for r in rows]
-    return RouthTable(rows, first, signs, changes, zero_pivots, zero_rows, aux, c.kind)
+        out_rows = [[float(x) if x.is_number else x for x in r] for r in out_rows]
+        first = [r[0] for r in out_rows]
+    return RouthTable(
+        out_rows, first, signs, changes, zero_pivots, zero_rows, aux, c.kind,
+        limit_zero_rows, axis,
+    )
 
 
 # --------------------------------------------------------------------------------------------
