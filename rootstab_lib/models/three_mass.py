@@ -64,6 +64,12 @@ __all__ = [
     "t_range_identity",
     "controller_scales",
     "direct_minimisation",
+    "worked_example",
+    "oval_curves",
+    "abscissa_curve",
+    "t_widget_frame",
+    "plant_widget_frame",
+    "WIDGET_LAYOUT",
 ]
 
 
@@ -664,7 +670,7 @@ def max_stability_degree(masses: Sequence[float], stiffnesses: Sequence[float]
 
 
 def controller_scales(plant: ThreeMassPlant) -> np.ndarray:
-    """Natural sizes of :math:`(b_3, b_2, b_1, b_0, c_2, c_1, c_0)` for this plant.
+    r"""Natural sizes of :math:`(b_3, b_2, b_1, b_0, c_2, c_1, c_0)` for this plant.
 
     Roots scale like :math:`\sqrt a`, so :math:`K_m \sim a^{(9-m)/2}`; by (5)
     :math:`c_2 \sim a^{1/2}, c_1 \sim a, c_0 \sim a^{3/2}` and
@@ -698,3 +704,228 @@ def direct_minimisation(plant: ThreeMassPlant, *, n_starts: int = 8, seed: int =
         raise TypeError(f"plant: must be a ThreeMassPlant, got {type(plant).__name__}")
     return minimize_abscissa(plant.family(), n_starts=n_starts, seed=seed,
                              scale=controller_scales(plant), spread=spread, **kw)
+
+
+def worked_example(masses: Sequence[Any] = (1, 1, 1), stiffnesses: Sequence[Any] = (1, 1, 1)
+                   ) -> dict[str, Any]:
+    """The paper's "Пример вычислений", items 2–4.21, step by step (case 2 of Theorem 2).
+
+    Exact (sympy, rational t) up to the choice of the root X, then floats:
+
+    * ``"p", "a", "b", "t"`` — item 2 (exact rationals for rational input);
+    * ``"e2_t"`` — e2(q) at this t (item 4.4) as ``(coeffs of q·X^k, coeffs of X^k)``,
+      highest power first; ``"q17"`` — (17): ``(factor, numerator, denominator)`` scaled as
+      the paper does (denominator constant term 49·A(0)/A(0)…, see below);
+    * ``"P10"`` — the degree-10 polynomial of item 4.6: :math:`A^2 r_1(-B/A)` after
+      removing the square of the leading coefficient of r1 (which the paper drops silently),
+      made primitive with integer coefficients; ``"P10_removed"`` — that square factor;
+      ``"real_roots"`` — its real roots (item 4.7);
+    * ``"X", "q", "y", "x", "z"`` — items 4.8–4.13 (double precision from 30-digit values);
+    * ``"F"`` — item 4.14; ``"sqrt_a"``, ``"x_s", "y_s", "z_s"`` — items 4.15–4.17;
+    * ``"f"`` — item 4.19; ``"controller_num"``, ``"controller_den"`` — items 4.20–4.21.
+
+    The scaling of (17): the paper writes :math:`q = -0.02\\,n(X)/d(X)` with :math:`d` the
+    q-coefficient A(X) of e2 scaled so that its constant term is 49, and :math:`n` the
+    remaining part B(X) scaled by the same factor times 50; this is reproduced so that every
+    printed coefficient can be compared.
+
+    Examples
+    --------
+    >>> ex = worked_example()
+    >>> ex["t"], [round(r, 4) for r in ex["real_roots"]]
+    (6/25, [-2.1959, -0.1388, 0.007, 0.0232])
+    """
+    import mpmath as mp
+
+    plant = ThreeMassPlant([float(m) for m in masses], [float(k) for k in stiffnesses])
+    ms = [sp.nsimplify(m) for m in masses]
+    ks = [sp.nsimplify(k) for k in stiffnesses]
+    n = [1 / m for m in ms]
+    p = (n[1] * ks[1], n[0] * ks[0], n[2] * ks[2], n[1] * ks[2], n[0] * ks[1])
+    a = sum(p)
+    b = p[0] * p[1] + p[0] * p[2] + p[2] * p[4] + p[3] * p[1] + p[3] * p[4] + p[2] * p[1]
+    tv = sp.nsimplify(b / a**2)
+    d = quadruple_pair_derivation()
+    _, _, q, _, t, X = d["symbols"]
+    e2t = sp.expand(d["e2"].subs(t, tv))
+    A = sp.Poly(e2t.coeff(q, 1), X)
+    B = sp.Poly(e2t.coeff(q, 0), X)
+    sc = sp.Integer(49) / A.coeff_monomial(1)
+    q17 = (sp.Rational(-1, 50), [c * sc * 50 for c in B.all_coeffs()],
+           [c * sc for c in A.all_coeffs()])
+    r1p = sp.Poly(d["r1"].subs(t, tv), q)
+    L, M, N = (r1p.coeff_monomial(q**k) for k in (2, 1, 0))
+    # r1(q(X)) with q = -B/A, times A^2 (A > 0 for X > 0: item 4.5)
+    num = sp.Poly(sp.expand(L * B.as_expr()**2 - M * A.as_expr() * B.as_expr()
+                            + N * A.as_expr()**2), X)
+    lead_p = sp.Poly(L, X)
+    quo, rem = sp.div(num, lead_p**2)
+    if not rem.is_zero:  # pragma: no cover - an identity (tested)
+        raise ArithmeticError("r1(q(X)) is not divisible by the squared leading coefficient")
+    P10 = quo.primitive()[1]
+    if P10.LC() < 0:
+        P10 = -P10
+    real_roots = sorted(float(r) for r in sp.Poly(P10, X).real_roots())
+    with mp.workdps(30):
+        X0 = max(real_roots)
+        P10c = [mp.mpf(int(c)) for c in P10.all_coeffs()]
+        Xm = mp.findroot(lambda v: mp.polyval(P10c, v), X0)
+        qm = -mp.polyval([mp.mpf(sp.Rational(c).p) / sp.Rational(c).q
+                          for c in B.all_coeffs()], Xm) / mp.polyval(
+            [mp.mpf(sp.Rational(c).p) / sp.Rational(c).q for c in A.all_coeffs()], Xm)
+        xm = -mp.sqrt(Xm)
+        ym = mp.sqrt(qm - Xm)
+        tm = mp.mpf(tv.p) / tv.q
+        zm = -(16 * xm**4 + 48 * qm * xm**2 + 6 * qm**2 - 24 * xm**2 - 4 * qm - tm + 1) / (
+            8 * xm * (4 * xm**2 + 3 * qm - 1))
+        ra = mp.sqrt(mp.mpf(float(a)))
+    x, y, z, Xf, qf = float(xm), float(ym), float(zm), float(Xm), float(qm)
+    F = _F_coeffs(x, qf, z)
+    f = F * float(ra) ** np.arange(10)
+    f[0] = 1.0
+    num_c, den_c = recover_controller(plant, f)
+    return {
+        "plant": plant, "p": p, "a": a, "b": b, "t": tv,
+        "e2_t": ([float(c) for c in A.all_coeffs()], [float(c) for c in B.all_coeffs()]),
+        "q17": (float(q17[0]), [float(c) for c in q17[1]], [float(c) for c in q17[2]]),
+        "P10": [int(c) for c in P10.all_coeffs()], "P10_removed": lead_p**2,
+        "r1_of_qX_numerator": num, "real_roots": real_roots,
+        "X": Xf, "q": qf, "x": x, "y": y, "z": z, "F": F, "sqrt_a": float(ra),
+        "x_s": float(ra * xm), "y_s": float(ra * ym), "z_s": float(ra * zm),
+        "f": f, "controller_num": num_c, "controller_den": den_c,
+    }
+
+
+# ---------------------------------------------------------------------------- figure data
+
+
+def oval_curves(t: float, *, X_max: float = 0.2, q_max: float = 0.6, n: int = 240
+                ) -> dict[str, list[np.ndarray]]:
+    """Curves of the (X, q) plane for one t (the paper's Figs. 1–3), as lists of polylines.
+
+    Keys ``"O"`` (the oval O = 0, eq. (11)), ``"g2"`` (the hyperbola (14)/(15)), ``"g1"``
+    (the hyperbola of (12)), ``"h1"`` (the line 4X + 3q − 1 = 0); each is a list of (m, 2)
+    arrays of (X, q) points, from ``contourpy`` on an n×n grid of the vectorised polynomials.
+    """
+    import contourpy
+
+    tv = _check_t(t)
+    if not (X_max > 0 and q_max > 0 and n >= 10):
+        raise ValueError("X_max, q_max, n: must be positive (n >= 10)")
+    fns = oval_functions()
+    Xg, qg = np.meshgrid(np.linspace(0, X_max, n), np.linspace(0, q_max, n))
+    out: dict[str, list[np.ndarray]] = {}
+    for name in ("O", "g2", "g1", "h1"):
+        Z = np.asarray(fns[name](Xg, qg, tv), dtype=float) * np.ones_like(Xg)
+        gen = contourpy.contour_generator(Xg, qg, Z)
+        out[name] = [np.asarray(seg) for seg in gen.lines(0) if len(seg) > 1]
+    return out
+
+
+@functools.lru_cache(maxsize=8)
+def abscissa_curve(n: int = 121) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(t, x_opt(t), case(t)) on a grid of n points of (0, 1/3): the optimal normalised
+    abscissa :math:`x = -\\sqrt X` (multiply by :math:`\\sqrt a` for s units)."""
+    if not isinstance(n, int) or n < 3:
+        raise ValueError("n: must be an integer >= 3")
+    ts = np.linspace(1e-4, 1 / 3 - 1e-4, n)
+    xs = np.empty(n)
+    cs = np.empty(n, dtype=int)
+    for i, tv in enumerate(ts):
+        o = optimal_normalised(float(tv))
+        xs[i], cs[i] = o.x, o.case
+    return ts, xs, cs
+
+
+#: Layout shared by the two chapter-4 widgets: two panels side by side.
+WIDGET_LAYOUT: dict[str, Any] = {
+    "xaxis": {"domain": [0.0, 0.46], "title": {"text": "X = x²"}, "range": [0, 0.16]},
+    "yaxis": {"title": {"text": "q = x² + y²"}, "range": [0.2, 0.5]},
+    "xaxis2": {"domain": [0.56, 1.0], "anchor": "y2"},
+    "yaxis2": {"anchor": "x2"},
+    "height": 480,
+}
+
+
+def _oval_traces(tv: float, opt: NormalisedOptimum | None) -> list[dict[str, Any]]:
+    from rootstab_lib.widgets import line, markers
+
+    cur = oval_curves(tv, X_max=0.16, q_max=0.5, n=160)
+    traces: list[dict[str, Any]] = []
+    styles = {"O": ("oval O(X, q) = 0", "#0072B2"), "g2": ("hyperbola g₂ = 0 (z = x)", "#D55E00"),
+              "h1": ("line 4X + 3q − 1 = 0", "#009E73")}
+    for key, (nm, col) in styles.items():
+        xs: list[float] = []
+        ys: list[float] = []
+        for seg in cur[key]:
+            xs += [*seg[:, 0].tolist(), math.nan]
+            ys += [*seg[:, 1].tolist(), math.nan]
+        traces.append(line(xs, ys, name=nm, line={"color": col}))
+    traces.append(line([0, 0.5], [0, 0.5], name="q = X", line={"color": "#999", "dash": "dot"}))
+    if opt is not None:
+        traces.append(markers([opt.X], [opt.q], name=f"optimum (case {opt.case})",
+                              marker={"size": 11, "color": "black", "symbol": "x"}))
+    return traces
+
+
+def t_widget_frame(t: float) -> Any:
+    """Widget: a t slider → the oval picture and the optimal abscissa curve x_opt(t).
+
+    Left: the (X, q) plane (Figs. 2–3) at this t with the optimum; right: the optimal
+    normalised abscissa over (0, 1/3), the switch t0 and the current t.
+    """
+    from rootstab_lib.widgets import Frame, line, markers
+
+    tv = _check_t(t)
+    opt = optimal_normalised(tv)
+    ts, xs, _ = abscissa_curve()
+    t0 = float(threshold_t0())
+    traces = _oval_traces(tv, opt)
+    traces.append(line(ts, xs, name="optimal x(t)", xaxis="x2", yaxis="y2",
+                       line={"color": "#0072B2"}))
+    traces.append(line([t0, t0], [-0.35, 0.0], name=f"t0 = {t0:.6f}", xaxis="x2", yaxis="y2",
+                       line={"color": "#CC79A7", "dash": "dash"}))
+    traces.append(markers([tv], [opt.x], name="this t", xaxis="x2", yaxis="y2",
+                          marker={"size": 10, "color": "black"}))
+    where = "all 9 roots on one vertical" if opt.case == 1 else "ninth root to the left"
+    msg = (f"t = {tv:.4f}: case {opt.case} ({where}); x = {opt.x:.4f}, y = {opt.y:.4f}, "
+           f"z = {opt.z:.4f}")
+    layout = {"xaxis2": {"title": {"text": "t = b/a²"}, "range": [0, 1 / 3]},
+              "yaxis2": {"title": {"text": "optimal x (S units)"}, "range": [-0.35, 0.0]}}
+    return Frame(traces, msg, layout, data={"t": tv, "case": opt.case, "x": opt.x,
+                                            "y": opt.y, "z": opt.z, "X": opt.X, "q": opt.q})
+
+
+def plant_widget_frame(m1: float = 1.0, m2: float = 1.0, m3: float = 1.0, k1: float = 1.0,
+                       k2: float = 1.0, k3: float = 1.0) -> Any:
+    """Widget: masses and stiffnesses → t, the oval and hyperbola, the optimal controller and
+    the closed-loop pole map (s-plane: the quadruple pair, the ninth root, the plant's
+    open-loop poles ±iω)."""
+    from rootstab_lib.widgets import Frame, line, markers
+
+    res = max_stability_degree([m1, m2, m3], [k1, k2, k3])
+    opt = res.normalised
+    traces = _oval_traces(res.t, opt)
+    ol = np.roots(res.plant.denominator)
+    traces.append(markers(ol.real, ol.imag, name="plant poles ±iω", xaxis="x2", yaxis="y2",
+                          marker={"symbol": "x", "size": 9, "color": "#999"}))
+    pr = res.poles
+    traces.append(markers(pr[:2].real, pr[:2].imag, name="quadruple pair", xaxis="x2",
+                          yaxis="y2", marker={"size": 13, "color": "#D55E00"}))
+    traces.append(markers([pr[8].real], [0.0], name="ninth root", xaxis="x2", yaxis="y2",
+                          marker={"size": 10, "color": "#009E73"}))
+    ymax = float(max(np.abs(ol.imag).max(), abs(pr[0].imag))) * 1.15
+    traces.append(line([res.abscissa, res.abscissa], [-ymax, ymax],
+                       name="rightmost vertical", xaxis="x2", yaxis="y2",
+                       line={"color": "#D55E00", "dash": "dot"}))
+    num = ", ".join(f"{v:.4g}" for v in res.controller_num)
+    den = ", ".join(f"{v:.4g}" for v in res.controller_den)
+    msg = (f"t = {res.t:.4f}, case {res.case}: abscissa {res.abscissa:.4f}; "
+           f"C(s) = [{num}] / [{den}]")
+    xmin = float(min(pr.real.min(), -0.1)) * 1.3
+    layout = {"xaxis2": {"title": {"text": "Re s"}, "range": [xmin, 0.2]},
+              "yaxis2": {"title": {"text": "Im s"}, "range": [-ymax, ymax]}}
+    return Frame(traces, msg, layout, data={"t": res.t, "case": res.case,
+                                            "abscissa": res.abscissa,
+                                            "controller_num": res.controller_num.tolist(),
+                                            "controller_den": res.controller_den.tolist()})
