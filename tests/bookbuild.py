@@ -21,7 +21,7 @@ BIN = Path(sys.executable).parent
 
 
 def build(out: Path, *, execute: str = "force", toc: Path | None = None,
-          timeout: float = 1500) -> subprocess.CompletedProcess[str]:
+          timeout: float = 1500, book: Path = BOOK) -> subprocess.CompletedProcess[str]:
     """Build the book into ``out`` with warnings as errors, executing notebooks ``execute``.
 
     The book's own ``_config.yml`` is used with two overrides: the execution mode, and the
@@ -36,7 +36,7 @@ def build(out: Path, *, execute: str = "force", toc: Path | None = None,
     out.mkdir(parents=True, exist_ok=True)
     cfg = out / "_config.yml"
     cfg.write_text(yaml.safe_dump(config, sort_keys=False))
-    cmd = [str(BIN / "jupyter-book"), "build", str(BOOK), "--config", str(cfg),
+    cmd = [str(BIN / "jupyter-book"), "build", str(book), "--config", str(cfg),
            "--path-output", str(out), "-W", "-n", "--keep-going"]
     if toc is not None:
         cmd += ["--toc", str(toc)]

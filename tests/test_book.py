@@ -231,3 +231,36 @@ def test_static_widget_twin_responds_to_its_slider(built_book: Path, server: str
         assert not _external(requests), rel
         assert not errors, (rel, errors)
         page.close()
+
+
+def test_a_failing_cell_fails_the_build(tmp_path: Path) -> None:
+    """With the book's configuration, a notebook cell that raises makes the build fail."""
+    import nbformat
+
+    book = tmp_path / "book"
+    book.mkdir()
+    (book / "_toc.yml").write_text("format: jb-book\nroot: intro\nchapters:\n  - file: bad\n")
+    (book / "intro.md").write_text("# Intro\n")
+    (book / "references.bib").write_text((ROOT / "book" / "references.bib").read_text())
+    (book / "vendor").symlink_to(ROOT / "book" / "vendor")
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_markdown_cell("# Bad"),
+                nbformat.v4.new_code_cell("raise RuntimeError('a failing cell')")]
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
+                                 "language": "python"}
+    nbformat.write(nb, book / "bad.ipynb")
+    res = build(tmp_path / "out", execute="force", book=book, timeout=300)
+    log = res.stdout + res.stderr
+    assert res.returncode != 0
+    assert "a failing cell" in log and "RuntimeError" in log
+    assert "html_static_path entry" not in log  # failed because of the cell, not the setup
+
+
+def test_book_config_execution_settings() -> None:
+    import yaml
+
+    cfg = yaml.safe_load((ROOT / "book" / "_config.yml").read_text())
+    assert cfg["execute"]["timeout"] >= 300  # raised from the 30 s default
+    assert cfg["sphinx"]["config"]["nb_execution_raise_on_error"] is True
+    assert cfg["sphinx"]["config"]["mathjax_path"].startswith("mathjax/")
+    assert all(not k.startswith("http") for k in cfg["sphinx"]["config"]["nb_ipywidgets_js"])
