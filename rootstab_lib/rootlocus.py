@@ -76,7 +76,7 @@ import numpy as np
 import sympy as sp
 from scipy.optimize import linear_sum_assignment
 
-from rootstab_lib.polynomials import as_coeffs, count_rhp_roots, is_hurwitz
+from rootstab_lib.polynomials import as_coeffs, count_rhp_roots, is_hurwitz, root_scale
 
 __all__ = [
     "RootLocus",
@@ -144,6 +144,13 @@ def _coeff_list(c: Any, name: str) -> tuple[list[Any], bool]:
     """
     if isinstance(c, np.ndarray) and c.dtype == object:
         c = list(c)
+    if isinstance(c, np.ndarray) and c.dtype.kind == "f" and c.ndim == 1 and c.size:
+        # fast path (same rules as as_coeffs) for float arrays
+        if not np.all(np.isfinite(c)):
+            raise ValueError(f"{name}: coefficients must be finite")
+        if c[0] == 0:
+            raise ValueError(f"{name}: leading coefficient must be nonzero")
+        return c.astype(float).tolist(), False
     co = as_coeffs(c, name=name)
     if co.kind == "symbolic":
         raise TypeError(
@@ -690,7 +697,10 @@ class RootLocus:
         polynomial, the square-free part of :math:`\mathrm{Res}_x(q(x), A(x) + yB(x))`
         (:math:`(A, B) = (U_a, U_b)` or :math:`(V_a, V_b)`), whose roots are exactly the
         values :math:`-A/B` at the roots of q.  Float path: ``numpy.roots`` of T, one Newton
-        step, and :math:`\rho = -\mathrm{Re}(\Phi\bar\Psi)/|\Psi|^2` at :math:`j\omega`.
+        step, and :math:`\rho = -\mathrm{Re}(\Phi\bar\Psi)/|\Psi|^2` at :math:`j\omega`
+        (the least-squares solution of the two real equations); frequencies where both
+        :math:`|\Phi(j\omega)|` and :math:`|\Psi(j\omega)|` are below 1e-6 of their scale
+        are taken as a root common to the whole family and skipped.
 
         Parameters
         ----------
@@ -802,45 +812,75 @@ class RootLocus:
         self._cache["fixed"] = sorted(fixed)
         return pts
 
+    def _t_float(self) -> np.ndarray:
+        """Ascending float coefficients of T (from the exact T if the family is exact)."""
+        if self._exact:
+            return np.array([float(v) for v in _t_ascending(self._a, self._b)], dtype=float)
+        a, b = self._af, self._bf
+
+        def uv(c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+            r = c[::-1]  # ascending powers of p
+            u = r[0::2].copy()
+            u[1::2] *= -1
+            v = r[1::2].copy()
+            v[1::2] *= -1
+            return u, (v if v.size else np.zeros(1))
+
+        Ua, Va = uv(a)
+        Ub, Vb = uv(b)
+        t1, t2 = np.convolve(Ua, Vb), np.convolve(Ub, Va)
+        L = max(t1.size, t2.size)
+        t = np.zeros(L)
+        t[: t1.size] += t1
+        t[: t2.size] -= t2
+        nz = np.nonzero(t)[0]
+        return t[: nz[-1] + 1] if nz.size else t[:0]
+
     def _critical_float(self) -> list[CriticalPoint]:
         a, b = self._af, self._bf
         pts: list[CriticalPoint] = []
         if b[-1] != 0:
-            pts.append(CriticalPoint(0.0, float(-a[-1] / b[-1])))
-        t = np.array(
-            [float(v) for v in _t_ascending(list(self._a), list(self._b))], dtype=float
-        ) if self._exact else np.array(_t_ascending(list(a), list(b)), dtype=float)
-        if t.size == 0 or not np.any(t):
+            pts.append(CriticalPoint(0.0, float(-a[-1] / b[-1]) + 0.0))
+        t = self._t_float()
+        if t.size == 0:
             raise ValueError(
                 "phi, psi: T(x) vanishes identically (Phi/Psi is an even function of p); the "
                 "crossings of the imaginary axis form a continuum"
             )
-        td = t[::-1]
-        if td.size > 1:
-            z = np.roots(td)
-            keep = (np.abs(z.imag) <= 1e-7 * np.maximum(np.abs(z), 1e-300)) & (z.real > 0)
+        if t.size > 1:
+            td = t[::-1]
+            f = td.size - 1
+            comp = np.zeros((f, f))
+            comp[0, :] = -td[1:] / td[0]
+            comp[np.arange(1, f), np.arange(f - 1)] = 1.0
+            z = np.linalg.eigvals(comp)
+            keep = (np.abs(z.imag) <= 1e-7 * np.abs(z)) & (z.real > 0)
             x = z.real[keep]
             if x.size:
                 # one Newton step on T polishes the eigenvalue roots (quadratic convergence)
-                dt = np.polyder(td)
-                d = np.polyval(dt, x)
+                d = np.polyval(td[:-1] * np.arange(f, 0, -1), x)
                 with np.errstate(divide="ignore", invalid="ignore"):
-                    step = np.where(d != 0, np.polyval(td, x) / d, 0.0)
-                xn = x - step
+                    xn = x - np.polyval(td, x) / d
                 x = np.where((xn > 0) & np.isfinite(xn), xn, x)
                 x.sort()
                 # a double root of T (a tangency) comes out as two nearly equal roots
-                x = x[np.concatenate([[True], np.diff(x) > 1e-9 * x[1:]])]
+                x = x[np.concatenate(([True], np.diff(x) > 1e-9 * x[1:]))]
                 w = np.sqrt(x)
-                Phi = np.polyval(a, 1j * w)
-                Psi = np.polyval(b, 1j * w)
-                scale = np.polyval(np.abs(b), w)
-                ok = np.abs(Psi) > 1e-13 * np.maximum(scale, 1e-300)
-                rho = -(Phi * np.conj(Psi)).real / np.abs(Psi) ** 2
-                for wi, ri, oi in zip(w, rho, ok, strict=True):
-                    if oi:
-                        pts.append(CriticalPoint(float(wi), float(ri)))
-        pts.sort(key=lambda pt: pt.omega)
+                jw = 1j * w
+                Phi = np.polyval(a, jw)
+                Psi = np.polyval(b, jw)
+                sa, sb = np.polyval(np.abs(a), w), np.polyval(np.abs(b), w)
+                ok = np.abs(Psi) > 1e-13 * sb
+                # Φ(jω) ≈ Ψ(jω) ≈ 0: a root common to the whole family (a double root of T,
+                # found only to ~sqrt(eps)); it belongs to no particular ρ
+                ok &= ~((np.abs(Psi) <= 1e-6 * sb) & (np.abs(Phi) <= 1e-6 * sa))
+                with np.errstate(divide="ignore", invalid="ignore"):
+                    rho = -(Phi * Psi.conj()).real / (Psi.real**2 + Psi.imag**2)
+                pts.extend(
+                    CriticalPoint(wi, ri)
+                    for wi, ri, oi in zip(w.tolist(), rho.tolist(), ok.tolist(), strict=True)
+                    if oi
+                )
         return pts
 
     # ---------------------------------------------------------------- stability
@@ -899,7 +939,9 @@ class RootLocus:
         exact : bool, optional
             Default: the family's mode.  ``False`` gives the fast float path (float
             endpoints; pieces decided by a vectorised float Routh test with an eigenvalue
-            fallback when a pivot is below ``1e-9`` of its row's scale).
+            fallback when a pivot is lost to cancellation, i.e. below ``1e-9`` of the terms it
+            is computed from; the fallback applies the float rule of
+            :func:`rootstab_lib.polynomials.is_hurwitz`, Re z < −1e-10 R).
 
         Returns
         -------
@@ -975,17 +1017,16 @@ class RootLocus:
         return self._af[None, :] + rho[:, None] * bb[None, :]
 
     def _hurwitz_float(self, rho: np.ndarray) -> np.ndarray:
-        """Vectorised float Routh test at many ρ; eigenvalue fallback on tiny pivots."""
+        """Float Routh test at many ρ (:func:`_routh_float`); eigenvalue fallback if unsure."""
         C = self._coeff_matrix(rho)
-        ok, unsure = _routh_float_batch(C)
-        if np.any(unsure):
-            idx = np.nonzero(unsure)[0]
-            for i in idx:
-                c = C[i]
-                scale = np.max(np.abs(c))
-                r = np.roots(c)
-                ok[i] = bool(r.size == 0 or np.max(r.real) < -1e-12 * max(1.0, np.max(np.abs(r)))) \
-                    and abs(c[0]) > 1e-14 * scale
+        ok = np.zeros(len(rho), dtype=bool)
+        for i, c in enumerate(C.tolist()):
+            v = _routh_float(c)
+            if v < 0:
+                # the float rule of polynomials.is_hurwitz (Re z < -1e-10 R), by eigenvalues
+                r = np.roots(C[i])
+                v = int(r.size == 0 or np.max(r.real) < -1e-10 * root_scale(C[i]))
+            ok[i] = v == 1
         return ok
 
     # ---------------------------------------------------------------- pointwise queries
@@ -1106,33 +1147,37 @@ def _batch_roots(C: np.ndarray, n: int) -> np.ndarray:
     return out
 
 
-def _routh_float_batch(C: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Float Routh test for many polynomials at once (rows of C, highest first).
+def _routh_float(c: list[float]) -> int:
+    """Float Routh test of one polynomial (highest first): 1 Hurwitz, 0 not Hurwitz, -1 unsure.
 
-    Returns (hurwitz, unsure): ``hurwitz[i]`` is True if all first-column entries of row i
-    have the sign of its leading coefficient; ``unsure[i]`` if some pivot is below 1e-9 of
-    the largest entry of its row (then the caller decides by eigenvalues).
+    Hurwitz iff every first-column entry has the sign of the leading coefficient.  The test
+    stops at the first entry of the wrong sign (certainly not Hurwitz), or returns "unsure"
+    at an entry lost to cancellation (below 1e-9 of the terms whose difference produced it;
+    after that the float entries carry no information) — the caller then uses eigenvalues.
+    A scalar loop with early exit is faster here than a numpy batch (tiny arrays).
     """
-    K, L = C.shape
-    width = (L + 1) // 2
-    r0 = np.zeros((K, width))
-    r1 = np.zeros((K, width))
-    r0[:, : len(range(0, L, 2))] = C[:, 0::2]
-    r1[:, : len(range(1, L, 2))] = C[:, 1::2]
-    sign = np.sign(C[:, 0])
-    ok = np.ones(K, dtype=bool)
-    unsure = np.zeros(K, dtype=bool)
+    L = len(c)
+    r0 = c[0::2]
+    W = len(r0)
+    r1 = c[1::2] + [0.0] * (W - len(c[1::2]))
+    m1 = [abs(v) for v in r1]
+    positive = c[0] > 0
     for _ in range(L - 1):
-        piv = r1[:, 0]
-        rowscale = np.maximum(np.max(np.abs(r1), axis=1), np.max(np.abs(r0), axis=1))
-        tiny = np.abs(piv) <= 1e-9 * rowscale
-        unsure |= tiny
-        ok &= sign * piv > 0
-        safe = np.where(tiny, 1.0, piv)
-        new = np.zeros_like(r0)
-        new[:, :-1] = (piv[:, None] * r0[:, 1:] - r0[:, :1] * r1[:, 1:]) / safe[:, None]
-        r0, r1 = r1, new
-    return ok & ~unsure, unsure
+        piv = r1[0]
+        if abs(piv) <= 1e-9 * m1[0]:
+            return -1
+        if (piv > 0) != positive:
+            return 0
+        f = r0[0] / piv
+        new = [0.0] * W
+        nm = [0.0] * W
+        for j in range(W - 1):
+            u = r0[j + 1]
+            v = f * r1[j + 1]
+            new[j] = u - v
+            nm[j] = abs(u) + abs(v)
+        r0, r1, m1 = r1, new, nm
+    return 1
 
 
 def _tf_coeffs(G: Any) -> tuple[list[float], list[float]]:
