@@ -31,6 +31,35 @@ Representation
 
 Nothing is stripped silently: a zero leading coefficient is an error, not a lower degree.
 
+Public API
+----------
+=========================================================  =====================================
+``as_coeffs(coeffs, *, name="coeffs", var=None)``           validate -> :class:`Coeffs`
+``routh_table(coeffs)``                                     :class:`RouthTable` (exact, singular
+                                                            cases handled, symbolic allowed)
+``is_hurwitz(coeffs, *, tol=None)``                         all roots in ``Re z < 0``
+``root_counts(coeffs, *, tol=None)``                        :class:`RootCounts` (left, axis, right)
+``count_rhp_roots(coeffs, *, tol=None)``                    roots with ``Re z > 0``
+``count_imaginary_axis_roots(coeffs, *, tol=None)``         roots with ``Re z = 0``
+``hurwitz_matrix(coeffs)``, ``hurwitz_determinants(coeffs)``  ``H`` and ``Delta_1..Delta_n``
+``spectral_abscissa(coeffs, *, mp_dps=None)``               ``max Re z`` (float)
+``poly_from_roots(roots, *, tol=1e-9)``                     monic real coefficients
+``polyval(coeffs, x)``, ``polyadd(a, b, *, trim=True)``,    exactness-preserving helpers
+``polymul(a, b)``, ``pad(*coeffs, length=None)``,
+``to_sympy_poly(coeffs, var=None)``, ``root_scale(coeffs)``
+=========================================================  =====================================
+
+Why exact arithmetic: Bendrikov & Fonseca Araujo (1971, introduction) note that the
+Routh–Hurwitz route is "practically of little use" for high-order systems; in floating point
+the Routh table of, e.g., the class [12; 0] example loses many digits to cancellation and its
+singular cases cannot be recognised.  In rational arithmetic the table is exact, the singular
+cases are detected exactly, and a degree-12 table costs well under a millisecond.
+
+References: E. J. Routh, *A Treatise on the Stability of a Given State of Motion* (1877);
+A. Hurwitz, Math. Ann. 46 (1895); A. Liénard & M. H. Chipart, J. Math. Pures Appl. (1914);
+F. R. Gantmacher, *The Theory of Matrices*, vol. 2, ch. XV (Routh–Hurwitz, Cauchy indices,
+Orlando's formula); M. Fujiwara, Tôhoku Math. J. 10 (1916) (root bound).
+
 Examples
 --------
 >>> from fractions import Fraction
@@ -758,25 +787,6 @@ def _frac_ord(x: Any) -> tuple[int, Any]:
     return on - od, cn / cd
 
 
-def _limit_sign(x: sympy.Expr) -> int | None:
-    """Sign of ``x`` (a rational function of EPS with numeric coefficients) as EPS -> 0+."""
-    if isinstance(x, sympy.Rational):
-        return 1 if x > 0 else -1
-    num, den = sympy.fraction(sympy.cancel(sympy.together(x)))
-    out = 1
-    for part in (num, den):
-        if part.free_symbols - {EPS}:
-            return None
-        tc = next(v for v in sympy.Poly(part, EPS).all_coeffs()[::-1] if v != 0)  # lowest order
-        if not tc.is_number or tc.is_real is not True:
-            return None
-        if tc < 0:
-            out = -out
-        elif not tc > 0:
-            return None
-    return out
-
-
 def routh_table(coeffs: Any) -> RouthTable:
     r"""The Routh table, with the two singular cases handled explicitly and exactly.
 
@@ -978,6 +988,32 @@ def hurwitz_matrix(coeffs: Any) -> sympy.Matrix | np.ndarray:
     return sympy.Matrix(entries)
 
 
+def _leading_minors_fractions(a: list[Fraction]) -> list[Fraction] | None:
+    """Leading principal minors of the Hurwitz matrix by Gaussian elimination without pivoting
+    (Delta_k = product of the first k pivots); None if a pivot vanishes (then use sympy)."""
+    n = len(a) - 1
+
+    def coef(k: int) -> Fraction:
+        return a[k] if 0 <= k <= n else Fraction(0)
+
+    M = [[coef(2 * j - i + 1) for j in range(n)] for i in range(n)]
+    out = []
+    det = Fraction(1)
+    for k in range(n):
+        piv = M[k][k]
+        if piv == 0:
+            return None
+        det *= piv
+        out.append(det)
+        for i in range(k + 1, n):
+            f = M[i][k] / piv
+            if f:
+                row_k, row_i = M[k], M[i]
+                for j in range(k, n):
+                    row_i[j] -= f * row_k[j]
+    return out
+
+
 def hurwitz_determinants(coeffs: Any) -> list[Any] | np.ndarray:
     r"""Leading principal minors ``Delta_1, ..., Delta_n`` of the Hurwitz matrix.
 
@@ -1003,6 +1039,10 @@ def hurwitz_determinants(coeffs: Any) -> list[Any] | np.ndarray:
     n = c.degree
     if c.kind == "float":
         return np.array([np.linalg.det(H[:k, :k]) for k in range(1, n + 1)])
+    if c.kind == "rational":
+        fast = _leading_minors_fractions(c.to_fractions())
+        if fast is not None:
+            return [sympy.Rational(x.numerator, x.denominator) for x in fast]
     method = "bareiss" if c.kind == "rational" else "berkowitz"
     out = []
     for k in range(1, n + 1):
@@ -1050,10 +1090,23 @@ def spectral_abscissa(coeffs: Any, *, mp_dps: int | None = None) -> float:
             if len(pc) < 2:
                 continue
             pc = [mpmath.mpf(x) for x in pc]
-            roots = mpmath.polyroots(pc, maxsteps=50 + 20 * len(pc), extraprec=2 * mp_dps)
+            roots = _polyroots(pc, mp_dps)
             m = max(mpmath.re(r) for r in roots)
             best = m if best is None else max(best, m)
         return float(best)
+
+
+def _polyroots(pc: list[Any], dps: int) -> list[Any]:
+    """mpmath.polyroots with more steps and precision on non-convergence (clustered roots)."""
+    steps, extra = 50 + 20 * len(pc), 2 * dps
+    for _ in range(4):
+        try:
+            return mpmath.polyroots(pc, maxsteps=steps, extraprec=extra)
+        except mpmath.libmp.NoConvergence:
+            steps, extra = 4 * steps, 2 * extra
+    raise ArithmeticError(
+        f"coeffs: mpmath.polyroots did not converge at {dps} digits (clustered roots?)"
+    )
 
 
 def _is_exact_number(x: Any) -> bool:

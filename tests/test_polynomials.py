@@ -715,3 +715,25 @@ def test_coeffs_dataclass_is_frozen():
         c.kind = "float"  # type: ignore[misc]
     assert isinstance(c, Coeffs) and len(c) == 2 and list(c) == [1, 2]
     assert "rational" in repr(c)
+
+
+@given(int_polys)
+def test_property_hurwitz_determinants_fast_path_equals_sympy_det(a):
+    H = sympy.Matrix(hurwitz_matrix(a))
+    n = len(a) - 1
+    assert hurwitz_determinants(a) == [H[:i, :i].det(method="berkowitz") for i in range(1, n + 1)]
+
+
+def test_routh_float_input_with_zero_pivot_keeps_epsilon_rows_exact():
+    t = routh_table([1.0, 2.0, 2.0, 4.0, 11.0, 10.0])
+    assert t.kind == "float" and t.zero_pivots == [2] and t.sign_changes == 2
+    assert t.rows[0] == [1.0, 2.0, 11.0] and isinstance(t.rows[0][0], float)
+    assert t.rows[3][0].free_symbols == {EPS}
+
+
+def test_module_doctests_pass():
+    """The docstring examples are part of the documentation; run them here too."""
+    import doctest
+
+    res = doctest.testmod(P, optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
+    assert res.attempted > 30 and res.failed == 0
