@@ -521,7 +521,8 @@ def _exact_counts(a: list[Fraction]) -> tuple[int, int, int]:
                 axis += 2 * mult * fac.count_roots(-sympy.oo, 0)
     right_d = (dd - axis) // 2
     q, r = f.div(d)
-    assert r.is_zero
+    if not r.is_zero:  # cannot happen: d = gcd(f, .) divides f
+        raise ArithmeticError("internal error: gcd does not divide f")
     nq = q.degree()
     if nq <= 0:
         return (n - axis - right_d, axis, right_d)
@@ -548,7 +549,8 @@ def _exact_counts(a: list[Fraction]) -> tuple[int, int, int]:
 def root_scale(coeffs: Any) -> float:
     r"""Fujiwara's bound ``R = 2 max_i |a_i / a_0|^{1/i}`` on the moduli of the roots.
 
-    Every root ``z`` of ``a0 p^n + ... + an`` satisfies ``|z| <= R`` (Fujiwara 1916).  It is the
+    Every root ``z`` of ``a0 p^n + ... + an`` satisfies ``|z| <= R`` (Fujiwara 1916; his bound
+    halves ``a_n`` in the last term, so this ``R`` is slightly larger, still a bound).  It is the
     scale of the float tolerance of :func:`is_hurwitz` (computed from the coefficients only,
     so the margin does not depend on an eigenvalue computation).
 
@@ -669,9 +671,11 @@ def is_hurwitz(coeffs: Any, *, tol: float | None = None) -> bool:
       ``R = 2 max |a_i/a_0|^{1/i}`` (Fujiwara's bound on ``|z|``, :func:`root_scale`) and
       ``tol = 1e-10`` by default.  So float input is declared Hurwitz iff every root satisfies
       ``Re z < -tol * R``.  Why: float coefficients carry rounding errors of relative size
-      ``~1e-16`` that move a simple root by about the same relative amount (a double root by
-      ``~1e-8``); a root closer than ``tol * R`` to the axis cannot be certified on either side,
-      and is reported as *not* Hurwitz (marginal).  ``tol=0`` gives the exact decision on the
+      ``~1e-16``, which move a simple root by that amount times its condition number (a
+      double root by ``~1e-8``); a root closer than ``tol * R`` to the axis cannot be certified
+      on either side, and is reported as *not* Hurwitz (marginal).  The margin is computed from
+      the coefficients alone, and the decision for a given ``delta`` is exact, so the rule is
+      deterministic (no eigenvalue solver decides).  ``tol=0`` gives the exact decision on the
       binary values.  A ``tol`` given with rational input applies the same margin.
 
     Symbolic coefficients raise ``TypeError`` (use :func:`hurwitz_determinants` or
