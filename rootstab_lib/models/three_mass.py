@@ -485,29 +485,108 @@ def candidates(t: float) -> list[Candidate]:
     [('A', 0.02315), ('B', 0.02285)]
     """
     tv = _check_t(t)
+    if 1 / 3 - tv < 1e-3:
+        return _candidates_mp(tv)
     fns = oval_functions()
     out: list[Candidate] = []
     for kind, RX in (("A", fns["RA"]), ("B", fns["RB"])):
         cX = np.polynomial.polynomial.polyval(tv, RX.T)  # coefficient of X^i
         roots = np.roots(cX[::-1]) if np.any(cX[1:] != 0) else np.array([])
+        # Close real roots (near t = 1/3 the two vertical tangents merge) may come out as a
+        # complex pair with a small imaginary part: start Newton from re ± |im| as well.
+        starts: list[float] = []
         for r in roots:
-            if abs(r.imag) > 1e-8 * max(1.0, abs(r)) or r.real <= 0:
+            if r.real <= 0 or abs(r.imag) > 0.5 * abs(r.real):
                 continue
-            Xv = float(r.real)
-            qc = [_eval2(c, Xv, tv) for c in fns["q_polys"][kind]]
-            qs = [w.real for w in np.roots(qc) if abs(w.imag) < 1e-6 * max(1.0, abs(w))]
+            starts += [r.real] if abs(r.imag) < 1e-12 * abs(r.real) else [
+                r.real - abs(r.imag), r.real, r.real + abs(r.imag)]
+        found: list[tuple[float, float]] = []
+        for X0 in starts:
+            qc = [_eval2(c, X0, tv) for c in fns["q_polys"][kind]]
+            qs = [w.real for w in np.roots(qc) if abs(w.imag) < 1e-3 * max(1.0, abs(w))]
             if not qs:
                 continue
-            qv = min(qs, key=lambda w: abs(fns["O"](Xv, w, tv)))
-            Xv, qv = _newton(kind, Xv, qv, tv, fns)
-            if Xv <= 0:
+            q0 = min(qs, key=lambda w: abs(fns["O"](X0, w, tv)))
+            Xv, qv = _newton(kind, X0, q0, tv, fns)
+            g = fns["Oq"] if kind == "A" else fns["g2"]
+            res = abs(float(fns["O"](Xv, qv, tv))) + abs(float(g(Xv, qv, tv)))
+            if not (Xv > 0 and res < 1e-11):
                 continue
+            if any(abs(Xv - X1) <= 1e-12 * max(Xv, 1e-300) + 1e-15 and abs(qv - q1) < 1e-9
+                   for X1, q1 in found):
+                continue
+            found.append((Xv, qv))
             h1 = float(fns["h1"](Xv, qv, tv))
             g2 = float(fns["g2"](Xv, qv, tv))
-            zv = float(fns["z"](Xv, qv, tv)) if abs(h1) > 1e-12 else -math.inf
-            tol = 1e-10
-            feasible = qv > Xv and h1 > tol and (g2 <= tol if kind == "A" else True)
+            zv = float(fns["z"](Xv, qv, tv)) if abs(h1) > 1e-300 else -math.inf
+            tol = 1e-13
+            feasible = qv > Xv and h1 > 0 and (g2 <= tol if kind == "A" else True)
             out.append(Candidate(kind, Xv, qv, zv, g2, h1, bool(feasible)))
+    return out
+
+
+@functools.lru_cache(maxsize=1)
+def _mp_functions() -> dict[str, Any]:
+    d = quadruple_pair_derivation()
+    _, x, q, z, t, X = d["symbols"]
+    out: dict[str, Any] = {}
+    for name in ("O", "Oq", "g2", "h1"):
+        out[name] = sp.lambdify((X, q, t), d[name], "mpmath")
+    out["z"] = sp.lambdify((X, q, t), d["eq9"].subs(x, -sp.sqrt(X)), "mpmath")
+    return out
+
+
+def _candidates_mp(tv: float) -> list[Candidate]:
+    """:func:`candidates` in 60-digit arithmetic, for t close to 1/3.
+
+    There the optimum has X = O(1/3 − t) and the two vertical tangents of the shrinking
+    oval nearly coincide, so evaluating the eliminants' coefficients at t in double
+    precision loses all digits to cancellation.  Here t is taken as the exact rational
+    value of the double, the eliminants are specialised exactly (sympy), their roots found
+    by ``mpmath.polyroots`` and each point polished by ``mpmath.findroot``.
+    """
+    import mpmath as mp
+
+    d = quadruple_pair_derivation()
+    _, _, q, _, t, X = d["symbols"]
+    tr = sp.Rational(tv)
+    f = _mp_functions()
+    out: list[Candidate] = []
+    with mp.workdps(60):
+        tm_ = mp.mpf(tr.p) / tr.q
+        for kind, R, G in (("A", d["RA"], "Oq"), ("B", d["RB"], "g2")):
+            coeffs = [mp.mpf(c.p) / c.q for c in sp.Poly(R.subs(t, tr), X).all_coeffs()]
+            try:
+                roots = mp.polyroots(coeffs, maxsteps=400, extraprec=400)
+            except mp.libmp.NoConvergence:  # pragma: no cover - not seen in practice
+                continue
+            found: list[Any] = []
+            for r in roots:
+                if mp.re(r) <= 0 or abs(mp.im(r)) > mp.mpf(10) ** -30 * abs(r):
+                    continue
+                Xr = mp.re(r)
+                qpoly = sp.Poly(d[G].subs({t: tr}), q)
+                qc = [sp.lambdify(X, c, "mpmath")(Xr) if c.free_symbols else mp.mpf(
+                    sp.Rational(c).p) / sp.Rational(c).q for c in qpoly.all_coeffs()]
+                qs = [mp.re(w) for w in mp.polyroots(qc, maxsteps=200, extraprec=200)
+                      if abs(mp.im(w)) < mp.mpf(10) ** -20]
+                if not qs:
+                    continue
+                q0 = min(qs, key=lambda w: abs(f["O"](Xr, w, tm_)))
+                try:
+                    Xs, qs_ = mp.findroot(lambda a, b: (f["O"](a, b, tm_), f[G](a, b, tm_)),
+                                          (Xr, q0))
+                except (ValueError, ZeroDivisionError):
+                    Xs, qs_ = Xr, q0
+                if any(abs(Xs - X1) < mp.mpf(10) ** -40 for X1 in found):
+                    continue
+                found.append(Xs)
+                h1 = f["h1"](Xs, qs_, tm_)
+                g2 = f["g2"](Xs, qs_, tm_)
+                zv = f["z"](Xs, qs_, tm_) if h1 != 0 else -mp.inf
+                feasible = qs_ > Xs and h1 > 0 and (g2 <= 0 if kind == "A" else True)
+                out.append(Candidate(kind, float(Xs), float(qs_), float(zv), float(g2),
+                                     float(h1), bool(feasible)))
     return out
 
 
