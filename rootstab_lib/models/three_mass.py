@@ -574,8 +574,9 @@ def _candidates_mp(tv: float) -> list[Candidate]:
                     continue
                 q0 = min(qs, key=lambda w: abs(f["O"](Xr, w, tm_)))
                 try:
-                    Xs, qs_ = mp.findroot(lambda a, b: (f["O"](a, b, tm_), f[G](a, b, tm_)),
-                                          (Xr, q0))
+                    gG = f[G]
+                    Xs, qs_ = mp.findroot(
+                        lambda a, b, gG=gG: (f["O"](a, b, tm_), gG(a, b, tm_)), (Xr, q0))
                 except (ValueError, ZeroDivisionError):
                     Xs, qs_ = Xr, q0
                 if any(abs(Xs - X1) < mp.mpf(10) ** -40 for X1 in found):
