@@ -737,3 +737,40 @@ def test_module_doctests_pass():
 
     res = doctest.testmod(P, optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
     assert res.attempted > 30 and res.failed == 0
+
+
+@given(int_polys, st.fractions(Fraction(1, 5), 5, max_denominator=6), st.sampled_from([1, -2, 3]))
+def test_property_counts_are_invariant_under_scalings_and_swap_under_reflection(a, lam, c):
+    """f(lam p) (roots z/lam, lam > 0) and c f(p) keep the counts; f(-p) swaps left and right."""
+    n = len(a) - 1
+    rc = root_counts(a)
+    lam_q = sympy.Rational(lam.numerator, lam.denominator)
+    scaled = [c * x * lam_q ** (n - i) for i, x in enumerate(a)]
+    assert root_counts(scaled) == rc
+    assert is_hurwitz(scaled) == is_hurwitz(a)
+    reflected = [x * (-1) ** (n - i) for i, x in enumerate(a)]
+    rr = root_counts(reflected)
+    assert (rr.left, rr.axis, rr.right) == (rc.right, rc.axis, rc.left)
+    assert routh_table(reflected).sign_changes == rc.left
+
+
+def test_hurwitz_determinants_third_order_vyshnegradsky():
+    """a0 p^3 + a1 p^2 + a2 p + a3: Delta_2 = a1 a2 - a0 a3 (Vyshnegradsky's condition)."""
+    a0, a1, a2, a3 = sympy.symbols("a0:4", positive=True)
+    d = hurwitz_determinants([a0, a1, a2, a3])
+    assert d[0] == a1
+    assert sympy.expand(d[1] - (a1 * a2 - a0 * a3)) == 0
+    assert sympy.expand(d[2] - a3 * (a1 * a2 - a0 * a3)) == 0
+    col = routh_table([a0, a1, a2, a3]).first_column
+    assert sympy.simplify(col[2] - d[1] / d[0]) == 0
+
+
+def test_routh_symbolic_zero_pivot_uses_epsilon():
+    t = routh_table([1, 0, k, 1])  # p^3 + k p + 1: a1 = 0
+    assert t.zero_pivots == [1]
+    assert t.rows[1][0] == EPS
+    assert sympy.limit(t.rows[2][0], EPS, 0, "+") == -sympy.oo
+    # at a numeric k the numeric table agrees with the symbolic one
+    tk = routh_table([1, 0, 2, 1])
+    assert [sympy.simplify(x.subs(k, 2) - y) for x, y in
+            zip(t.first_column, tk.first_column, strict=True)] == [0, 0, 0, 0]
