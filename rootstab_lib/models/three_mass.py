@@ -65,6 +65,7 @@ __all__ = [
     "controller_scales",
     "direct_minimisation",
     "worked_example",
+    "refine_optimum",
     "oval_curves",
     "abscissa_curve",
     "t_widget_frame",
@@ -644,6 +645,44 @@ def optimal_normalised(t: float) -> NormalisedOptimum:
     z = x if best.kind == "B" else best.z
     return NormalisedOptimum(tv, 1 if best.kind == "B" else 2, best.X, best.q, x, y, z,
                              _F_coeffs(x, best.q, z), tuple(cands))
+
+
+def refine_optimum(t: Any, dps: int = 50) -> dict[str, Any]:
+    """The optimum of :func:`optimal_normalised` to ``dps`` digits (mpmath).
+
+    ``t`` may be a float or an exact rational (``sympy.Rational``/``Fraction``).  Newton's
+    method (``mpmath.findroot``) on O = Oq = 0 (case 2) or O = g2 = 0 (case 1) from the
+    double-precision point; returns mpf values ``X, q, x, y, z`` and the coefficient list
+    ``F`` of :math:`(S-z)(S^2-2xS+q)^4` (highest first), and ``case``.
+
+    Examples
+    --------
+    >>> r = refine_optimum(sp.Rational(6, 25), dps=30)
+    >>> r["case"], str(r["x"])[:14]
+    (2, '-0.15215812773')
+    """
+    import mpmath as mp
+
+    if not isinstance(dps, int) or dps < 15:
+        raise ValueError("dps: must be an integer >= 15")
+    tr = sp.Rational(t)
+    opt = optimal_normalised(float(tr))
+    f = _mp_functions()
+    G = f["Oq"] if opt.case == 2 else f["g2"]
+    with mp.workdps(dps + 10):
+        tm_ = mp.mpf(tr.p) / tr.q
+        Xs, qs = mp.findroot(lambda a, b: (f["O"](a, b, tm_), G(a, b, tm_)), (opt.X, opt.q))
+        x = -mp.sqrt(Xs)
+        y = mp.sqrt(qs - Xs)
+        z = x if opt.case == 1 else f["z"](Xs, qs, tm_)
+        F = [mp.mpf(1), -z]
+        quad = [mp.mpf(1), -2 * x, qs]
+        for _ in range(4):
+            F = [sum(F[i] * quad[k - i] for i in range(len(F)) if 0 <= k - i < 3)
+                 for k in range(len(F) + 2)]
+    with mp.workdps(dps):
+        return {"case": opt.case, "X": +Xs, "q": +qs, "x": +x, "y": +y, "z": +z,
+                "F": [+c for c in F], "t": tr}
 
 
 @functools.lru_cache(maxsize=4)
