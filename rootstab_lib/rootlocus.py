@@ -1100,8 +1100,10 @@ class RootLocus:
             raise ValueError("rho_values: empty")
         if not np.all(np.isfinite(rho)):
             raise ValueError("rho_values: must be finite")
-        n, _ = self.degrees
-        roots = _batch_roots(self._coeff_matrix(rho), n)
+        n, m = self.degrees
+        # size of the terms of the leading coefficient a0 + ρ b0 (ρ b0 only for class [n; n])
+        lead_scale = abs(self._af[0]) + (np.abs(rho) * abs(self._bf[0]) if m == n else 0.0)
+        roots = _batch_roots(self._coeff_matrix(rho), n, lead_scale * np.ones_like(rho))
         out = np.empty_like(roots)
         out[0] = _sort_nan_last(roots[0])
         prev = out[0]
@@ -1122,16 +1124,17 @@ def _sort_nan_last(r: np.ndarray) -> np.ndarray:
     return r[np.argsort(key, kind="stable")]
 
 
-def _batch_roots(C: np.ndarray, n: int) -> np.ndarray:
+def _batch_roots(C: np.ndarray, n: int, lead_scale: np.ndarray) -> np.ndarray:
     """Roots of many degree-n polynomials (rows of C, highest first) via batched companions.
 
-    A row whose leading coefficient is negligible (below 1e-13 of the row's scale) loses its
-    largest root(s): its companion is built for the lower degree and the lost roots are nan.
+    A row whose leading coefficient is lost to cancellation (below 1e-13 of ``lead_scale``,
+    the size of the terms it is the sum of) has dropped degree: the companion is built for
+    the lower degree and the lost root(s), gone to infinity, are nan.
     """
     K = C.shape[0]
     out = np.full((K, n), np.nan + 1j * np.nan, dtype=complex)
     scale = np.max(np.abs(C), axis=1)
-    lead_ok = np.abs(C[:, 0]) > 1e-13 * scale
+    lead_ok = np.abs(C[:, 0]) > 1e-13 * lead_scale
     if np.any(lead_ok):
         Cn = C[lead_ok]
         comp = np.zeros((Cn.shape[0], n, n))

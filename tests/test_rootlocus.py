@@ -471,8 +471,9 @@ def test_property_positive_critical_rho_match_control_stability_margins(fam) -> 
                                                    strict=True)
               if np.isfinite(g) and g > 0 and w > 1e-9]
     for w, g in theirs:
-        assert any(abs(pt.omega - w) <= 1e-6 * max(1, w) and abs(pt.rho - g) <= 1e-6 * abs(g)
-                   for pt in pts), (w, g, pts)
+        # (an absolute 1e-12 too: a pole of G on the axis gives gm ≈ 1e-17 for our ρ_k = 0)
+        assert any(abs(pt.omega - w) <= 1e-6 * max(1, w)
+                   and abs(pt.rho - g) <= 1e-6 * abs(g) + 1e-12 for pt in pts), (w, g, pts)
     # the converse, skipping crossings at a zero of num on the axis
     for pt in pts:
         if pt.rho > 0:
