@@ -818,8 +818,8 @@ def stabilisable_strip(params: RobotParams) -> Strip:
     return Strip(w=w, s_plus=s, u0=p.u0)
 
 
-def min_control_amplitude(params: RobotParams, x0: Any, horizon: float = 8.0,
-                          n_steps: int = 400) -> float:
+def min_control_amplitude(params: RobotParams, x0: Any, horizon: float = 16.0,
+                          n_steps: int = 800) -> float:
     r"""Smallest :math:`\max|u|` of a piecewise-constant voltage that brings ``x0`` to 0 exactly.
 
     A linear program (``scipy.optimize.linprog``, HiGHS) on the zero-order-hold discretisation
