@@ -812,22 +812,26 @@ class RootLocus:
         self._cache["fixed"] = sorted(fixed)
         return pts
 
+    def _uv_float(self) -> tuple[np.ndarray, ...]:
+        """Ascending float coefficients of U_a, V_a, U_b, V_b (module docstring), cached."""
+        if "uv" not in self._cache:
+
+            def uv(c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+                r = c[::-1]  # ascending powers of p
+                u = r[0::2].copy()
+                u[1::2] *= -1
+                v = r[1::2].copy()
+                v[1::2] *= -1
+                return u, (v if v.size else np.zeros(1))
+
+            self._cache["uv"] = (*uv(self._af), *uv(self._bf))
+        return self._cache["uv"]
+
     def _t_float(self) -> np.ndarray:
         """Ascending float coefficients of T (from the exact T if the family is exact)."""
         if self._exact:
             return np.array([float(v) for v in _t_ascending(self._a, self._b)], dtype=float)
-        a, b = self._af, self._bf
-
-        def uv(c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-            r = c[::-1]  # ascending powers of p
-            u = r[0::2].copy()
-            u[1::2] *= -1
-            v = r[1::2].copy()
-            v[1::2] *= -1
-            return u, (v if v.size else np.zeros(1))
-
-        Ua, Va = uv(a)
-        Ub, Vb = uv(b)
+        Ua, Va, Ub, Vb = self._uv_float()
         t1, t2 = np.convolve(Ua, Vb), np.convolve(Ub, Va)
         L = max(t1.size, t2.size)
         t = np.zeros(L)
@@ -847,40 +851,47 @@ class RootLocus:
                 "phi, psi: T(x) vanishes identically (Phi/Psi is an even function of p); the "
                 "crossings of the imaginary axis form a continuum"
             )
-        if t.size > 1:
-            td = t[::-1]
-            f = td.size - 1
-            comp = np.zeros((f, f))
-            comp[0, :] = -td[1:] / td[0]
-            comp[np.arange(1, f), np.arange(f - 1)] = 1.0
-            z = np.linalg.eigvals(comp)
-            keep = (np.abs(z.imag) <= 1e-7 * np.abs(z)) & (z.real > 0)
-            x = z.real[keep]
-            if x.size:
-                # one Newton step on T polishes the eigenvalue roots (quadratic convergence)
-                d = np.polyval(td[:-1] * np.arange(f, 0, -1), x)
-                with np.errstate(divide="ignore", invalid="ignore"):
-                    xn = x - np.polyval(td, x) / d
-                x = np.where((xn > 0) & np.isfinite(xn), xn, x)
-                x.sort()
-                # a double root of T (a tangency) comes out as two nearly equal roots
-                x = x[np.concatenate(([True], np.diff(x) > 1e-9 * x[1:]))]
-                w = np.sqrt(x)
-                jw = 1j * w
-                Phi = np.polyval(a, jw)
-                Psi = np.polyval(b, jw)
-                sa, sb = np.polyval(np.abs(a), w), np.polyval(np.abs(b), w)
-                ok = np.abs(Psi) > 1e-13 * sb
-                # Φ(jω) ≈ Ψ(jω) ≈ 0: a root common to the whole family (a double root of T,
-                # found only to ~sqrt(eps)); it belongs to no particular ρ
-                ok &= ~((np.abs(Psi) <= 1e-6 * sb) & (np.abs(Phi) <= 1e-6 * sa))
-                with np.errstate(divide="ignore", invalid="ignore"):
-                    rho = -(Phi * Psi.conj()).real / (Psi.real**2 + Psi.imag**2)
-                pts.extend(
-                    CriticalPoint(wi, ri)
-                    for wi, ri, oi in zip(w.tolist(), rho.tolist(), ok.tolist(), strict=True)
-                    if oi
-                )
+        if t.size < 2:
+            return pts
+        f = t.size - 1
+        comp = np.zeros((f, f))
+        comp[0, :] = -t[-2::-1] / t[-1]
+        comp[np.arange(1, f), np.arange(f - 1)] = 1.0
+        z = np.linalg.eigvals(comp)
+        x = z.real[(np.abs(z.imag) <= 1e-7 * np.abs(z)) & (z.real > 0)]
+        if not x.size:
+            return pts
+        Ua, Va, Ub, Vb = self._uv_float()
+        K = max(t.size, Ua.size, Va.size, Ub.size, Vb.size)
+        # one Newton step on T polishes the eigenvalue roots (quadratic convergence)
+        P = x[:, None] ** np.arange(K)
+        dt = t[1:] * np.arange(1, t.size)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            xn = x - (P[:, : t.size] @ t) / (P[:, : dt.size] @ dt)
+        x = np.where((xn > 0) & np.isfinite(xn), xn, x)
+        x.sort()
+        # a double root of T (a tangency) comes out as two nearly equal roots
+        x = x[np.concatenate(([True], np.diff(x) > 1e-9 * x[1:]))]
+        P = x[:, None] ** np.arange(K)
+        w = np.sqrt(x)
+        ua, va = P[:, : Ua.size] @ Ua, P[:, : Va.size] @ Va
+        ub, vb = P[:, : Ub.size] @ Ub, P[:, : Vb.size] @ Vb
+        psi2 = ub * ub + x * vb * vb  # |Ψ(jω)|²
+        sa = P[:, : Ua.size] @ np.abs(Ua) + w * (P[:, : Va.size] @ np.abs(Va))
+        sb = P[:, : Ub.size] @ np.abs(Ub) + w * (P[:, : Vb.size] @ np.abs(Vb))
+        phi_abs = np.sqrt(ua * ua + x * va * va)
+        psi_abs = np.sqrt(psi2)
+        ok = psi_abs > 1e-13 * sb
+        # Φ(jω) ≈ Ψ(jω) ≈ 0: a root common to the whole family (a double root of T,
+        # found only to ~sqrt(eps)); it belongs to no particular ρ
+        ok &= ~((psi_abs <= 1e-6 * sb) & (phi_abs <= 1e-6 * sa))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            rho = -(ua * ub + x * va * vb) / psi2  # −Re(Φ conj Ψ)/|Ψ|²
+        pts.extend(
+            CriticalPoint(wi, ri)
+            for wi, ri, oi in zip(w.tolist(), rho.tolist(), ok.tolist(), strict=True)
+            if oi
+        )
         return pts
 
     # ---------------------------------------------------------------- stability
@@ -1163,27 +1174,23 @@ def _routh_float(c: list[float]) -> int:
     r0 = c[0::2]
     W = len(r0)
     r1 = c[1::2] + [0.0] * (W - len(c[1::2]))
-    m1 = [abs(v) for v in r1]
+    m1 = abs(r1[0])  # size of the terms the pivot was computed from
     positive = c[0] > 0
     for _ in range(L - 1):
         piv = r1[0]
-        if abs(piv) <= 1e-9 * m1[0]:
+        if abs(piv) <= 1e-9 * m1:
             return -1
         if (piv > 0) != positive:
             return 0
         f = r0[0] / piv
-        new = [0.0] * W
-        nm = [0.0] * W
-        for j in range(W - 1):
-            u = r0[j + 1]
-            v = f * r1[j + 1]
-            new[j] = u - v
-            nm[j] = abs(u) + abs(v)
-        r0, r1, m1 = r1, new, nm
+        new = [r0[j + 1] - f * r1[j + 1] for j in range(W - 1)]
+        new.append(0.0)
+        m1 = abs(r0[1]) + abs(f * r1[1]) if W > 1 else 0.0
+        r0, r1 = r1, new
     return 1
 
 
-def _tf_coeffs(G: Any) -> tuple[list[float], list[float]]:
+def _tf_coeffs(G: Any) -> tuple[np.ndarray, np.ndarray]:
     """(den, num) coefficient lists of a continuous-time SISO python-control TF."""
     if getattr(G, "ninputs", 1) != 1 or getattr(G, "noutputs", 1) != 1:
         raise ValueError("G: only SISO transfer functions define a family den + rho*num")
@@ -1195,12 +1202,12 @@ def _tf_coeffs(G: Any) -> tuple[list[float], list[float]]:
     for name, arr in (("G (numerator)", num), ("G (denominator)", den)):
         if not np.all(np.isfinite(arr)):
             raise ValueError(f"{name}: coefficients must be finite")
-    num = np.trim_zeros(num, "f")
-    den = np.trim_zeros(den, "f")
+    num = num[np.argmax(num != 0):] if np.any(num) else num[:0]
+    den = den[np.argmax(den != 0):] if np.any(den) else den[:0]
     if num.size == 0:
         raise ValueError("G (numerator): G is identically zero")
     if den.size == 0:
         raise ValueError("G (denominator): identically zero")
     if num.size > den.size:
         raise ValueError("G: improper transfer function (deg num > deg den)")
-    return [float(v) for v in den], [float(v) for v in num]
+    return den.astype(float), num.astype(float)
