@@ -38,6 +38,30 @@ Equivalently :math:`\Phi(p)\Psi(-p) - \Phi(-p)\Psi(p) = -2p\,T(-p^2)`.  Expandin
 the index of *b* as :math:`(m+i)-(2i+1)`, independent of *j* — a misprint (see
 :func:`critical_frequency_coefficients`).  The paper's Tables 3 and 4 list :math:`-T` for some
 classes (e.g. [3; 2]): a normalisation, not an error, since only the roots matter.
+``critical_frequency_polynomial(monic=True)`` divides by the leading coefficient, which is
+the normalisation of the paper's eq. (16).
+
+Degree (the paper's eq. (11)): :math:`f = \lfloor (n+m-1)/2 \rfloor` generically; for even
+:math:`n+m` the leading coefficient is :math:`\pm(a_0b_1 - a_1b_0)` and may vanish
+(:func:`critical_frequency_degree`).
+
+Critical points, stability intervals
+------------------------------------
+ω = 0 is a crossing iff :math:`F(0) = a_n + \rho b_m = 0` (eq. (7)); ω > 0 crossings are the
+positive roots of T with ρ from eq. (6)/(9) (:meth:`RootLocus.critical_points`).  For class
+[n; n] a root also passes through infinity at :math:`\rho = -a_0/b_0`
+(:meth:`RootLocus.infinity_crossing`).  Between consecutive such values of ρ the number of
+right-half-plane roots is constant, so one exact Routh test at a rational ρ inside each piece
+decides it (:meth:`RootLocus.stability_intervals`).
+
+Exact and float paths
+---------------------
+Exact input (ints, ``Fraction``, sympy Rationals) is handled in rational arithmetic with sympy
+(factorisation of T, exact real-root isolation, ``CRootOf``, resultants for the minimal
+polynomial of each :math:`\rho_k`); results carry exact algebraic values and float views.
+Float input — or ``exact=False`` on the methods — uses a numpy path (companion eigenvalues,
+one Newton step, vectorised evaluation, a float Routh test with an eigenvalue fallback), about
+two orders of magnitude faster (see ``benchmarks/bench_rootlocus.py``).
 
 Examples
 --------
@@ -652,6 +676,8 @@ class RootLocus:
         >>> RootLocus([1, 3, 2, 0], [1, 5]).critical_frequency_polynomial()   # д): x = 5
         [2, -10]
         """
+        if not isinstance(monic, bool | np.bool_):
+            raise TypeError(f"monic: must be a bool, got {type(monic).__name__}")
         t = _t_ascending(self._a, self._b)
         if not self._exact:
             t = [float(v) for v in t]
@@ -720,13 +746,20 @@ class RootLocus:
         >>> RootLocus([1.0, 6, 11, 6], [1, 0]).critical_points()
         [CriticalPoint(omega=1.0, rho=-10.0)]
         """
-        use_exact = self._exact if exact is None else bool(exact)
-        if use_exact and not self._exact:
-            raise ValueError("exact: this is a float family; build it with exact=True")
+        use_exact = self._use_exact(exact)
         key = f"cp{use_exact}"
         if key not in self._cache:
             self._cache[key] = self._critical_exact() if use_exact else self._critical_float()
         return list(self._cache[key])
+
+    def _use_exact(self, exact: Any) -> bool:
+        if exact is None:
+            return self._exact
+        if not isinstance(exact, bool | np.bool_):
+            raise TypeError(f"exact: must be a bool or None, got {type(exact).__name__}")
+        if exact and not self._exact:
+            raise ValueError("exact: this is a float family; build it with exact=True")
+        return bool(exact)
 
     @property
     def fixed_axis_frequencies(self) -> list[float]:
@@ -885,8 +918,11 @@ class RootLocus:
         # Φ(jω) ≈ Ψ(jω) ≈ 0: a root common to the whole family (a double root of T,
         # found only to ~sqrt(eps)); it belongs to no particular ρ
         ok &= ~((psi_abs <= 1e-6 * sb) & (phi_abs <= 1e-6 * sa))
-        with np.errstate(divide="ignore", invalid="ignore"):
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             rho = -(ua * ub + x * va * vb) / psi2  # −Re(Φ conj Ψ)/|Ψ|²
+            # safety net: F(jω) must vanish to rounding (real and imaginary part)
+            resid = np.hypot(ua + rho * ub, w * (va + rho * vb))
+            ok &= np.isfinite(rho) & (resid <= 1e-8 * (sa + np.abs(rho) * sb))
         pts.extend(
             CriticalPoint(wi, ri)
             for wi, ri, oi in zip(w.tolist(), rho.tolist(), ok.tolist(), strict=True)
@@ -969,9 +1005,7 @@ class RootLocus:
         (for ρ < −1 the root :math:`(1-\rho)/(1+\rho)` has come back from infinity into the
         left half-plane.)
         """
-        use_exact = self._exact if exact is None else bool(exact)
-        if use_exact and not self._exact:
-            raise ValueError("exact: this is a float family; build it with exact=True")
+        use_exact = self._use_exact(exact)
         key = f"si{use_exact}"
         if key not in self._cache:
             self._cache[key] = self._intervals_exact() if use_exact else self._intervals_float()

@@ -461,15 +461,19 @@ def test_property_float_path_agrees_with_exact_path(fam) -> None:
 def test_property_positive_critical_rho_match_control_stability_margins(fam) -> None:
     """F = den + ρ num: every phase crossover of python-control (G(jω) real negative,
     gain margin gm) is a critical point with ρ_k = gm, and every critical point with ρ > 0,
-    ω > 0 is one of control's crossovers (to 1e-6: control finds them in floats)."""
+    ω > 0 is one of control's crossovers (to 1e-6: control finds them in floats).  Control's
+    entries at a zero of num on the axis (G = 0, "gm = ∞" returned as ~1e15) are skipped."""
     den, num = fam
     G = control.tf(num, den)
     rl = RootLocus.from_transfer_function(G, exact=True)
     pts = [pt for pt in _critical_or_skip(rl) if pt.omega > 0]
     gm, _pm, _sm, wpc, _wgc, _wms = control.stability_margins(G, returnall=True)
+    def num_vanishes(w: float) -> bool:  # a zero of G on the axis: control's gm ≈ 1e15 (= ∞)
+        return abs(np.polyval(num, 1j * w)) <= 1e-8 * np.polyval(np.abs(num), w)
+
     theirs = [(float(w), float(g)) for g, w in zip(np.atleast_1d(gm), np.atleast_1d(wpc),
                                                    strict=True)
-              if np.isfinite(g) and g > 0 and w > 1e-9]
+              if np.isfinite(g) and g > 0 and w > 1e-9 and not num_vanishes(w)]
     for w, g in theirs:
         # (an absolute 1e-12 too: a pole of G on the axis gives gm ≈ 1e-17 for our ρ_k = 0)
         assert any(abs(pt.omega - w) <= 1e-6 * max(1, w)
@@ -562,6 +566,9 @@ def test_exactness_is_kept() -> None:
     assert r.exact and all(isinstance(v, sp.Rational) for v in r.phi + r.psi)
     assert RootLocus(sp.Poly(sp.Symbol("p") ** 2 + 3, sp.Symbol("p")), [1]).exact
     assert RootLocus(np.array([1, 2, 3]), np.array([1])).exact
+    p = sp.Symbol("p")
+    rl = RootLocus(p**3 + 6 * p**2 + 11 * p + 6, p)  # sympy expressions, case а)
+    assert rl.degrees == (3, 1) and rl.critical_points()[0].rho_exact == -10
     f = RootLocus([1.0, 2, 3], [1])
     assert not f.exact and all(isinstance(v, float) for v in f.phi)
     e = RootLocus([1.0, 0.5, 3], [1], exact=True)  # floats as exact binary rationals
@@ -661,6 +668,10 @@ def test_bad_input_other_arguments() -> None:
     with pytest.raises(TypeError, match="exact"):
         RootLocus([1, 2], [1], exact="yes")
     f = RootLocus([1.0, 2.0], [1.0])
+    with pytest.raises(TypeError, match="exact"):
+        f.critical_points(exact="no")
+    with pytest.raises(TypeError, match="exact"):
+        f.stability_intervals(exact=1)
     with pytest.raises(ValueError, match="exact"):
         f.critical_points(exact=True)
     with pytest.raises(ValueError, match="exact"):
@@ -675,6 +686,8 @@ def test_bad_input_other_arguments() -> None:
                      (["a"], TypeError), ([np.inf], ValueError)]:
         with pytest.raises(exc, match="rho_values"):
             rl.branches(bad)
+    with pytest.raises(TypeError, match="monic"):
+        rl.critical_frequency_polynomial(monic="yes")
     with pytest.raises(ValueError, match="sign"):
         rl.asymptotes().degrees(0)
     with pytest.raises(TypeError, match="TransferFunction"):
