@@ -297,6 +297,9 @@ def test_golubev_relay_law_reaches_origin():
         # a point of (5.12): z = xi + xi'/sqrt(mu2) strictly between ubp and ubm
         z = ubp + frac * (ubm - ubp)
         assert _relay_run(mu2, um, up, xi0, (z - xi0) * s)
+        assert br.relay_trajectory(mu2, um, up, xi0, (z - xi0) * s)[2]
+    # just outside (5.12) the same law fails
+    assert not br.relay_trajectory(mu2, um, up, 0.0, (ubm + 0.01) * s)[2]
 
 
 def test_golubev_relay_nonstabilisable_cases():

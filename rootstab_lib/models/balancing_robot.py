@@ -92,6 +92,7 @@ __all__ = [
     "phi_ddot_consistency",
     "beta_prescribed_alpha",
     "maneuver_increment",
+    "relay_trajectory",
     "camera_ratio",
     "flywheel_offset_speed",
     "gains_frame",
@@ -1123,6 +1124,49 @@ def maneuver_increment(params: RobotParams, alpha0: float, omega: float,
     p = _check_params(params)
     return (-2 * alpha0 / (4 * p.c + p.e) * (p.g * p.c / (p.R * omega ** 2) + 2 * p.kappa + p.e)
             + math.pi * beta_dot0 / omega)
+
+
+def relay_trajectory(mu2: float, u_minus: float, u_plus: float, xi0: float, xi_dot0: float,
+                     t_final: float = 6.0, dt: float = 2e-4,
+                     stop: float = 2e-3) -> tuple[np.ndarray, np.ndarray, bool]:
+    r"""The relay law after (5.13) for :math:`\ddot\xi - \mu_2\xi = u`, :math:`u_-\le u\le u_+`.
+
+    Switching line :math:`\dot\xi_s(\xi) = \sigma_-` for :math:`\xi<0`, :math:`-\sigma_+`
+    for :math:`\xi\ge0`, :math:`\sigma_\pm = \{\mu_2[(\xi-\bar u_\pm)^2 - \bar
+    u_\pm^2]\}^{1/2}`, :math:`\bar u_\pm = -u_\pm/\mu_2`; :math:`u = u_+` below it (and on
+    its lower branch), :math:`u_-` above — with the *current* :math:`\xi` (the paper prints
+    :math:`\xi_0`).  Semi-implicit Euler with step ``dt``; stops when
+    :math:`|\xi| <` ``stop`` and :math:`|\dot\xi| < 10\,`\ ``stop``.
+    Returns ``(xi, xi_dot, reached)``.
+    """
+    mu2, um, up = (_num(n, v) for n, v in (("mu2", mu2), ("u_minus", u_minus),
+                                             ("u_plus", u_plus)))
+    if not (mu2 > 0 and um < 0 < up):
+        raise ValueError("mu2 > 0 and u_minus < 0 < u_plus required")
+    ubm, ubp = -um / mu2, -up / mu2
+    xi, xid = _num("xi0", xi0), _num("xi_dot0", xi_dot0)
+    n = int(_num("t_final", t_final) / dt)
+    xs, xds = [xi], [xid]
+    reached = False
+    for i in range(n):
+        if xi < 0:
+            sw = math.sqrt(max(mu2 * ((xi - ubm) ** 2 - ubm ** 2), 0.0))
+        else:
+            sw = -math.sqrt(max(mu2 * ((xi - ubp) ** 2 - ubp ** 2), 0.0))
+        u = up if (xid < sw or (xid == sw and sw < 0)) else um
+        xid += (mu2 * xi + u) * dt
+        xi += xid * dt
+        if i % 10 == 0:
+            xs.append(xi)
+            xds.append(xid)
+        if abs(xi) < stop and abs(xid) < 10 * stop:
+            reached = True
+            break
+        if abs(xi) > 1e3:
+            break
+    xs.append(xi)
+    xds.append(xid)
+    return np.array(xs), np.array(xds), reached
 
 
 # ----------------------------------------------------------------------------------------------
