@@ -131,7 +131,8 @@ def root_locus_figure(
     r"""Root locus of :math:`F = \Phi + \rho\Psi` for both signs of ρ (Bendrikov 1971, Fig. 1-4).
 
     Draws the branches for ρ > 0 (solid, first colour; negative feedback) and ρ < 0 (dashed,
-    second colour), the poles (roots of Φ, ×) and zeros (roots of Ψ, ○), the asymptotes for
+    second colour), the poles (roots of Φ, the paper's initial points, ×) and zeros (roots of
+    Ψ, limit points, ○), the asymptotes for
     both signs from the centre :math:`a^*` (eqs. (3), (4); thin lines), and the critical points
     :math:`\pm j\omega_k` annotated with :math:`\omega_k` and :math:`\rho_k` (eqs. (5)-(9)).
     The branches are :meth:`RootLocus.branches` on :func:`root_locus_gains`.
@@ -196,10 +197,10 @@ def root_locus_figure(
             ax.plot(br[:, k].real, br[:, k].imag, style, color=colour, lw=1.3,
                     label=label if k == 0 else None)
     ax.plot(poles.real, poles.imag, "x", color="black", ms=8, mew=2, ls="none",
-            label="poles (Φ = 0)")
+            label="initial points (Φ = 0)")
     if zeros.size:
         ax.plot(zeros.real, zeros.imag, "o", mfc="none", mec="black", ms=8, mew=1.5, ls="none",
-                label="zeros (Ψ = 0)")
+                label="limit points (Ψ = 0)")
     axis_pts = [1j * pt.omega for pt in pts] + [-1j * pt.omega for pt in pts]
     feats = np.concatenate([poles, zeros, np.array(axis_pts, dtype=complex)])
     asy = rl.asymptotes()
@@ -245,6 +246,8 @@ def _annotate_critical(ax: Any, pts: list[Any], box: tuple[float, ...], inline: 
         last = {1: -math.inf, -1: -math.inf}
         gap = 0.09 * (y1 - y0)
         for pt in pts:
+            if not y0 <= pt.omega <= y1:
+                continue  # outside the visible window (user limits)
             side = 1 if pt.omega - last[1] >= gap else -1
             y_text = max(pt.omega, last[side] + gap)
             last[side] = y_text
