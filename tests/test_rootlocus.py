@@ -454,6 +454,34 @@ def test_property_float_path_agrees_with_exact_path(fam) -> None:
             assert v == pytest.approx(u, rel=1e-9, abs=1e-9)
 
 
+@settings(max_examples=40, deadline=None, derandomize=True)
+@given(int_family(), st.lists(st.fractions(-20, 20, max_denominator=50), min_size=1, max_size=4))
+def test_property_branches_and_rhp_count_match_numpy(fam, rhos) -> None:
+    """branches() rows are the roots of F (as multisets, vs numpy.roots per ρ), and the exact
+    rhp_count/is_stable agree with the eigenvalues wherever no root is within 1e-6 of the axis."""
+    phi, psi = fam
+    rl = RootLocus(phi, psi)
+    n, m = rl.degrees
+    grid = np.array(sorted(float(r) for r in rhos))
+    br = rl.branches(grid)
+    b = np.concatenate([np.zeros(n - m), np.array(psi, float)])
+    for r, row, r_exact in zip(grid, br, sorted(rhos), strict=True):
+        c = np.array(phi, float) + r * b
+        if c[0] == 0:  # degree drop: one root gone to infinity
+            assert np.isnan(row).sum() >= 1
+            continue
+        z = np.roots(c)
+        scale = 1.0 + np.max(np.abs(z))
+        # multiple roots are ill-conditioned (error ~ eps^(1/k)): every root of one set is
+        # within 1e-4 of the root scale of a root of the other
+        d = np.abs(np.sort_complex(row)[:, None] - z[None, :])
+        assert np.all(d.min(axis=1) <= 1e-4 * scale), (r, row, z)
+        assert np.all(d.min(axis=0) <= 1e-4 * scale), (r, row, z)
+        if np.min(np.abs(z.real)) > 1e-6 * scale:
+            assert rl.rhp_count(r_exact) == int(np.sum(z.real > 0))
+            assert rl.is_stable(r_exact) == bool(np.all(z.real < 0))
+
+
 @pytest.mark.filterwarnings("ignore::RuntimeWarning")  # raised inside control.margins
 @settings(max_examples=80, deadline=None, derandomize=True,
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
