@@ -234,6 +234,22 @@ def _to_fraction(v: Any) -> Fraction:
     return Fraction(int(v.p), int(v.q))
 
 
+def _identify(candidates: list[tuple[Any, mpmath.mpf]], value: mpmath.mpf) -> Any:
+    """The exact candidate (a root of ρ's minimal polynomial) equal to ``value``.
+
+    ``value`` is accurate to ~60 digits and the candidates' 20-digit approximations come from
+    exact isolating intervals; the nearest one is accepted if it is unambiguous (the runner-up
+    is 1e6 times farther), otherwise the candidates are re-evaluated to 60 digits.
+    """
+    for digits in (20, _DPS):
+        if digits == _DPS:
+            candidates = [(c, mpmath.mpf(str(sp.N(c, _DPS)))) for c, _ in candidates]
+        d = sorted((abs(v - value), i) for i, (_, v) in enumerate(candidates))
+        if d[1][0] > 1e6 * d[0][0]:
+            return candidates[d[0][1]][0]
+    return candidates[d[0][1]][0]
+
+
 def _mp(v: Any) -> mpmath.mpf:
     """An exact sympy Rational as an mpmath number at the working precision."""
     return mpmath.mpf(int(v.p)) / int(v.q)
@@ -781,6 +797,7 @@ class RootLocus:
         n, m = self.degrees
         pts: list[CriticalPoint] = []
         fixed: list[float] = []
+        numeric: dict[Any, mpmath.mpf] = self._cache.setdefault("numeric", {})
         if b[-1] != 0:
             r0 = -a[-1] / b[-1]
             pts.append(CriticalPoint(0.0, float(r0), sp.Integer(0), r0))
@@ -825,19 +842,15 @@ class RootLocus:
                 rho_vals = [(-M.nth(0) / M.nth(1), None)]
             else:
                 mroots = M.real_roots()
-                rho_vals = [(c, sp.N(c, _DPS)) for c in mroots]
+                rho_vals = [(c, mpmath.mpf(str(sp.N(c, 20)))) for c in mroots]
             with mpmath.workdps(_DPS):
                 for r in xs:
                     xv = mpmath.mpf(str(sp.N(r, _DPS)))
                     Av = mpmath.polyval([_mp(c) for c in A.all_coeffs()], xv)
                     Bv = mpmath.polyval([_mp(c) for c in B.all_coeffs()], xv)
                     rv = -Av / Bv
-                    if len(rho_vals) == 1:
-                        rho_exact = rho_vals[0][0]
-                    else:
-                        rho_exact = min(
-                            rho_vals, key=lambda c: abs(mpmath.mpf(str(c[1])) - rv)
-                        )[0]
+                    rho_exact = rho_vals[0][0] if len(rho_vals) == 1 else _identify(rho_vals, rv)
+                    numeric[rho_exact] = rv
                     pts.append(
                         CriticalPoint(float(mpmath.sqrt(xv)), float(rv), sp.sqrt(r), rho_exact)
                     )
@@ -946,8 +959,13 @@ class RootLocus:
         if use_exact:
             vals = [pt.rho_exact for pt in pts] + ([inf.rho_exact] if inf else [])
             with mpmath.workdps(_DPS):
+                numeric = self._cache.get("numeric", {})
                 keyed = sorted(
-                    ((mpmath.mpf(str(sp.N(v, _DPS))), v) for v in vals), key=lambda kv: kv[0]
+                    (
+                        (numeric[v] if v in numeric else mpmath.mpf(str(sp.N(v, _DPS))), v)
+                        for v in vals
+                    ),
+                    key=lambda kv: kv[0],
                 )
                 # equal algebraic numbers (e.g. two crossings at one rho) agree to ~_DPS digits;
                 # distinct ones of these small heights are separated by far more than 1e-40
