@@ -1,4 +1,4 @@
-r"""Manipulator with force feedback (Borovoy 1990): model, slopes, stable sets of the sensor stiffness.
+r"""Manipulator with force feedback (Borovoy 1990): model, slopes, stable sets of K.
 
 The mechanism (fig. 1 of Borovoy 1990): a rod of mass :math:`M` moves along :math:`x`, driven by
 a DC motor (rotor inertia :math:`J`) through an ideal gear (:math:`x = \rho\varphi`); the end
@@ -193,7 +193,7 @@ class ManipulatorParams:
 
 @dataclass(frozen=True)
 class Plant:
-    r"""The reduced constants of (1.7)–(1.8): :math:`J_1 > J_2 > 0`, :math:`\sigma, \beta, \tau > 0`.
+    r"""The reduced constants of (1.7)–(1.8): :math:`J_1 > J_2 > 0` and :math:`\sigma, \beta, \tau`.
 
     Every stability statement of Borovoy 1990 depends on the physical parameters only through
     these five numbers (and on the gains through :math:`\gamma_1, \gamma_2, \gamma_3`).  In time
@@ -342,8 +342,9 @@ def phi_psi(params: Any, gamma1: float, gamma2: float, gamma3: float
     exact.  The two trailing zeros of :math:`\Phi_5` are its factor :math:`\lambda^2`: at
     :math:`\nu = 0` the end effector is a free mass.
 
-    >>> phi_psi(Plant(2, 1, 1, 1, 1), 1, 1, 1)
-    ([1, Fraction(2, 1), Fraction(1, 1), Fraction(1, 1), 0, 0], [1, Fraction(3, 2), Fraction(1, 2), Fraction(1, 4)])
+    >>> phi, psi = phi_psi(Plant(2, 1, 1, 1, 1), 1, 1, 1)
+    >>> [str(c) for c in phi], [str(c) for c in psi]
+    (['1', '2', '1', '1', '0', '0'], ['1', '3/2', '1/2', '1/4'])
     """
     pl = _plant(params)
     _check_gammas(gamma1, gamma2, gamma3)
@@ -508,8 +509,8 @@ def thresholds(params: Any) -> dict[str, Any]:
 
     Exact (Fractions) for an exact plant.
 
-    >>> thresholds(Plant(2, 1, 1, 1, 1))
-    {'L0': Fraction(-1, 2), 'L1': Fraction(1, 6), 'L2': Fraction(1, 3), 'L3': Fraction(1, 1), 'T': Fraction(1, 1)}
+    >>> {k: str(v) for k, v in thresholds(Plant(2, 1, 1, 1, 1)).items()}
+    {'L0': '-1/2', 'L1': '1/6', 'L2': '1/3', 'L3': '1', 'T': '1'}
     """
     pl = _plant(params)
     F = Fraction if pl.exact else float
