@@ -1003,9 +1003,9 @@ class RootLocus:
         ----------
         exact : bool, optional
             Default: the family's mode.  ``False`` gives the fast float path (float
-            endpoints; pieces decided by a vectorised float Routh test with an eigenvalue
-            fallback when a pivot is lost to cancellation, i.e. below ``1e-9`` of the terms it
-            is computed from; the fallback applies the float rule of
+            endpoints; pieces decided by Stodola's sign condition and a float Routh test with
+            an eigenvalue fallback when a pivot is lost to cancellation, i.e. below ``1e-9``
+            of the terms it is computed from; the fallback applies the float rule of
             :func:`rootstab_lib.polynomials.is_hurwitz`, Re z < −1e-10 R).
 
         Returns
@@ -1083,7 +1083,11 @@ class RootLocus:
         """Float Routh test at many ρ (:func:`_routh_float`); eigenvalue fallback if unsure."""
         C = self._coeff_matrix(rho)
         ok = np.zeros(len(rho), dtype=bool)
-        for i, c in enumerate(C.tolist()):
+        # Stodola's necessary condition: a Hurwitz polynomial has all coefficients nonzero and
+        # of one sign, so only those rows need the Routh test
+        same_sign = np.all(C * np.sign(C[:, :1]) > 0, axis=1)
+        for i in np.nonzero(same_sign)[0].tolist():
+            c = C[i].tolist()
             v = _routh_float(c)
             if v < 0:
                 # the float rule of polynomials.is_hurwitz (Re z < -1e-10 R), by eigenvalues
