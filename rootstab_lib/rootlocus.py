@@ -782,27 +782,44 @@ class RootLocus:
         r"""Frequencies ω ≥ 0 with :math:`\Phi(j\omega) = \Psi(j\omega) = 0` (every ρ).
 
         A root common to Φ and Ψ on the imaginary axis belongs to every member of the family,
-        which is then never Hurwitz.  Exact families only are analysed (empty for floats).
+        which is then never Hurwitz.  Computed exactly: :math:`G = \gcd(\Phi, \Psi)`; p = 0
+        is such a root iff :math:`G(0) = 0`, and :math:`\pm j\omega`, ω > 0, iff
+        :math:`x = \omega^2 > 0` is a root of :math:`\gcd(U_G, V_G)` (both parts of
+        :math:`G(j\omega)` vanish).  Exact families only (empty for float families).
+
+        Examples
+        --------
+        >>> RootLocus([1, 1, 1, 1], [1, 0, 1]).fixed_axis_frequencies   # (p^2+1)(p+1), p^2+1
+        [1.0]
         """
         if not self._exact:
             return []
-        if _t_ascending(self._a, self._b):
-            self.critical_points()
-        elif self._a[-1] == 0 and self._b[-1] == 0:
-            return [0.0]
-        return list(self._cache.get("fixed", []))
+        if "fixed" not in self._cache:
+            G = sp.gcd(sp.Poly(self._a, _P, domain=sp.QQ), sp.Poly(self._b, _P, domain=sp.QQ))
+            g = G.all_coeffs()
+            out: list[float] = []
+            if len(g) > 1:
+                if g[-1] == 0:
+                    out.append(0.0)
+                Ug, Vg = _even_odd(g)
+                H = sp.gcd(sp.Poly(Ug[::-1], _X, domain=sp.QQ), sp.Poly(Vg[::-1], _X, domain=sp.QQ))
+                if H.degree() >= 1:
+                    out.extend(
+                        float(mpmath.sqrt(mpmath.mpf(str(sp.N(r, 30)))))
+                        for r in H.real_roots()
+                        if r.is_positive
+                    )
+            self._cache["fixed"] = sorted(set(out))
+        return list(self._cache["fixed"])
 
     def _critical_exact(self) -> list[CriticalPoint]:
         a, b = self._a, self._b
         n, m = self.degrees
         pts: list[CriticalPoint] = []
-        fixed: list[float] = []
         numeric: dict[Any, mpmath.mpf] = self._cache.setdefault("numeric", {})
         if b[-1] != 0:
             r0 = -a[-1] / b[-1]
             pts.append(CriticalPoint(0.0, float(r0), sp.Integer(0), r0))
-        elif a[-1] == 0:
-            fixed.append(0.0)
         t = _t_ascending(a, b)
         if not t:
             raise ValueError(
@@ -822,10 +839,8 @@ class RootLocus:
                 A, B = PUa, PUb
             elif not PVb.rem(q).is_zero:
                 A, B = PVa, PVb
-            else:  # Psi(j omega) = 0 on the roots of q
-                if PUa.rem(q).is_zero and PVa.rem(q).is_zero:
-                    fixed.extend(float(mpmath.sqrt(r.evalf(30))) for r in q.real_roots() if r > 0)
-                continue
+            else:  # Ψ(jω) = 0 on the roots of q: no finite ρ (or a root common to all ρ,
+                continue  # see fixed_axis_frequencies)
             xs = [r for r in q.real_roots() if r.is_positive]
             if not xs:
                 continue
@@ -855,7 +870,6 @@ class RootLocus:
                         CriticalPoint(float(mpmath.sqrt(xv)), float(rv), sp.sqrt(r), rho_exact)
                     )
         pts.sort(key=lambda pt: pt.omega)
-        self._cache["fixed"] = sorted(fixed)
         return pts
 
     def _uv_float(self) -> tuple[np.ndarray, ...]:

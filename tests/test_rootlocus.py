@@ -568,6 +568,13 @@ def test_common_root_on_the_axis() -> None:
     assert rl0.fixed_axis_frequencies == [0.0]
     assert rl0.stability_intervals() == []
     assert rl0.stability_intervals(exact=False) == []
+    # T ≡ 0 and Φ ∝ Ψ with roots ±j: F = (1 + 2ρ)(p^2 + 1), never Hurwitz
+    rl2 = RootLocus([1, 0, 1], [2, 0, 2])
+    assert rl2.fixed_axis_frequencies == [1.0] and rl2.stability_intervals() == []
+    # p^2 (p + 1) and p^2: the common root p = 0 (double), no ω > 0
+    assert RootLocus([1, 1, 0, 0], [1, 0, 0]).fixed_axis_frequencies == [0.0]
+    assert RootLocus([1, 3, 2], [1, 1]).fixed_axis_frequencies == []  # common root −1 only
+    assert RootLocus([1.0, 1.0, 1.0, 1.0], [1.0, 0.0, 1.0]).fixed_axis_frequencies == []
 
 
 def test_tangency_is_a_critical_point_and_splits_intervals() -> None:
