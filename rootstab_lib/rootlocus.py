@@ -742,7 +742,10 @@ class RootLocus:
         step, and :math:`\rho = -\mathrm{Re}(\Phi\bar\Psi)/|\Psi|^2` at :math:`j\omega`
         (the least-squares solution of the two real equations); frequencies where both
         :math:`|\Phi(j\omega)|` and :math:`|\Psi(j\omega)|` are below 1e-6 of their scale
-        are taken as a root common to the whole family and skipped.
+        are taken as a root common to the whole family and skipped.  Accuracy of the float
+        values: exact path correctly rounded; float path about 1e-15 relative for simple roots
+        of T (measured on [12; 0] against 50-digit mpmath), ~1e-8 at a double root (a
+        tangency), as for any float root finder.
 
         Parameters
         ----------
