@@ -669,7 +669,7 @@ def _intervals_text(intervals: Sequence[Any]) -> str:
     return "stable for " + " or ".join(parts)
 
 
-def _locus_traces(rl: Any, rho_max: float, n_pts: int = 120) -> list[dict[str, Any]]:
+def _locus_traces(rl: Any, rho_max: float, n_pts: int = 80) -> list[dict[str, Any]]:
     """Branches for ρ ≥ 0 (solid) and ρ ≤ 0 (dashed) as plotly line traces."""
     traces = []
     for sign, dash, nm in ((1.0, "solid", "ρ > 0"), (-1.0, "dash", "ρ < 0")):
@@ -678,6 +678,7 @@ def _locus_traces(rl: Any, rho_max: float, n_pts: int = 120) -> list[dict[str, A
         br = np.asarray(rl.branches(rhos))
         if br.shape[0] != len(rhos):
             br = br.T
+        br = np.round(br, 4)  # 4 decimals are plenty on screen and keep the page small
         for k in range(br.shape[1]):
             traces.append(line(br[:, k].real, br[:, k].imag, name=nm if k == 0 else "",
                                showlegend=k == 0, line={"dash": dash,
@@ -756,7 +757,7 @@ _SLIDER_SYSTEMS = ("ex32", "ex41")
 def _slider_base(key: str) -> tuple[list[dict[str, Any]], float]:
     rl = root_locus(key)
     rho_max = {"ex32": 6.0, "ex41": 3000.0}[key]
-    return _locus_traces(rl, rho_max, n_pts=150), rho_max
+    return _locus_traces(rl, rho_max, n_pts=90), rho_max
 
 
 def rho_slider_frame(system: str, rho: float) -> Frame:
@@ -943,3 +944,58 @@ def reproduce_printed() -> dict[str, float]:
     zero = [pt for pt in root_locus("ex32").critical_points() if pt.omega == 0]
     out["ex32.rho_omega0"] = zero[0].rho
     return out
+
+
+# ------------------------------------------------------------------------------------------
+# Stopgap figure helper (until rootstab_lib.plotting.root_locus_figure exists)
+# ------------------------------------------------------------------------------------------
+def _stopgap_root_locus_axes(ax: Any, rl: Any, *, rho_max: float,
+                             lim: tuple[tuple[float, float], tuple[float, float]],
+                             n_pts: int = 400, annotate: bool = True,
+                             rho_min: float | None = None) -> None:
+    """STOPGAP (private): draw a root locus on a matplotlib axes in the book's style.
+
+    Branches for 0 ≤ ρ ≤ rho_max (solid) and −rho_max ≤ ρ ≤ 0 (dashed; |ρ| sampled
+    geometrically from ``rho_min``, default ``1e-7 rho_max``), initial points (×),
+    limit points (○), asymptotes from the centre (dotted, both signs) and the critical points
+    (dots, annotated with ω and ρ).  To be replaced by ``rootstab_lib.plotting``'s root-locus
+    figure once it exists.
+    """
+    from rootstab_lib.plotting import COLORS
+
+    if not (isinstance(rho_max, (int, float)) and math.isfinite(rho_max) and rho_max > 0):
+        raise ValueError(f"rho_max: must be a positive finite number, got {rho_max!r}")
+    (x0, x1), (y0, y1) = lim
+    for sign, ls, col, lab in ((1.0, "-", COLORS[0], "ρ > 0"), (-1.0, "--", COLORS[1], "ρ < 0")):
+        lo = rho_max * 1e-7 if rho_min is None else rho_min
+        rhos = np.concatenate([[0.0], sign * np.geomspace(lo, rho_max, n_pts)])
+        br = np.asarray(rl.branches(rhos))
+        for k in range(br.shape[1]):
+            ax.plot(br[:, k].real, br[:, k].imag, ls, color=col, lw=1.3,
+                    label=lab if k == 0 else None)
+    phi = np.array([float(c) for c in rl.phi])
+    psi = np.array([float(c) for c in rl.psi])
+    pr = np.roots(phi)
+    ax.plot(pr.real, pr.imag, "x", color="k", ms=8, mew=1.6, label="initial points")
+    if len(psi) > 1:
+        zr = np.roots(psi)
+        ax.plot(zr.real, zr.imag, "o", mfc="none", color="k", ms=8, label="limit points")
+    asy = rl.asymptotes()
+    if asy.centre is not None:
+        R = 3 * max(abs(x1 - x0), abs(y1 - y0))
+        for angs, col in ((asy.angles_positive, COLORS[2]), (asy.angles_negative, COLORS[3])):
+            for t in angs:
+                ax.plot([asy.centre, asy.centre + R * math.cos(t)],
+                        [0, R * math.sin(t)], ":", color=col, lw=1)
+        ax.plot([asy.centre], [0], "+", color=COLORS[2], ms=10)
+    for pt in rl.critical_points(exact=False) if not rl.exact else rl.critical_points():
+        ax.plot([0, 0], [pt.omega, -pt.omega], "o", color=COLORS[4], ms=6, zorder=5)
+        if annotate and y0 <= pt.omega <= y1:
+            ax.annotate(f"ω={pt.omega:.3g}\nρ={pt.rho:.3g}", (0, pt.omega), fontsize=7,
+                        xytext=(5, 2), textcoords="offset points")
+    ax.axvline(0, color="k", lw=0.8)
+    ax.axhline(0, color="k", lw=0.5)
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(y0, y1)
+    ax.set_xlabel("Re p = δ")
+    ax.set_ylabel("Im p = ω")

@@ -11,8 +11,10 @@ trajectories), Vestnik Moskovskogo Universiteta, Fizika, Astronomiya, 1971 (rece
   as strings so the printed precision is known.
 * :data:`TABLE1` — Table 1 as printed (the degree ``f`` of T(x) per class, ``h`` for [n; 0]).
 * :data:`STABILITY_CLAIMS` — the stability statements of the examples, as printed.
-* :data:`ERRATA` — every misprint found (the 18 substantive ones first, then the typographical
-  ones), each with the test that re-does the computation.
+* :data:`ERRATA` — every misprint found: the 18 substantive ones, then one OCR/typesetting
+  confusion of p and ρ that changes the meaning of two printed equations; each with the test
+  that re-does the computation.  Garbled symbols any reader corrects (α_n for a_n in (5),
+  the header a_k² for ω_k² in Table 2, ω_h for ω_k) are not listed.
 
 The printed *formulas* of Tables 2–4 and of eq. (9) are sympy data in
 :mod:`rootstab_lib.models.bendrikov1971` (they are expressions, not numbers).
@@ -356,25 +358,6 @@ ERRATA: list[Erratum] = [
                "stable but excluded.",
         test=_T + "test_bendrikov_3_2_double_crossing",
     ),
-    # ---- typographical (listed for completeness, not counted among the 18) ----
-    Erratum(
-        key="bendrikov-typo-eq5-alpha",
-        where="eq. (5), first bracket",
-        printed="$(\\alpha_n b_{m-1} - a_{n-1}b_m)$",
-        correct="$(a_n b_{m-1} - a_{n-1}b_m)$",
-        proof="Constant term of the eliminant (same check as eq. (9)).",
-        effect="Typographical.",
-        test=_T + "test_bendrikov_eq5_matches_elimination",
-    ),
-    Erratum(
-        key="bendrikov-typo-table2-header",
-        where="Table 2, column header; text before Table 2 («ω_h»)",
-        printed="$a_k^2$; $\\omega_h$",
-        correct="$\\omega_k^2$; $\\omega_k$",
-        proof="The column holds the critical frequency squared (Table 2 check).",
-        effect="Typographical.",
-        test=_T + "test_bendrikov_table2_rows",
-    ),
     Erratum(
         key="bendrikov-typo-p-rho",
         where="[4;1] and [3;2] examples, characteristic equations",
@@ -383,7 +366,8 @@ ERRATA: list[Erratum] = [
         correct="$p(p-1)(p+10)^2+\\rho(p+1)$, $(p-0.8)[(p+0.2)^2+1]+\\rho[(p+1.2)^2+4]$",
         proof="Expanding the corrected products gives the printed expanded coefficients "
               "(19, 80, −100; −0.4, 0.72, −0.832; 2.4, 5.44).",
-        effect="Typographical (p and ρ confused).",
+        effect="Typographical (p and ρ confused), but it makes the printed equations "
+               "meaningless; not counted among the 18 substantive misprints.",
         test=_T + "test_bendrikov_examples_expand_as_printed",
     ),
 ]
