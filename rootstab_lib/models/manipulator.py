@@ -85,6 +85,7 @@ __all__ = [
     "crossings",
     "classify",
     "stable_K_intervals",
+    "ray_kinds",
     "LABELS",
     "LABEL_TEXT",
     "state_matrix",
@@ -810,6 +811,39 @@ class _Key:
     __hash__ = None  # type: ignore[assignment]
 
 
+def ray_kinds(params: Any, gamma3: float) -> list[tuple[float, float, str]]:
+    r"""The complete classification along the rays :math:`\gamma_2 = r\gamma_1` (γ1 > 0).
+
+    The kind of stable set can change only on the lines :math:`l_5` (crossings appear,
+    D = 0 with B > 0), :math:`l_1` (the initial pair crosses the axis, :math:`z_\pm = a_2`,
+    :math:`K_\pm = 0`), :math:`l_2` (:math:`z_\pm = b_2`, :math:`K_\pm = \infty`) and
+    :math:`l_8` (:math:`K_+ = K_-`): :math:`K(z)` vanishes only at z = 0, a2 and blows up only at
+    z = b2, and :math:`z_\pm \ne 0` for γ1γ2γ3 ≠ 0.  So the kind is evaluated once between
+    consecutive breakpoints :math:`0 < l_5 \le \min(l_1, l_2) \le \max(l_1, l_2) < l_8`
+    (orderings (7.1), (7.3), §8) and equal neighbours are merged.
+
+    Returns ``[(r_lo, r_hi, kind), ...]`` covering (0, ∞), r in the units of the slopes (1/s).
+
+    >>> [(k, round(lo, 3)) for lo, hi, k in ray_kinds(Plant(2, 1, 1, 1, 1), 0.1)]
+    [('all', 0.0), ('two', 1.62), ('low', 1.65), ('band', 2.0), ('none', 2.2)]
+    """
+    pl = _plant(params)
+    sl = {k: float(v) for k, v in slopes(pl, gamma3).items()}
+    br = sorted({sl["l5"], sl["l1"], sl["l2"], sl["l8"]})
+    edges = [0.0, *br, math.inf]
+    mids = [0.5 * br[0]] + [0.5 * (a + b) for a, b in zip(br, br[1:], strict=False)] + \
+        [2 * br[-1]]
+    code = classify(pl, np.ones(len(mids)), np.array(mids), gamma3)["code"]
+    out: list[tuple[float, float, str]] = []
+    for i, cd in enumerate(code):
+        lab = LABELS[int(cd)]
+        if out and out[-1][2] == lab:
+            out[-1] = (out[-1][0], edges[i + 1], lab)
+        else:
+            out.append((edges[i], edges[i + 1], lab))
+    return out
+
+
 # --------------------------------------------------------------------------------------------
 # state space and time responses (the linear model in deviations)
 # --------------------------------------------------------------------------------------------
@@ -903,26 +937,19 @@ def stability_map_frame(gamma3: float, j2_over_j1: float = 0.5,
     pl = Plant.dimensionless(float(j2_over_j1), float(sigma_tau_over_j1))
     sl = {k: float(v) for k, v in slopes(pl, gamma3).items()}
     rmax = ratio_max or 1.3 * max(sl["l8"], sl["l6"], sl["l5"], 1e-9)
-    r = np.linspace(rmax / (2 * n), rmax, n)
-    code = classify(pl, np.ones_like(r), r, gamma3)["code"]
     traces: list[dict[str, Any]] = []
     kinds: list[str] = []
     starts: list[float] = []
-    i = 0
-    while i < n:                                   # bands of constant kind, as wedges
-        j = i
-        while j + 1 < n and code[j + 1] == code[i]:
-            j += 1
-        lab = LABELS[int(code[i])]
-        lo = 0.0 if i == 0 else 0.5 * (r[i - 1] + r[i])
-        hi = rmax if j == n - 1 else 0.5 * (r[j] + r[j + 1])
+    for lo, hi, lab in ray_kinds(pl, gamma3):     # bands of constant kind, as wedges
+        hi = min(hi, rmax)
+        if lo >= rmax:
+            break
         traces.append({"type": "scatter", "mode": "lines", "x": [0, 1, 1, 0],
                        "y": [0, lo, hi, 0], "fill": "toself", "fillcolor": _COLORS[lab],
                        "line": {"width": 0}, "opacity": 0.55, "name": LABEL_TEXT[lab],
                        "hoverinfo": "name"})
         kinds.append(lab)
         starts.append(lo)
-        i = j + 1
     for name in ("l1", "l2", "l5", "l6", "l7", "l8"):
         traces.append(line([0, 1], [0, sl[name]], name=f"γ2 = {name} γ1",
                            line={"width": 1.5, "dash": "dot" if name in ("l6", "l7") else
