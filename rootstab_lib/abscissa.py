@@ -22,9 +22,10 @@ This module is generic:
 * :func:`minimize_abscissa` — the **direct numerical minimiser**, a *cross-check* and not the
   method: many random starts of BFGS with a weak-Wolfe line search (Lewis & Overton 2013),
   optionally polished by the derivative-free Nelder–Mead simplex.  :math:`\alpha(\theta)`
-  is continuous but not Lipschitz where roots coincide, and its minimisers are typically exactly such points, so a local method can
-  stall; a minimiser therefore only gives an *upper bound* of the true minimum.  Its use
-  in the book is to show that nothing it finds beats the algebraic optimum.
+  is continuous but not Lipschitz where roots coincide, and its minimisers are typically
+  exactly such points, so a local method can stall; a minimiser therefore only gives an
+  *upper bound* of the true minimum.  Its use in the book is to show that nothing it finds
+  beats the algebraic optimum.
 
 Examples
 --------
@@ -428,6 +429,8 @@ def minimize_abscissa(
     maxiter: int = 1000,
     polish: bool = False,
     starts: Any = None,
+    refine: int = 0,
+    refine_spread: float = 0.05,
 ) -> MinimizationResult:
     r"""Direct minimisation of :math:`\alpha(c(\theta))` from many starts — a numerical **check**.
 
@@ -461,6 +464,11 @@ def minimize_abscissa(
         Follow each BFGS run by Nelder–Mead (slower; off by default).
     starts : array (m, k), optional
         Explicit starting points θ.
+    refine, refine_spread : int, float
+        After all starts, ``refine`` more runs from the best point perturbed by
+        :math:`\mathcal N(0, \text{refine\_spread}^2)` in u units, each from the best point so
+        far (BFGS stalls at kinks; a perturbed restart moves it off them).  Their results
+        are appended to ``runs``.
 
     Examples
     --------
@@ -515,10 +523,24 @@ def minimize_abscissa(
         val, grad = abscissa_and_gradient(family, th)
         return val, grad * sc
 
+    if isinstance(refine, bool) or not isinstance(refine, int | np.integer) or refine < 0:
+        raise ValueError(f"refine: must be a non-negative integer, got {refine!r}")
+    if not (isinstance(refine_spread, int | float) and math.isfinite(refine_spread)
+            and refine_spread > 0):
+        raise ValueError("refine_spread: must be positive and finite")
     nm_opts = {"maxfev": 3 * maxiter, "xatol": 1e-10, "fatol": 1e-12, "adaptive": k >= 5}
     best_u, best_f = U0[0], math.inf
     runs = []
-    for u0 in U0:
+    rng_r = np.random.default_rng(seed + 1)
+    n0 = len(U0)
+    queue = list(U0)
+    i = 0
+    while i < n0 + refine:
+        if i < n0:
+            u0 = queue[i]
+        else:
+            u0 = best_u + rng_r.normal(0.0, refine_spread, size=k)
+        i += 1
         if method == "bfgs":
             u, fu, n_used = _bfgs_weak_wolfe(fg, u0.copy(), maxiter)
             nev += n_used

@@ -802,13 +802,14 @@ def controller_scales(plant: ThreeMassPlant) -> np.ndarray:
 
 
 def direct_minimisation(plant: ThreeMassPlant, *, n_starts: int = 8, seed: int = 0,
-                        spread: float = 0.3, **kw: Any) -> Any:
+                        spread: float = 0.3, refine: int = 4, **kw: Any) -> Any:
     """Minimise the closed-loop spectral abscissa directly over the 7 controller parameters.
 
     A numerical **check** of :func:`max_stability_degree`, not the method
     (:func:`rootstab_lib.abscissa.minimize_abscissa`: many seeded random starts around the
-    zero controller on the scale of :func:`controller_scales`, non-smooth BFGS).  The
-    result's ``abscissa`` is an upper bound of the true minimum.
+    zero controller on the scale of :func:`controller_scales`, non-smooth BFGS, then
+    ``refine`` restarts from perturbations of the best point).  The result's ``abscissa`` is
+    an upper bound of the true minimum.
 
     Examples
     --------
@@ -822,7 +823,8 @@ def direct_minimisation(plant: ThreeMassPlant, *, n_starts: int = 8, seed: int =
     if not isinstance(plant, ThreeMassPlant):
         raise TypeError(f"plant: must be a ThreeMassPlant, got {type(plant).__name__}")
     return minimize_abscissa(plant.family(), n_starts=n_starts, seed=seed,
-                             scale=controller_scales(plant), spread=spread, **kw)
+                             scale=controller_scales(plant), spread=spread, refine=refine,
+                             **kw)
 
 
 def worked_example(masses: Sequence[Any] = (1, 1, 1), stiffnesses: Sequence[Any] = (1, 1, 1)
@@ -969,7 +971,7 @@ WIDGET_LAYOUT: dict[str, Any] = {
 def _oval_traces(tv: float, opt: NormalisedOptimum | None) -> list[dict[str, Any]]:
     from rootstab_lib.widgets import line, markers
 
-    cur = oval_curves(tv, X_max=0.16, q_max=0.5, n=160)
+    cur = oval_curves(tv, X_max=0.16, q_max=0.5, n=120)
     traces: list[dict[str, Any]] = []
     styles = {"O": ("oval O(X, q) = 0", "#0072B2"), "g2": ("hyperbola g₂ = 0 (z = x)", "#D55E00"),
               "h1": ("line 4X + 3q − 1 = 0", "#009E73")}
@@ -977,6 +979,7 @@ def _oval_traces(tv: float, opt: NormalisedOptimum | None) -> list[dict[str, Any
         xs: list[float] = []
         ys: list[float] = []
         for seg in cur[key]:
+            seg = np.round(seg[:: 2 if len(seg) > 40 else 1], 5)  # keep the static twin small
             xs += [*seg[:, 0].tolist(), math.nan]
             ys += [*seg[:, 1].tolist(), math.nan]
         traces.append(line(xs, ys, name=nm, line={"color": col}))
@@ -1000,7 +1003,7 @@ def t_widget_frame(t: float) -> Any:
     ts, xs, _ = abscissa_curve()
     t0 = float(threshold_t0())
     traces = _oval_traces(tv, opt)
-    traces.append(line(ts, xs, name="optimal x(t)", xaxis="x2", yaxis="y2",
+    traces.append(line(ts, np.round(xs, 5), name="optimal x(t)", xaxis="x2", yaxis="y2",
                        line={"color": "#0072B2"}))
     traces.append(line([t0, t0], [-0.35, 0.0], name=f"t0 = {t0:.6f}", xaxis="x2", yaxis="y2",
                        line={"color": "#CC79A7", "dash": "dash"}))
