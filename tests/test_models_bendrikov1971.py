@@ -91,7 +91,7 @@ def test_corrected_ci_property(nm: tuple[int, int]) -> None:
 _CORRECT_ROWS = [k for k in M.PRINTED_ROWS if k not in {(5, 3), (6, 1), (7, 1)}]
 
 
-@settings(max_examples=30, deadline=None)
+@settings(max_examples=30, deadline=None, derandomize=True)
 @given(st.sampled_from(_CORRECT_ROWS), st.integers(0, 10**6))
 def test_correct_rows_give_genuine_crossings(key: tuple[int, int], seed: int) -> None:
     """On random integer systems every positive root of a *correct* printed row is a real
@@ -218,6 +218,8 @@ def test_table_checker_frame_user_coefficients() -> None:
     assert fr.data["printed_ok"] and fr.data["derived_ok"]
     fr = M.table_checker_frame("3;1", "1, 3, 2, 0", "1, 3")  # case г): no crossing at all
     assert fr.data["printed"] == [] and fr.data["derived"] == []
+    # empty strings select the default system of the class
+    assert M.table_checker_frame("5;3", "", " ").data == M.table_checker_frame("5;3").data
 
 
 @pytest.mark.parametrize(("kw", "exc", "word"), [

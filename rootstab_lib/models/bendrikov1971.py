@@ -171,7 +171,11 @@ def system(key: str) -> ExampleSystem:
 
 @functools.lru_cache(maxsize=64)
 def root_locus(key: str):  # noqa: ANN201 - returns rootstab_lib.rootlocus.RootLocus
-    """The generic :class:`rootstab_lib.rootlocus.RootLocus` of example ``key`` (cached)."""
+    """The generic :class:`rootstab_lib.rootlocus.RootLocus` of example ``key`` (cached).
+
+    >>> root_locus("ex31e").stability_intervals()
+    [StabilityInterval(lower=0, upper=3)]
+    """
     from rootstab_lib.rootlocus import RootLocus
 
     s = system(key)
@@ -504,6 +508,10 @@ def check_table1() -> list[dict[str, Any]]:
     Each cell: ``{"n", "m", "printed", "derived", "ok"}``; ``derived`` is
     :func:`rootstab_lib.rootlocus.critical_frequency_degree` (the degree of the eliminant for
     generic coefficients).  The last two columns (f as a function of n, h) are checked too.
+
+    >>> cells = check_table1()
+    >>> len(cells), all(c["ok"] for c in cells)
+    (129, True)
     """
     from rootstab_lib.papers.bendrikov1971 import TABLE1
     from rootstab_lib.rootlocus import critical_frequency_degree
@@ -535,6 +543,9 @@ def evaluate_row(n: int, m: int, phi: Sequence[Any], psi: Sequence[Any], *,
     """The printed (or derived) T coefficients of row [n; m] evaluated on concrete Φ, Ψ.
 
     Exact for exact input.  [n; 0] rows are evaluated with Ψ scaled to b0 = 1 as printed.
+
+    >>> evaluate_row(3, 1, [1, 3, 2, 0], [1, 5])          # case д): Table 2 gives [den, −num]
+    [-2, 10]
     """
     from rootstab_lib.polynomials import as_coeffs
 
@@ -575,6 +586,13 @@ def false_crossings(n: int, m: int, phi: Sequence[Any], psi: Sequence[Any]) -> d
     positive root x* of the *printed* T, ``(ω*, ρ*, d)`` with ρ* the least-squares ρ at jω*
     and d the relative distance of the nearest root of F(·, ρ*) from jω*.  A correct row gives
     d ≈ 0 (≤ 1e-8) for every root; a misprinted row gives d clearly > 0.
+
+    Why this is a proof: a root of F sits at jω* for some real ρ iff T(ω*²) = 0; the nearest
+    root's distance from jω* at the best ρ is therefore zero exactly for genuine crossings.
+
+    >>> r = false_crossings(5, 3, *COUNTEREXAMPLES[(5, 3)])
+    >>> [round(w, 6) for w, _, _ in r["checks"]], r["checks"][0][2] > 0.1
+    ([1.0], True)
     """
     pc = [complex(c).real for c in evaluate_row(n, m, phi, psi, printed=True)]
     dc = [complex(c).real for c in evaluate_row(n, m, phi, psi, printed=False)]
@@ -604,6 +622,10 @@ def rho_formula_check(n: int, m: int, phi: Sequence[Any],
     ``{"omega", "rho", "printed_rho": [...], "distance": [...]}``: the true ρ_k, the ρ given by
     each printed expression (−value), and for each the relative distance of the nearest root
     of F at that ρ from jω_k (≈ 0 iff the printed expression is right there).
+
+    >>> c = rho_formula_check(4, 4, *COUNTEREXAMPLES[(4, 4)])
+    >>> [d < 1e-9 for d in c[0]["distance"]]      # the second printed fraction is wrong
+    [True, False]
     """
     from rootstab_lib.rootlocus import RootLocus
 
@@ -818,7 +840,9 @@ def _parse_coeffs(name: str, v: Any) -> list[Any]:
 def table_checker_frame(cls: str, phi: Any = None, psi: Any = None) -> Frame:
     """Widget: evaluate the printed row of class ``cls`` ("5;3") on Φ, Ψ and test it.
 
-    Default Φ, Ψ: the counter-example of the row (misprinted rows) or a fixed example.  Shows
+    ``phi``/``psi``: coefficient lists or comma-separated strings ("1, 2, 3"); ``None`` or an
+    empty string selects the default: the counter-example of the row (misprinted rows) or a
+    fixed example.  Shows
     the critical frequencies from the printed row next to the derived ones, and for each
     printed one whether a root of F really sits on the imaginary axis there.
 
@@ -834,6 +858,8 @@ def table_checker_frame(cls: str, phi: Any = None, psi: Any = None) -> Frame:
         raise ValueError(f"cls: expected 'n;m', got {cls!r}") from exc
     if (n, m) not in PRINTED_ROWS:
         raise ValueError(f"cls: class [{n};{m}] is not in Tables 2–4")
+    phi = None if isinstance(phi, str) and not phi.strip() else phi
+    psi = None if isinstance(psi, str) and not psi.strip() else psi
     if phi is None or psi is None:
         dphi, dpsi = COUNTEREXAMPLES.get((n, m), _default_system(n, m))
         phi = dphi if phi is None else phi
@@ -900,6 +926,10 @@ def reproduce_printed() -> dict[str, float]:
     ``ex12_0.eq16_*`` values are 66 × the monic T (eq. (16)'s normalisation), the ``ex41``/
     ``ex32`` ``T_*`` values the coefficients of the monic T, ``ex41.rho_c*`` the coefficients of
     ρ_k = c0 + c1 ω_k² from eq. (6) (−ρ = (a3 − a1 ω²)/b0).
+
+    >>> v = reproduce_printed()
+    >>> round(v["ex31e.rho_k"], 12), round(v["ex32.rho_k2"], 6)
+    (3.0, 2.266667)
     """
     out: dict[str, float] = {}
     # [3;1] cases
