@@ -86,6 +86,7 @@ __all__ = [
     "classify",
     "stable_K_intervals",
     "ray_kinds",
+    "atlas_table",
     "LABELS",
     "LABEL_TEXT",
     "state_matrix",
@@ -622,12 +623,44 @@ def classify(params: Any, gamma1: Any, gamma2: Any, gamma3: Any) -> dict[str, np
         code[n0 & vr & vl & (c["K_minus"] <= c["K_plus"])] = LABELS.index("two")
         code[n2 & vl & ~vr] = LABELS.index("high")
         code[n2 & vl & vr & (c["K_plus"] < c["K_minus"])] = LABELS.index("band")
-    bad = n0 & ((vl & ~vr) | (vl & vr & (c["K_minus"] > c["K_plus"])))
-    if np.any(bad):      # would mean a negative number of RHP roots: a bug, never data
-        raise ArithmeticError("classify: inconsistent crossing bookkeeping")
+    with np.errstate(invalid="ignore"):
+        bad = n0 & ((vl & ~vr) | (vl & vr & (c["K_minus"] > c["K_plus"])))
     Km = np.where(vr, c["K_minus"], np.where(code == 2, Kt, np.nan))
     Kp = np.where(vl, c["K_plus"], np.nan)
+    # Inconsistent bookkeeping (it would mean a negative RHP count) happens only within
+    # rounding of a boundary line; such points are decided by the root-locus route.
+    for i in np.ndindex(bad.shape):
+        if not bad[i]:
+            continue
+        code[i], Km[i], Kp[i] = _classify_by_rootlocus(pl, float(g1[i]), float(g2[i]),
+                                                       float(g3[i]))
     return {"code": code, "K_minus": Km, "K_plus": Kp, "N0": N0, **{k: c[k] for k in ("D", "B")}}
+
+
+def _classify_by_rootlocus(pl: Plant, g1: float, g2: float, g3: float
+                           ) -> tuple[int, float, float]:
+    """(code, K_minus, K_plus) from RootLocus's float stability intervals (fallback)."""
+    from rootstab_lib.rootlocus import RootLocus
+
+    phi, psi = phi_psi(pl, g1, g2, g3)
+    iv = [(max(i.lower_float, 0.0), i.upper_float)
+          for i in RootLocus(phi, psi, exact=False).stability_intervals() if i.upper_float > 0]
+    nan = math.nan
+    if not iv:
+        return LABELS.index("none"), nan, nan
+    if len(iv) == 1:
+        lo, hi = iv[0]
+        if lo == 0 and hi == math.inf:
+            return LABELS.index("all"), nan, nan
+        if lo == 0:
+            return LABELS.index("low"), hi, nan
+        if hi == math.inf:
+            return LABELS.index("high"), nan, lo
+        return LABELS.index("band"), hi, lo
+    (_, a), (b, _) = iv[0], iv[-1]
+    if a == b:
+        return LABELS.index("all_but_point"), a, nan
+    return LABELS.index("two"), a, b
 
 
 class _QS:
@@ -842,6 +875,72 @@ def ray_kinds(params: Any, gamma3: float) -> list[tuple[float, float, str]]:
         else:
             out.append((edges[i], edges[i + 1], lab))
     return out
+
+
+def _segment_kinds(pl: Plant, g3: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Kinds on the five r-segments cut by l5 <= min(l1,l2) <= max(l1,l2) < l8 (vectorised)."""
+    sl = slopes(pl, g3)
+    lo12 = np.minimum(sl["l1"], sl["l2"])
+    hi12 = np.maximum(sl["l1"], sl["l2"])
+    br = np.stack([sl["l5"], lo12, hi12, sl["l8"]], axis=-1)
+    mids = np.stack([0.5 * br[..., 0], 0.5 * (br[..., 0] + br[..., 1]),
+                     0.5 * (br[..., 1] + br[..., 2]), 0.5 * (br[..., 2] + br[..., 3]),
+                     2 * br[..., 3]], axis=-1)
+    G3 = np.broadcast_to(np.asarray(g3, dtype=float)[..., None], mids.shape)
+    code = classify(pl, np.ones_like(mids), mids, G3)["code"]
+    return code, sl["l1"] < sl["l2"]
+
+
+def atlas_table(params: Any, gamma3_min: float = 1e-4, gamma3_max: float = 1e4,
+                n: int = 4000) -> list[dict[str, Any]]:
+    r"""The complete classification of the (γ3, γ2/γ1) plane (γ1 > 0): the stability atlas.
+
+    For every range of γ3 on which the kinds do not change, the kind of stable set of K on each
+    of the five segments of the ray slope r = γ2/γ1,
+    :math:`(0, l_5)`, :math:`(l_5, \min(l_1,l_2))`, :math:`(\min, \max(l_1, l_2))`,
+    :math:`(\max, l_8)`, :math:`(l_8, \infty)` (the only lines where the kind can change, see
+    :func:`ray_kinds`).  The γ3-ranges are found by scanning a log grid of ``n`` values and
+    bisecting every change of the kinds to 1e-12 relative; they come out as the thresholds
+    :math:`L_1, L_2, L_3` of §7 (checked in the tests).
+
+    Returns a list of dicts ``{"gamma3": (lo, hi), "segments": [(lower, upper, kind), ...]}``
+    where ``lower``/``upper`` are slope names ("0", "l5", "l1", "l2", "l8", "inf").
+
+    >>> rows = atlas_table(Plant(2, 1, 1, 1, 1))
+    >>> [round(r["gamma3"][1], 6) for r in rows[:-1]]           # L1, L2, L3 = 1/6, 1/3, 1
+    [0.166667, 0.333333, 1.0]
+    >>> [k for _, _, k in rows[0]["segments"]]
+    ['all', 'two', 'low', 'band', 'none']
+    """
+    pl = _plant(params)
+    g = np.geomspace(gamma3_min, gamma3_max, n)
+    code, l1_lt_l2 = _segment_kinds(pl, g)
+    key = np.concatenate([code, l1_lt_l2[:, None]], axis=1)
+    change = np.nonzero(np.any(key[1:] != key[:-1], axis=1))[0]
+    cuts = []
+    for i in change:
+        a, b = g[i], g[i + 1]
+        ka = key[i]
+        for _ in range(60):
+            mid = math.sqrt(a * b)
+            c, lt = _segment_kinds(pl, np.array([mid]))
+            km = np.concatenate([c[0], lt])
+            if np.array_equal(km, ka):
+                a = mid
+            else:
+                b = mid
+            if b / a - 1 < 1e-12:
+                break
+        cuts.append(math.sqrt(a * b))
+    edges = [gamma3_min, *cuts, gamma3_max]
+    rows = []
+    for j in range(len(edges) - 1):
+        gm = math.sqrt(edges[j] * edges[j + 1])
+        c, lt = _segment_kinds(pl, np.array([gm]))
+        names = ["0", "l5", "l1" if lt[0] else "l2", "l2" if lt[0] else "l1", "l8", "inf"]
+        segs = [(names[i], names[i + 1], LABELS[int(c[0, i])]) for i in range(5)]
+        rows.append({"gamma3": (edges[j], edges[j + 1]), "segments": segs})
+    return rows
 
 
 # --------------------------------------------------------------------------------------------

@@ -1,0 +1,335 @@
+"""Borovoy 1990: every formula of §§1–7, the conclusions of §§8–9, the errata.
+
+Each test is named after the place of the paper it re-does.  The formula checks are exact
+(sympy); the stability conclusions are checked with exact rational Hurwitz tests in K and with
+RootLocus's exact intervals.
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+
+import mpmath
+import numpy as np
+import pytest
+import sympy as sp
+
+from rootstab_lib.models import manipulator as M
+from rootstab_lib.models.manipulator import (
+    Plant,
+    atlas_table,
+    characteristic_coefficients,
+    classify,
+    crossings,
+    phi_psi,
+    slopes,
+    stable_K_intervals,
+    thresholds,
+)
+from rootstab_lib.papers import borovoy1990 as B
+from rootstab_lib.polynomials import count_rhp_roots, is_hurwitz
+from rootstab_lib.rootlocus import RootLocus
+
+PLANTS = [Plant(2, 1, 1, 1, 1), Plant.dimensionless(0.5, 1.0), Plant(1, 0.9, 0.1, 1, 1),
+          Plant(1, 0.2, 5, 1, 1), Plant(1, 0.3, 0.2, 1, 1)]
+
+
+@pytest.fixture(scope="module")
+def checks() -> dict[str, B.Check]:
+    return {c.record.key: c for c in B.verify_formulas()}
+
+
+# ------------------------------------------------------------------ the formula table
+@pytest.mark.parametrize("key", list(B.FORMULAS))
+def test_borovoy_formula_verdict(checks: dict, key: str) -> None:
+    c = checks[key]
+    assert c.ok, f"{key}: expected {c.record.verdict}, computed {c.verdict} ({c.detail})"
+
+
+def test_borovoy_errata_are_referenced_and_unique() -> None:
+    keys = [e.key for e in B.ERRATA]
+    assert len(keys) == len(set(keys)) >= 9
+    for rec in B.FORMULAS.values():
+        if rec.verdict == "misprint":
+            assert rec.erratum in keys
+    assert B.PRINTED == {}
+
+
+# ------------------------------------------------------------------ §1
+def test_borovoy_section1_stationary_solution_needs_constant_velocity(checks: dict) -> None:
+    d = M.derive_characteristic_equation()
+    st = {str(k): v for k, v in d["stationary"].items()}
+    V = d["symbols"]["V"]
+    assert st["e_0"] == 0
+    assert sp.simplify(st["u_0"] - d["sigma"] * V / d["beta"]) == 0
+    # with x_* = const (V = 0) the stationary voltage is 0, not sigma x_*/beta
+    assert st["u_0"].subs(V, 0) == 0
+    assert checks["1-program"].verdict == "misprint" and checks["1-stationary"].verdict == \
+        "misprint"
+
+
+def test_borovoy_eq1_7_characteristic_equation(checks: dict) -> None:
+    assert M.derive_characteristic_equation()["residual"] == 0
+    assert checks["1.7"].verdict == "verified"
+
+
+# ------------------------------------------------------------------ §2
+def test_borovoy_section2_vyshnegradsky_initial_and_limit_points() -> None:
+    """(2.1) is Hurwitz iff 0 < gamma2 < l1 gamma1; Psi3 iff 0 < gamma2 < l2 gamma1 (exact
+    Routh at rational points on both sides of the lines)."""
+    pl = Plant(2, 1, 1, 1, 1)
+    g3 = Fraction(1, 10)
+    l1, l2 = Fraction(2), Fraction(11, 10) * Fraction(3, 2)      # l2 = 1.65 < l1 = 2
+    for g1 in (Fraction(1, 3), 1, 5):
+        for r, in1, in2 in ((Fraction(1, 10), True, True), (l2 * Fraction(99, 100), True, True),
+                            (l2 * Fraction(101, 100), True, False),
+                            (l1 * Fraction(101, 100), False, False),
+                            (Fraction(-1, 2), False, False)):
+            phi, psi = phi_psi(pl, g1, r * g1, g3)
+            assert is_hurwitz(phi[:4]) == in1
+            assert is_hurwitz(psi) == in2
+    # the reference [4] (Bulgakov) is where the diagram is taken from; see the erratum
+    assert any(e.key == "borovoy-ref4-bulgakov" for e in B.ERRATA)
+
+
+def test_borovoy_section2_roots_leave_zero_along_the_imaginary_axis() -> None:
+    """Small K: the two roots near 0 are ±i sqrt(K b3/a3) to first order, any sign of gamma2."""
+    pl = Plant(2, 1, 1, 1, 1)
+    for g2 in (1.0, -1.0, 3.0):
+        K = 1e-8
+        r = np.roots(characteristic_coefficients(pl, 1.0, g2, 0.5, K))
+        near = r[np.argsort(np.abs(r))[:2]]
+        w = math.sqrt(K * (1 / (2 * 1.5)))       # b3/a3 = J2/(J1(1+gamma3))
+        assert np.allclose(np.sort(near.imag), [-w, w], rtol=1e-3)
+        assert np.all(np.abs(near.real) < 1e-3 * w)
+
+
+# ------------------------------------------------------------------ §3–§5
+def test_borovoy_eq3_2_crossing_equation_B_misprint(checks: dict) -> None:
+    """Numerically too: at a crossing (root i w at K), w^2 solves A z^2 - B z + C with the
+    corrected B and not with the printed one."""
+    pl = Plant(2, 1, 1, 1, 1)
+    c = crossings(pl, 1.0, 2.05, 0.1)
+    K = float(c["K_minus"])
+    r = np.roots(characteristic_coefficients(pl, 1.0, 2.05, 0.1, K))
+    w2 = float(np.max(np.abs(r[np.argsort(np.abs(r.real))[:2]].imag))) ** 2
+    A, Bc, C = float(c["A"]), float(c["B"]), float(c["C"])
+    Bp = float(c["a2"] + c["a1"] * c["b2"] - c["a2"] * c["b1"] - c["b3"])
+    assert abs(A * w2**2 - Bc * w2 + C) < 1e-9 * (A * w2**2 + abs(Bc) * w2 + C)
+    assert abs(A * w2**2 - Bp * w2 + C) > 1e-2 * (A * w2**2 + abs(Bp) * w2 + C)
+    assert checks["3.2-B"].verdict == "misprint"
+
+
+def test_borovoy_eq4_2_direction_of_crossing_numeric() -> None:
+    """The z- pair crosses to the right, the z+ pair to the left as K grows."""
+    pl = Plant(2, 1, 1, 1, 1)
+    g = (1.0, 2.05, 0.1)
+    c = crossings(pl, *g)
+    for key, sign in (("K_minus", +1), ("K_plus", -1)):
+        K = float(c[key])
+        before = count_rhp_roots(characteristic_coefficients(pl, *g, K * (1 - 1e-6)))
+        after = count_rhp_roots(characteristic_coefficients(pl, *g, K * (1 + 1e-6)))
+        assert after - before == 2 * sign
+
+
+def test_borovoy_eq5_5_difference_of_crossings_slope_is_l8(checks: dict) -> None:
+    rng = np.random.default_rng(5)
+    for _ in range(50):
+        pl = PLANTS[int(rng.integers(len(PLANTS)))]
+        g3 = float(rng.uniform(0.05, 5))
+        s = slopes(pl, g3)
+        r = float(rng.uniform(float(s["l5"]) * 1.01, 2 * float(s["l8"])))
+        c = crossings(pl, 1.0, r, g3)
+        lhs = float(c["K_plus"] - c["K_minus"])
+        rhs = math.sqrt(float(c["D"])) * (r - float(s["l8"])) / (float(c["A"]) *
+                                                                (r - float(s["l2"])))
+        assert lhs == pytest.approx(rhs, rel=1e-7, abs=1e-9 * abs(float(c["K_plus"])))
+    assert checks["5.5"].verdict == "verified" and checks["5.5-name"].verdict == "misprint"
+
+
+# ------------------------------------------------------------------ §6
+def _root_near_zero(pl: Plant, g: tuple, K: float) -> complex:
+    mpmath.mp.dps = 40
+    c = [mpmath.mpf(v) for v in characteristic_coefficients(pl, *g, K)]
+    r = mpmath.polyroots(c, maxsteps=200, extraprec=200)
+    up = [x for x in r if mpmath.im(x) > 0]
+    return complex(min(up, key=lambda x: abs(x)))
+
+
+def test_borovoy_eq6_2_departure_angle_numeric() -> None:
+    """Δφ = arg λ − π/2 of the root leaving 0 tends to Δρ γ1γ3/(2γ2) (ratio → 1 as K → 0)."""
+    pl = Plant(2, 1, 1, 1, 1)
+    g = (1.0, 1.5, 0.5)
+    ratios = []
+    for K in (1e-6, 1e-8):
+        lam = _root_near_zero(pl, g, K)
+        dphi = math.atan2(lam.imag, lam.real) - math.pi / 2
+        ratios.append(dphi / (abs(lam) * g[0] * g[2] / (2 * g[1])))
+    assert abs(ratios[1] - 1) < 1e-3 and abs(ratios[1] - 1) < abs(ratios[0] - 1)
+
+
+def test_borovoy_eq6_3_departure_gamma1_zero_numeric() -> None:
+    """γ1 = 0: Δφ ≈ −Δρ³ τ(J1 − J2 + J1γ3)/(2βγ2) (the pair moves right)."""
+    pl = Plant(2, 1, 1, 1, 1)
+    g = (0.0, 1.5, 0.5)
+    lam = _root_near_zero(pl, g, 1e-8)
+    dphi = math.atan2(lam.imag, lam.real) - math.pi / 2
+    pred = -abs(lam) ** 3 * 1 * (1 + 2 * 0.5) / (2 * 1 * 1.5)
+    assert dphi < 0 and dphi == pytest.approx(pred, rel=1e-3)
+
+
+def test_borovoy_section6_double_root_needs_l8_and_D_zero() -> None:
+    """§8: a double root on the axis needs gamma2 = l8 gamma1 and D = 0; l8 > l5 > l4."""
+    for pl in PLANTS:
+        g3 = np.geomspace(1e-3, 1e3, 200)
+        s = slopes(pl, g3)
+        assert np.all(s["l8"] > s["l5"]) and np.all(s["l5"] > s["l4"])
+        D = crossings(pl, 1.0, s["l8"], g3)["D"]
+        assert np.all(D > 0)
+
+
+# ------------------------------------------------------------------ §7
+def test_borovoy_section7_threshold_L2_misprint(checks: dict) -> None:
+    pl = Plant(2, 1, 1, 1, 1)
+    L2 = thresholds(pl)["L2"]
+    assert L2 == Fraction(1, 3)
+    assert B.L2_PRINTED(Fraction(2), Fraction(1), Fraction(1), Fraction(1)) == Fraction(1, 4)
+    s = slopes(pl, float(L2))
+    assert float(s["l1"]) == pytest.approx(float(s["l2"]), rel=1e-14)
+    s = slopes(pl, 0.25)
+    assert float(s["l1"]) > float(s["l2"])            # the printed L2 is not the crossing
+    assert checks["7-L2"].verdict == "misprint"
+
+
+def test_borovoy_eq7_5_ordering_of_thresholds() -> None:
+    rng = np.random.default_rng(7)
+    n = 0
+    for _ in range(200):
+        J1 = rng.uniform(0.5, 2)
+        pl = Plant(J1, J1 * rng.uniform(0.05, 0.95), rng.uniform(0.01, 10), 1.0,
+                   rng.uniform(0.1, 10))
+        th = thresholds(pl)
+        if th["T"] > 0:
+            n += 1
+            assert 0 < th["L1"] < th["L2"] < th["L3"]
+    assert n > 20
+
+
+# ------------------------------------------------------------------ §8–§9
+def test_borovoy_section8_unstable_if_gamma1_or_gamma2_nonpositive() -> None:
+    pl = Plant(2, 1, 1, 1, 1)
+    rng = np.random.default_rng(8)
+    for _ in range(60):
+        g1 = Fraction(int(rng.integers(-30, 31)), 10)
+        g2 = Fraction(int(rng.integers(-30, 31)), 10)
+        if g1 > 0 and g2 > 0:
+            continue
+        g3 = Fraction(int(rng.integers(1, 40)), 10)
+        for K in (Fraction(1, 1000), Fraction(1), Fraction(1000)):
+            assert not is_hurwitz(characteristic_coefficients(pl, g1, g2, g3, K))
+        assert stable_K_intervals(pl, g1, g2, g3) == []
+
+
+@pytest.mark.parametrize("pl", PLANTS)
+def test_borovoy_section9_stable_below_l5_unstable_above_l8(pl: Plant) -> None:
+    for g3 in (0.01, 0.1, 1.0, 10.0):
+        s = slopes(pl, g3)
+        r = np.linspace(1e-3, 0.999, 30) * float(s["l5"])
+        assert np.all(classify(pl, 1.0, r, g3)["code"] == 1)
+        r = np.linspace(1.0001, 5, 30) * float(s["l8"])
+        assert np.all(classify(pl, 1.0, r, g3)["code"] == 0)
+
+
+def test_borovoy_section9_case_l5_to_l2_two_intervals() -> None:
+    """0 < gamma3 < L1, l5 < r < l2: stable for K in (0, K-) u (K+, inf), checked with exact
+    Hurwitz at rational K inside and between the intervals."""
+    for pl in PLANTS:
+        L1 = float(thresholds(pl)["L1"])
+        plx = Plant(*(Fraction(float(getattr(pl, f))) for f in ("J1", "J2", "sigma", "beta",
+                                                                  "tau")))
+        for g3 in (0.2 * L1, 0.7 * L1):
+            s = slopes(pl, g3)
+            for u in (0.2, 0.8):
+                r = float(s["l5"]) + u * (float(s["l2"]) - float(s["l5"]))
+                iv = stable_K_intervals(pl, 1.0, r, g3)
+                assert len(iv) == 2 and iv[0].lower == 0 and iv[1].upper == math.inf
+                Km, Kp = iv[0].upper, iv[1].lower
+                g = (Fraction(1), Fraction(r), Fraction(g3))
+                for K, ok in ((Km / 2, True), (math.sqrt(Km * Kp), False), (2 * Kp, True)):
+                    assert is_hurwitz(characteristic_coefficients(plx, *g, Fraction(K))) == ok
+
+
+def test_borovoy_section9_case_gamma2_equals_l2_and_l2_to_l1() -> None:
+    """gamma2 = l2 gamma1 (exact): (0, K-); l2 < r < l1: (0, K-) with K+ < 0 (gamma3 < L1)."""
+    pl = Plant(2, 1, 1, 1, 1)                        # L1 = 1/6
+    g3 = Fraction(1, 10)
+    l2 = (1 + g3) * Fraction(3, 2)
+    iv = stable_K_intervals(pl, 1, l2, g3)
+    assert len(iv) == 1 and iv[0].lower == 0 and iv[0].upper.is_finite
+    r = Fraction(19, 10)                               # between l2 = 1.65 and l1 = 2
+    c = crossings(pl, 1.0, float(r), float(g3))
+    assert float(c["K_plus"]) < 0 < float(c["K_minus"])
+    iv = stable_K_intervals(pl, 1, r, g3)
+    assert len(iv) == 1 and iv[0].lower == 0
+
+
+def test_borovoy_section9_K_minus_positive_below_L1() -> None:
+    for pl in PLANTS:
+        L1 = float(thresholds(pl)["L1"])
+        g3 = np.linspace(0.02, 0.98, 20)[:, None] * L1
+        s = slopes(pl, g3)
+        r = s["l5"] + np.linspace(0.01, 0.99, 30)[None, :] * (s["l8"] - s["l5"])
+        c = crossings(pl, 1.0, r, g3)
+        assert np.all(c["K_minus"] > 0)
+        assert np.all(c["z_minus"] < c["b2"])
+
+
+def test_borovoy_section9_band_beyond_the_paper() -> None:
+    """Not in the paper: for max(l1, l2) < r < l8 the loop is stable only for K+ < K < K-
+    (a window of sensor stiffness), for every gamma3 — checked exactly at rational K."""
+    pl = Plant(2, 1, 1, 1, 1)
+    for g3 in (Fraction(1, 10), Fraction(1, 2), Fraction(3)):
+        s = slopes(pl, float(g3))
+        r = Fraction(0.5 * (max(float(s["l1"]), float(s["l2"])) + float(s["l8"])))
+        iv = stable_K_intervals(pl, 1, r, g3)
+        assert len(iv) == 1 and 0 < iv[0].lower < iv[0].upper < sp.oo
+        lo, hi = float(iv[0].lower), float(iv[0].upper)
+        for K, ok in ((lo / 2, False), (math.sqrt(lo * hi), True), (2 * hi, False)):
+            assert is_hurwitz(characteristic_coefficients(pl, 1, r, g3, Fraction(K))) == ok
+
+
+def test_borovoy_atlas_thresholds_are_L1_L2_L3() -> None:
+    """The gamma3-ranges of the complete classification are exactly the paper's L1, L2, L3."""
+    for pl in PLANTS:
+        th = thresholds(pl)
+        rows = atlas_table(pl, 1e-4, 1e4)
+        cuts = [r["gamma3"][1] for r in rows[:-1]]
+        expect = [float(th["L1"]), float(th["L2"])] + ([float(th["L3"])] if th["T"] > 0
+                                                        else [])
+        # found by bisection on float kinds: near L1 (l5 -> l2) and L3 (l1 - l5 ~ (g3 - L3)^2)
+        # a segment shrinks to zero width, so the cut is located to ~sqrt(eps) only
+        assert cuts == pytest.approx(expect, rel=1e-6)
+        kinds = [[k for _, _, k in r["segments"]] for r in rows]
+        assert kinds[0] == ["all", "two", "low", "band", "none"]
+        assert kinds[1] == ["all", "all", "low", "band", "none"]
+        assert kinds[2] == ["all", "all", "high", "band", "none"]
+        if th["T"] > 0:
+            assert kinds[3] == ["all", "two", "high", "band", "none"]
+
+
+def test_borovoy_atlas_cells_against_rootlocus_exact() -> None:
+    """One rational point in every cell of the atlas: analytic kind == RootLocus exact."""
+    pl = Plant(2, 1, 1, 1, 1)
+    for row in atlas_table(pl):
+        lo, hi = row["gamma3"]
+        g3 = Fraction(math.sqrt(lo * hi)).limit_denominator(1000)
+        s = {k: float(v) for k, v in slopes(pl, float(g3)).items()}
+        s["0"], s["inf"] = 0.0, 3 * s["l8"]
+        for a, b, kind in row["segments"]:
+            r = Fraction(0.5 * (s[a] + s[b])).limit_denominator(10**6)
+            phi, psi = phi_psi(pl, 1, r, g3)
+            ref = [i for i in RootLocus(phi, psi).stability_intervals() if i.upper > 0]
+            got = stable_K_intervals(pl, 1, r, g3)
+            assert len(got) == len(ref)
+            assert M.LABELS[int(classify(pl, 1.0, float(r), float(g3))["code"])] == kind
