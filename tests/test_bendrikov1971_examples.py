@@ -47,6 +47,14 @@ def _brute_force_stable(key: str, rhos: np.ndarray) -> np.ndarray:
     return np.array([np.roots(phi + r * psi).real.max() for r in rhos])
 
 
+def _axis_gap(key: str, rho: float, omega: float) -> float:
+    """Relative distance of the root of F(·, ρ) nearest to jω (0 iff jω is a root)."""
+    s = M.SYSTEMS[key]
+    phi = np.array([float(c) for c in s.phi])
+    psi = np.concatenate([np.zeros(len(s.phi) - len(s.psi)), [float(c) for c in s.psi]])
+    return float(np.min(np.abs(np.roots(phi + rho * psi) - 1j * omega))) / omega
+
+
 def _check_intervals_by_scan(key: str, exact_intervals: list[tuple[float, float]],
                              lo: float, hi: float, n: int = 1500, guard: float = 1e-3) -> None:
     """Brute-force scan: stable exactly inside the intervals (points within ``guard``
@@ -301,6 +309,12 @@ def test_bendrikov_12_0_critical_points() -> None:
     # the printed ρ_k3 is 10× too small: at the printed value no root is on the axis
     rho3 = float(B.PRINTED["ex12_0.rho_k3"].decimal)
     assert 9.9 < pts[2].rho / rho3 < 10.1
+    assert _axis_gap("ex12_0", rho3, pts[2].omega) > 1e-2
+    assert _axis_gap("ex12_0", pts[2].rho, pts[2].omega) < 1e-9
+    # the printed ω_k5 = 19.976 is not a crossing: T(19.976²) ≠ 0 by far more than round-off
+    w5 = float(B.PRINTED["ex12_0.omega_k5"].decimal)
+    _, d5 = M._axis_distance(list(M.SYSTEMS["ex12_0"].phi), [1], w5)
+    assert d5 > 1e-5
     # signs alternate: ρ > 0 for the 1st, 3rd, 5th crossing (negative feedback)
     assert [pt.rho > 0 for pt in pts] == [True, False, True, False, True]
 
@@ -362,6 +376,11 @@ def test_bendrikov_4_1_conditionally_stable() -> None:
         c0 = float(B.PRINTED["ex41.rho_c0"].decimal)
         c1 = float(B.PRINTED["ex41.rho_c1"].decimal)
         assert c0 + c1 * pt.x == pytest.approx(-pt.rho, rel=1e-12)
+    # at the printed ρ_k2 = 1222 no root is on the axis (F is still Hurwitz there)
+    rho2 = B.PRINTED["ex41.rho_k2"].decimal
+    assert is_hurwitz(_F("ex41", Fraction(str(rho2))))
+    assert _axis_gap("ex41", float(rho2), pts[1].omega) > 1e-3
+    assert _axis_gap("ex41", pts[1].rho, pts[1].omega) < 1e-9
     # both crossings at positive ρ ("ρ_k1, ρ_k2 do not change sign"): conditional stability
     assert all(pt.rho > 0 for pt in pts)
     _check_intervals_by_scan("ex41", [(float(lo), float(hi))], -200, 2000, n=1100)
@@ -392,6 +411,14 @@ def test_bendrikov_3_2_double_crossing() -> None:
     assert is_hurwitz(_F("ex32", Fraction(34, 15) + Fraction(1, 10**9)))
     assert not is_hurwitz(_F("ex32", Fraction(34, 15)))
     assert is_hurwitz(_F("ex32", Fraction(5, 2)))  # excluded by the printed ρ_k2 = 2.666
+    printed_rho2 = Fraction(B.PRINTED["ex32.rho_k2"].value)
+    assert is_hurwitz(_F("ex32", printed_rho2))       # no root on the axis at the printed value
+    # the printed constant 5.9936 gives frequencies that are not crossings
+    bad_c = float(B.PRINTED["ex32.T_C"].decimal)
+    for x_bad in np.roots([1.0, float(t[1]), bad_c]).real:
+        # ≥ 1e-4 relative (the misprint moves ω_k2 by ~0.1 %); round-off would give ~1e-15
+        assert _axis_gap("ex32", M._axis_distance(s.phi, s.psi, math.sqrt(x_bad))[0],
+                         math.sqrt(x_bad)) > 1e-4
     assert count_rhp_roots(_F("ex32", Fraction(12, 100))) == 3
     _check_intervals_by_scan("ex32", [(34 / 15, math.inf)], -2, 8, n=1000)
 

@@ -69,6 +69,23 @@ def test_jomega_parts_against_library_ratios() -> None:
             assert sp.cancel(r2 - v_phi / v_psi) == 0
 
 
+def test_check_row_detects_a_corrupted_entry(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Mutation test: flip one sign in a correct row of Table 3 / Table 2 and the check flags
+    exactly that entry (so the 'all right' verdicts of Tables 1–3 are not vacuous)."""
+    import dataclasses
+
+    rows = dict(M.PRINTED_ROWS)
+    r = rows[(4, 2)]
+    rows[(4, 2)] = dataclasses.replace(r, coeffs=(r.coeffs[0], r.coeffs[1].replace("+ a3*b0",
+                                                                                   "- a3*b0"),
+                                                  r.coeffs[2]))
+    r2 = rows[(3, 1)]
+    rows[(3, 1)] = dataclasses.replace(r2, rho=(r2.rho[0], "(a2 + a0*w**2)/b0", r2.rho[2]))
+    monkeypatch.setattr(M, "PRINTED_ROWS", rows)
+    assert M.check_row(4, 2).wrong == ["B"]
+    assert M.check_row(3, 1).wrong == ["−ρ_k (2)"]
+
+
 def test_check_row_rejects_classes_not_in_tables() -> None:
     with pytest.raises(ValueError, match="Tables"):
         M.check_row(9, 0)
