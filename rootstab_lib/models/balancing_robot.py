@@ -93,6 +93,7 @@ __all__ = [
     "beta_prescribed_alpha",
     "maneuver_increment",
     "relay_trajectory",
+    "robot_drawing",
     "camera_ratio",
     "flywheel_offset_speed",
     "gains_frame",
@@ -1169,6 +1170,33 @@ def relay_trajectory(mu2: float, u_minus: float, u_plus: float, xi0: float, xi_d
     return np.array(xs), np.array(xds), reached
 
 
+def robot_drawing(params: RobotParams, alpha: float, beta: float, phi: float,
+                  board_length: float = 0.6, wheel_radius: float | None = None) -> dict:
+    r"""Coordinates (y, z) of the parts of the robot for a drawing, from the geometry (1.1).
+
+    The paper gives no board length; ``board_length`` (m) is for the picture only.  The
+    flywheel is drawn with its radius of gyration :math:`\sqrt{J_m/m}` (0.1 m in §7) unless
+    ``wheel_radius`` is given.  Keys: ``G`` (cylinder centre), ``R``, ``mark`` (a material point
+    of the cylinder, turning with :math:`\psi = \alpha-\beta`), ``board`` (2×2 end points),
+    ``rod`` (O', B), ``wheel_r``, ``spoke`` (B and a point turning with :math:`\alpha+\varphi`).
+    """
+    p = _check_params(params)
+    R = p.R
+    psi = alpha - beta
+    G = np.array([-R * psi, R])
+    nrm = np.array([-math.sin(alpha), math.cos(alpha)])
+    tng = np.array([math.cos(alpha), math.sin(alpha)])
+    Pc = G + R * nrm
+    O = Pc + R * beta * tng
+    B = O + p.l * nrm
+    r = math.sqrt(p.J_m / p.m) if wheel_radius is None else float(wheel_radius)
+    th = alpha + phi
+    return {"G": G, "R": R, "mark": G + R * np.array([-math.sin(psi), math.cos(psi)]),
+            "board": np.array([O - board_length / 2 * tng, O + board_length / 2 * tng]),
+            "rod": np.array([O, B]), "wheel_r": r,
+            "spoke": np.array([B, B + r * np.array([-math.sin(th), math.cos(th)])])}
+
+
 # ----------------------------------------------------------------------------------------------
 # §6 camera errors
 # ----------------------------------------------------------------------------------------------
@@ -1272,7 +1300,7 @@ def f_gamma_frame(j: float = 300.0, gamma: float = -10.0) -> Any:
         raise ValueError(f"j: J_m/J_u must be > 0, got {j}")
     ex = f_gamma_extrema(j)
     span = max(10 * abs(ex["gamma1"]), 10.0)
-    xs = np.linspace(-math.asinh(span), math.asinh(span), 801)
+    xs = np.linspace(-math.asinh(span), math.asinh(span), 301)
     gs = np.sinh(xs)
     fs = f_gamma(gs, j)
     pts = [("γ*", ex["gamma_star"], 0.0), ("γ1 (min)", ex["gamma1"], ex["fmin"]),
