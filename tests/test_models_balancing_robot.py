@@ -357,3 +357,12 @@ def test_strip_frame_extremes(c2):
 
 def test_strip_frame_bad():
     assert safe_compute(br.strip_frame, c2=-1.0).message.startswith("⚠ c2")
+
+
+def test_recoverable_tilt_scan_has_interior_optimum_below_strip():
+    sc = [1.0, 3.0, 10.0]
+    a = br.recoverable_tilt_scan(P, sc, 0.3, rel_tol=2e-2)
+    bound = br.stabilisable_strip(P).max_tilt
+    assert np.all(a < bound)
+    assert a[1] > a[0] and a[1] > a[2]
+    assert a[1] > 0.8 * bound      # a good pole choice uses > 80 % of what the voltage allows

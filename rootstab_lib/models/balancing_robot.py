@@ -52,7 +52,7 @@ from __future__ import annotations
 import functools
 import math
 import numbers
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, fields, replace
 from typing import Any
 
@@ -87,6 +87,7 @@ __all__ = [
     "simulate",
     "recovers",
     "max_recoverable_tilt",
+    "recoverable_tilt_scan",
     "hold_tilt_torque",
     "beta_ddot_constant_tilt",
     "phi_ddot_consistency",
@@ -1040,6 +1041,22 @@ def max_recoverable_tilt(params: RobotParams, gains: Any, hi: float = 0.6, t_fin
         else:
             hi = mid
     return lo
+
+
+def recoverable_tilt_scan(params: RobotParams, scales: Sequence[float], spacing: float,
+                          t_final: float = 20.0, rel_tol: float = 1e-2) -> np.ndarray:
+    r"""Largest recoverable tilt (rad) for the poles :math:`-s(1 + \delta i)`, i = 0…4, per
+    scale ``s`` in ``scales`` (``spacing`` = δ), by :func:`max_recoverable_tilt`.
+
+    Compares how well linear pole-placement designs use the voltage limit with the bound
+    ``stabilisable_strip(params).max_tilt`` that no controller can beat.
+    """
+    p = _check_params(params)
+    out = []
+    for sc in scales:
+        k = voltage_gains(p, _design_poles(sc, spacing))
+        out.append(max_recoverable_tilt(p, k, hi=0.05, t_final=t_final, rel_tol=rel_tol))
+    return np.array(out)
 
 
 # ----------------------------------------------------------------------------------------------
