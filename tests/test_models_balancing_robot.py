@@ -366,3 +366,12 @@ def test_recoverable_tilt_scan_has_interior_optimum_below_strip():
     assert np.all(a < bound)
     assert a[1] > a[0] and a[1] > a[2]
     assert a[1] > 0.8 * bound      # a good pole choice uses > 80 % of what the voltage allows
+
+
+def test_k4_zero_poles_do_not_depend_on_the_scale_of_bar_lambda():
+    # a_k(s*lam) = s^k a_k(lam) => chi ~ 1/s: the k4 = 0 design depends only on the shape
+    shape = np.array([-1.0, -1.1, -1.2, -1.3, -1.4])
+    _, p1, k1 = br.gains_k4_zero(P, shape)
+    _, p7, k7 = br.gains_k4_zero(P, 7.0 * shape)
+    np.testing.assert_allclose(p1, p7, rtol=1e-12)
+    np.testing.assert_allclose(k1, k7, rtol=1e-9, atol=1e-9 * np.abs(k1).max())

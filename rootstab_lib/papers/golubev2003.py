@@ -203,7 +203,7 @@ ERRATA: list[Erratum] = [
               "(strip |w·x| < u0), confirmed by a linear program (the least max|u| that brings "
               "the state to 0 equals u0 on the strip boundary to 1e-7).",
         effect="invalidates the headline claim; the §7 controllers recover only from "
-               "0.07° (set 1) and 0.17° (set 2)",
+               "0.07° (set 1) and 0.17° (set 2), a better pole choice from 1.7°",
         test=_T + "test_golubev_section7_stabilisable_region_claim",
     ),
     Erratum(
