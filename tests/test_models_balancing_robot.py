@@ -375,3 +375,18 @@ def test_k4_zero_poles_do_not_depend_on_the_scale_of_bar_lambda():
     _, p7, k7 = br.gains_k4_zero(P, 7.0 * shape)
     np.testing.assert_allclose(p1, p7, rtol=1e-12)
     np.testing.assert_allclose(k1, k7, rtol=1e-9, atol=1e-9 * np.abs(k1).max())
+
+
+def test_voltage_gains_complex_pair_and_bad_pairs():
+    poles = [-1 + 1j, -1 - 1j, -2.0, -3.0, -4.0]
+    A, B = br.linear_model(P, "voltage")
+    k = br.voltage_gains(P, poles)
+    assert np.isrealobj(k)
+    r = placement.closed_loop_check(A, B, -k.reshape(1, 5), poles)
+    assert r["poly_rel_err"] < 1e-10 and r["eig_max_err"] < 1e-8
+    with pytest.raises(ValueError, match="poles"):
+        br.voltage_gains(P, [-1 + 1j, -1 + 1j, -2.0, -3.0, -4.0])
+    with pytest.raises(TypeError, match="poles"):
+        br.voltage_gains(P, [True, -1.0, -2.0, -3.0, -4.0])
+    with pytest.raises(TypeError, match="poles"):
+        br.voltage_gains(P, 5.0)

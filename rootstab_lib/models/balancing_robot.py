@@ -473,6 +473,12 @@ def energy(params: RobotParams, alpha: Any, beta: Any, alpha_dot: Any, beta_dot:
     r"""Total energy :math:`T - \bar U` (the force function without its constant).
 
     Conserved when :math:`Q = 0`; in general :math:`\dot E = Q\dot\varphi`.
+
+    Examples
+    --------
+    >>> p = RobotParams()
+    >>> round(float(energy(p, 0.0, 0.0, 0.0, 0.0, 0.0)), 4)    # (g/R)(b + c) at rest upright
+    45.08
     """
     p = _check_params(params)
     return _numeric()["E"](alpha, beta, alpha_dot, beta_dot, phi_dot, *_pvals(p))
@@ -532,6 +538,12 @@ def coefficients(params: RobotParams) -> dict[str, float]:
     Keys: ``b c d e kappa a_aa a_ab a_bb a_pp a_ap Delta Delta0 zc zc_bar`` ((1.3), (2.2));
     ``a31 a41 a51 a52 b3 b4 b5`` ((3.1)); ``c13 c14 c15 c20 c34 c35 c55`` ((3.6));
     ``d10 d12 d14 d24 d35 d45 d55`` ((3.8)); ``A B C`` ((4.2)).
+
+    Examples
+    --------
+    >>> co = coefficients(RobotParams())
+    >>> co["A"] > 0, co["d45"] > 0                    # A > 0 as a_αφ > 0; (4.6) holds
+    (True, True)
     """
     p = _check_params(params)
     g, R = p.g, p.R
@@ -562,6 +574,11 @@ def mu_roots(params: RobotParams) -> tuple[float, float]:
     ba_{\beta\beta})\lambda - \frac{g^2c^2a_{\varphi\varphi}}{R^2} = 0`; the product of the
     roots is negative (Δ0 > 0), so they are real and of opposite signs.  Computed in the
     cancellation-free form.
+
+    Examples
+    --------
+    >>> [round(m, 3) for m in mu_roots(RobotParams())]      # §7: -7.3 and 11.5
+    [-7.293, 11.519]
     """
     p = _check_params(params)
     g, R, b, c = p.g, p.R, p.b, p.c
@@ -623,24 +640,38 @@ def char_poly_coeffs(poles: Any) -> np.ndarray:
     r"""(a1, …, a5) of (3.10): :math:`\prod(\lambda-\lambda_i) = \lambda^5 + a_1\lambda^4 + \dots`.
 
     Uses :func:`rootstab_lib.polynomials.poly_from_roots` (Vieta; the paper calls it "Newton's
-    binomial rule").
+    binomial rule").  Complex poles must come in conjugate pairs.
+
+    Examples
+    --------
+    >>> char_poly_coeffs([-1, -1, -1, -1, -1])          # (λ + 1)^5
+    array([ 5., 10., 10.,  5.,  1.])
+    >>> round(float(char_poly_coeffs([-1 + 1j, -1 - 1j, -2, -3, -4])[-1]), 12)
+    48.0
     """
     arr = _poles(poles)
-    return np.asarray(poly_from_roots(arr), dtype=float)[1:]
+    try:
+        c = np.asarray(poly_from_roots(arr))
+    except ValueError as exc:
+        raise ValueError(f"poles: {exc}") from None
+    return np.real(c).astype(float)[1:]
 
 
 def _poles(poles: Any) -> np.ndarray:
-    if isinstance(poles, (str, bytes)) or poles is None:
-        raise TypeError("poles: expected 5 real numbers")
-    try:
-        arr = np.array([_num("poles", float(x)) if not isinstance(x, complex) else x
-                        for x in poles], dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise type(exc)(f"poles: expected 5 finite real numbers ({exc})") from None
+    """5 finite poles (real, or complex in conjugate pairs) as a float or complex array."""
+    if isinstance(poles, (str, bytes)) or poles is None or not hasattr(poles, "__iter__"):
+        raise TypeError(f"poles: expected 5 numbers, got {type(poles).__name__}")
+    vals = list(poles)
+    for x in vals:
+        if isinstance(x, (bool, np.bool_, str, bytes)) or not isinstance(x, numbers.Number):
+            raise TypeError(f"poles: expected numbers, got {x!r}")
+    arr = np.array([complex(x) for x in vals])
     if arr.shape != (5,):
         raise ValueError(f"poles: need exactly 5 poles, got {arr.size}")
     if not np.all(np.isfinite(arr)):
         raise ValueError("poles: must be finite")
+    if np.all(arr.imag == 0):
+        return arr.real.copy()
     return arr
 
 
@@ -719,7 +750,14 @@ def chi(params: RobotParams, poles_bar: Any) -> float:
 
 
 def gains_k4_zero(params: RobotParams, poles_bar: Any) -> tuple[float, np.ndarray, np.ndarray]:
-    """(χ, poles χ·λ̄, voltage gains) of the k4 = 0 design of §4 (4.7)–(4.8)."""
+    """(χ, poles χ·λ̄, voltage gains) of the k4 = 0 design of §4 (4.7)–(4.8).
+
+    Examples
+    --------
+    >>> x, poles, k = gains_k4_zero(RobotParams(), [-15, -16, -17, -18, -19])
+    >>> round(x, 4), np.round(poles, 2), bool(abs(k[3]) < 1e-9)
+    (0.8344, array([-12.52, -13.35, -14.19, -15.02, -15.85]), True)
+    """
     x = chi(params, poles_bar)
     poles = x * _poles(poles_bar)
     return x, poles, voltage_gains(params, poles)
@@ -735,6 +773,11 @@ def region_coefficients_paper(params: RobotParams) -> tuple[float, float]:
     :math:`a_\beta = \mu_1Ra_{\varphi\varphi}/((\mu_2-\mu_1)gc|c_1|a_{\alpha\varphi}
     a_{\beta\beta})`, :math:`a_\alpha = (a_\beta/a_{\beta\beta})(a_{\alpha\beta} -
     gc/(\mu_1R))`.  These formulas are wrong (see :func:`region_coefficients`).
+
+    Examples
+    --------
+    >>> [round(v, 2) for v in region_coefficients_paper(RobotParams())]  # §7 prints -3.6, -4.45
+    [-58.7, -4.45]
     """
     p = _check_params(params)
     mu1, mu2 = mu_roots(p)
@@ -759,6 +802,11 @@ def region_coefficients(params: RobotParams) -> tuple[float, float]:
 
     (sign chosen as the paper's).  This is exact for the 5-state voltage model when
     :math:`c_2 = 0`; :func:`stabilisable_strip` gives it with the back-EMF.
+
+    Examples
+    --------
+    >>> [round(v, 3) for v in region_coefficients(RobotParams())]
+    [-55.669, -4.224]
     """
     p = _check_params(params)
     _, mu2 = mu_roots(p)
@@ -773,6 +821,12 @@ class Strip:
 
     ``w``: row over :math:`(\alpha,\beta,\dot\alpha,\dot\beta,\dot\varphi)` (V per unit);
     ``s_plus``: the unstable eigenvalue (1/s); ``u0``: the voltage limit.
+
+    Examples
+    --------
+    >>> st = stabilisable_strip(RobotParams())
+    >>> round(float(st.w[4]), 4)                        # the phi_dot weight is c2/c1
+    -0.95
     """
 
     w: np.ndarray
@@ -801,6 +855,14 @@ def stabilisable_strip(params: RobotParams) -> Strip:
     Hu & Lin's theorem for one unstable real pole), which :func:`min_control_amplitude`
     confirms numerically.  Normalised here as :math:`|w\cdot x| < u_0`,
     :math:`w = s_+\ell/(\ell B)`.
+
+    Examples
+    --------
+    >>> st = stabilisable_strip(RobotParams())
+    >>> round(float(st.max_tilt), 5)
+    0.03246
+    >>> bool(st.contains([0.03, 0, 0, 0, 0])), bool(st.contains([0.04, 0, 0, 0, 0]))
+    (True, False)
     """
     p = _check_params(params)
     A, B = linear_model(p, "voltage")
@@ -831,6 +893,14 @@ def min_control_amplitude(params: RobotParams, x0: Any, horizon: float = 16.0,
     on this grid iff the result is :math:`\le u_0`; piecewise-constant controls are a subset of
     all controls, so the result is an upper bound of the true one and tends to it as the grid
     refines and the horizon grows.  An independent check of :func:`stabilisable_strip`.
+
+    Examples
+    --------
+    >>> p = RobotParams()
+    >>> a = min_control_amplitude(p, [0.01, 0, 0, 0, 0])
+    >>> w = stabilisable_strip(p).w
+    >>> bool(abs(a - 0.01 * abs(w[0])) < 1e-6 * a)     # = |w·x|: the strip is exact
+    True
     """
     from scipy.linalg import expm
     from scipy.optimize import linprog
@@ -876,7 +946,14 @@ def min_control_amplitude(params: RobotParams, x0: Any, horizon: float = 16.0,
 class SimResult:
     """Trajectory of :func:`simulate`: arrays over ``t``; ``u`` the applied voltage, ``V`` the
     unsaturated law (4.3), ``Q`` the flywheel torque; ``fell`` whether |α| reached the fall
-    angle; ``nfev`` right-hand-side evaluations."""
+    angle; ``nfev`` right-hand-side evaluations.
+
+    Examples
+    --------
+    >>> r = simulate(RobotParams(), None, {"phi_dot": 1.0}, 1.0)
+    >>> r.fell, float(r.phi_dot[-1])                   # 3°: a stationary motion
+    (False, 1.0)
+    """
 
     t: np.ndarray
     y: np.ndarray  # rows: alpha, beta, phi, alpha_dot, beta_dot, phi_dot
@@ -1014,6 +1091,13 @@ def recovers(params: RobotParams, gains: Any, alpha0: float, t_final: float = 20
 
     Criterion: no fall, and at ``t_final`` :math:`\max(|\alpha|,|\beta|) <` ``tol`` rad and
     :math:`\max(|\dot\alpha|, |\dot\beta|) <` ``tol`` rad/s.
+
+    Examples
+    --------
+    >>> p = RobotParams()
+    >>> k = voltage_gains(p, [-1.0, -1.01, -1.02, -1.03, -1.04])
+    >>> recovers(p, k, 0.002), recovers(p, k, 0.004)
+    (True, False)
     """
     r = simulate(params, gains, {"alpha": _num("alpha0", alpha0)}, t_final)
     if r.fell or r.t[-1] < t_final:
@@ -1028,6 +1112,13 @@ def max_recoverable_tilt(params: RobotParams, gains: Any, hi: float = 0.6, t_fin
 
     Bisection on :math:`\alpha_0\in(0,` ``hi``) of :func:`recovers`, assuming the recovered set
     is an interval :math:`[0, \alpha_{\max})` along this ray (checked in the chapter by a scan).
+
+    Examples
+    --------
+    >>> p = RobotParams()
+    >>> k = voltage_gains(p, [-1.0, -1.01, -1.02, -1.03, -1.04])
+    >>> round(max_recoverable_tilt(p, k, hi=0.05, rel_tol=1e-2), 4)     # §7 set 2: 0.17°
+    0.003
     """
     lo = 0.0
     if not recovers(params, gains, 1e-6, t_final):
@@ -1050,6 +1141,12 @@ def recoverable_tilt_scan(params: RobotParams, scales: Sequence[float], spacing:
 
     Compares how well linear pole-placement designs use the voltage limit with the bound
     ``stabilisable_strip(params).max_tilt`` that no controller can beat.
+
+    Examples
+    --------
+    >>> a = recoverable_tilt_scan(RobotParams(), [1.0], 0.01)
+    >>> round(float(a[0]), 4)
+    0.003
     """
     p = _check_params(params)
     out = []
@@ -1069,6 +1166,13 @@ def hold_tilt_torque(params: RobotParams) -> Callable[[float, np.ndarray], float
     From the full equations ``mass · q̈ = forcing + (0,0,Q)`` with :math:`\ddot\alpha = 0`: the
     second equation gives :math:`\ddot\beta`, the first :math:`\ddot\varphi` (the paper's
     "consistency condition" of 1°), the third then :math:`Q`.
+
+    Examples
+    --------
+    >>> p = RobotParams()
+    >>> r = simulate(p, None, {"alpha": 0.1}, 0.5, torque=hold_tilt_torque(p))
+    >>> bool(abs(r.alpha[-1] - 0.1) < 1e-6)
+    True
     """
     p = _check_params(params)
     mf = _numeric()["mf"]
@@ -1088,6 +1192,11 @@ def beta_ddot_constant_tilt(params: RobotParams, alpha: Any) -> Any:
 
     (The paper prints it without the minus sign; its own text — the cylinder accelerates
     positively for α > 0 — needs the minus.)
+
+    Examples
+    --------
+    >>> round(float(beta_ddot_constant_tilt(RobotParams(), 0.2)), 3)   # < 0 for alpha > 0
+    -8.012
     """
     p = _check_params(params)
     al = np.asarray(alpha, dtype=float)
@@ -1097,7 +1206,16 @@ def beta_ddot_constant_tilt(params: RobotParams, alpha: Any) -> Any:
 def phi_ddot_consistency(params: RobotParams, alpha: float, beta: float, beta_ddot: float) -> float:
     r"""1°: :math:`\ddot\varphi` from :math:`-a'_{\alpha\beta}\ddot\beta = -a_{\alpha\varphi}
     \ddot\varphi + (g/R)I` (for α = 0 it is 2°:
-    :math:`\ddot\varphi = -gc\beta/(Ra_{\alpha\varphi})`)."""
+    :math:`\ddot\varphi = -gc\beta/(Ra_{\alpha\varphi})`).
+
+    Examples
+    --------
+    >>> p = RobotParams()
+    >>> round(phi_ddot_consistency(p, 0.0, 0.1, 0.0), 4)      # 2°: -g c beta / (R a_alpha_phi)
+    -8.4483
+    >>> round(-p.g * p.c * 0.1 / (p.R * p.a_ap), 4)
+    -8.4483
+    """
     p = _check_params(params)
     I = p.b * math.sin(alpha) - p.c * beta * math.cos(alpha)
     A_ab = p.kappa * (1 + math.cos(alpha)) + p.c * beta * math.sin(alpha) + p.e
@@ -1112,6 +1230,13 @@ def beta_prescribed_alpha(params: RobotParams, alpha0: float, omega: float, beta
 
     (1.6) is the second Lagrange equation (generated), solved for :math:`\ddot\beta`.
     Returns ``(t, beta)``.
+
+    Examples
+    --------
+    >>> p = RobotParams()
+    >>> t, beta = beta_prescribed_alpha(p, 0.01, 5.0)
+    >>> round(float(beta[-1]), 5), round(maneuver_increment(p, 0.01, 5.0), 5)
+    (-0.18588, -0.18588)
     """
     from scipy.integrate import solve_ivp
 
@@ -1138,7 +1263,13 @@ def beta_prescribed_alpha(params: RobotParams, alpha0: float, omega: float, beta
 def maneuver_increment(params: RobotParams, alpha0: float, omega: float,
                        beta_dot0: float = 0.0) -> float:
     r"""(1.10): :math:`\beta(t_1)-\beta_0 = -\frac{2\alpha_0}{4c+e}\big(\frac{gc}{R\omega^2}
-    + 2\kappa + e\big) + \frac{\pi\dot\beta_0}{\omega}`."""
+    + 2\kappa + e\big) + \frac{\pi\dot\beta_0}{\omega}`.
+
+    Examples
+    --------
+    >>> round(maneuver_increment(RobotParams(), 0.01, 5.0, beta_dot0=0.1), 5)
+    -0.12305
+    """
     p = _check_params(params)
     return (-2 * alpha0 / (4 * p.c + p.e) * (p.g * p.c / (p.R * omega ** 2) + 2 * p.kappa + p.e)
             + math.pi * beta_dot0 / omega)
@@ -1156,6 +1287,12 @@ def relay_trajectory(mu2: float, u_minus: float, u_plus: float, xi0: float, xi_d
     :math:`\xi_0`).  Semi-implicit Euler with step ``dt``; stops when
     :math:`|\xi| <` ``stop`` and :math:`|\dot\xi| < 10\,`\ ``stop``.
     Returns ``(xi, xi_dot, reached)``.
+
+    Examples
+    --------
+    >>> xi, xi_dot, reached = relay_trajectory(11.5, -2.0, 3.0, 0.1, -0.3)
+    >>> reached
+    True
     """
     mu2, um, up = (_num(n, v) for n, v in (("mu2", mu2), ("u_minus", u_minus),
                                              ("u_plus", u_plus)))
@@ -1196,6 +1333,12 @@ def robot_drawing(params: RobotParams, alpha: float, beta: float, phi: float,
     ``wheel_radius`` is given.  Keys: ``G`` (cylinder centre), ``R``, ``mark`` (a material point
     of the cylinder, turning with :math:`\psi = \alpha-\beta`), ``board`` (2×2 end points),
     ``rod`` (O', B), ``wheel_r``, ``spoke`` (B and a point turning with :math:`\alpha+\varphi`).
+
+    Examples
+    --------
+    >>> robot_drawing(RobotParams(), 0.0, 0.0, 0.0)["rod"]     # O' on top of the cylinder
+    array([[0. , 0.1],
+           [0. , 1.1]])
     """
     p = _check_params(params)
     R = p.R
@@ -1220,7 +1363,13 @@ def robot_drawing(params: RobotParams, alpha: float, beta: float, phi: float,
 
 def camera_ratio(alpha: Any, delta2: float) -> Any:
     r"""Exact ratio (6.3) :math:`(y_2''-y_1'')/(z_2''-z_1'') = (-\sin\alpha + \delta_2\cos\alpha)
-    /(\cos\alpha + \delta_2\sin\alpha) = -\tan(\alpha - \arctan\delta_2)`."""
+    /(\cos\alpha + \delta_2\sin\alpha) = -\tan(\alpha - \arctan\delta_2)`.
+
+    Examples
+    --------
+    >>> round(float(camera_ratio(0.3, 0.01)), 6), round(-math.tan(0.3 - math.atan(0.01)), 6)
+    (-0.298413, -0.298413)
+    """
     al = np.asarray(alpha, dtype=float)
     return (-np.sin(al) + delta2 * np.cos(al)) / (np.cos(al) + delta2 * np.sin(al))
 
@@ -1232,6 +1381,13 @@ def flywheel_offset_speed(params: RobotParams, gains: Any, delta_u: float) -> fl
     :math:`c_1(k_5\dot\varphi + \delta u) - c_2\dot\varphi = 0`, i.e.
     :math:`\dot\varphi = c_1\delta u/(c_2 - c_1k_5)` — not :math:`c_1\delta u/c_2` as (6.5)
     prints (it forgets that :math:`V` contains :math:`k_5\dot\varphi`).
+
+    Examples
+    --------
+    >>> p = RobotParams()
+    >>> k = voltage_gains(p, [-1.0, -1.01, -1.02, -1.03, -1.04])
+    >>> round(flywheel_offset_speed(p, k, 0.01), 2), round(p.c1 * 0.01 / p.c2, 4)   # vs (6.5)
+    (15.22, -0.0105)
     """
     p = _check_params(params)
     k = np.asarray(gains, dtype=float).ravel()
@@ -1253,11 +1409,17 @@ def _design_poles(scale: float, spacing: float) -> np.ndarray:
 
 
 def gains_frame(scale: float = 1.0, spacing: float = 0.01, k4_zero: bool = False,
-                alpha0: float = 0.05, params: RobotParams | None = None) -> Any:
+                alpha0: float = math.radians(0.1), params: RobotParams | None = None) -> Any:
     r"""Widget: poles :math:`-s(1 + \delta i)`, i = 0…4 (or their χ-scaled k4 = 0 version) →
     gains, closed-loop eigenvalues of the voltage model, peak voltage and a nonlinear run.
 
     ``spacing = 0`` is a 5-fold pole: the Ackermann/companion route of the paper works there.
+
+    Examples
+    --------
+    >>> fr = gains_frame(1.0, 0.01)                        # §7 set 2, from 0.1°
+    >>> bool(fr.data["ok"]), np.round(fr.data["gains"], 2)
+    (True, array([-64.02,   4.5 , -14.37,   0.53,  -0.95]))
     """
     from rootstab_lib.placement import closed_loop_eigenvalues
     from rootstab_lib.widgets import Frame, line, markers
@@ -1308,6 +1470,11 @@ def f_gamma_frame(j: float = 300.0, gamma: float = -10.0) -> Any:
 
     The abscissa is :math:`\operatorname{asinh}\gamma` (linear near 0, logarithmic far out),
     labelled in γ.
+
+    Examples
+    --------
+    >>> f_gamma_frame(300.0, -10.0).data["f"]
+    0.725
     """
     from rootstab_lib.widgets import Frame, line, markers
 
@@ -1347,6 +1514,11 @@ def strip_frame(c2: float = 0.76, params: RobotParams | None = None) -> Any:
     Shows the exact strip of the voltage model (:func:`stabilisable_strip`), the corrected
     (5.14) (:func:`region_coefficients`, exact at :math:`c_2 = 0`) and the paper's printed
     §7 values :math:`a_\alpha \approx -3.6` (whose strip does not fit in the window).
+
+    Examples
+    --------
+    >>> round(float(np.degrees(strip_frame(0.0).data["max_tilt"])), 2)   # no back-EMF
+    12.35
     """
     from rootstab_lib.widgets import Frame, line
 
