@@ -390,3 +390,15 @@ def test_voltage_gains_complex_pair_and_bad_pairs():
         br.voltage_gains(P, [True, -1.0, -2.0, -3.0, -4.0])
     with pytest.raises(TypeError, match="poles"):
         br.voltage_gains(P, 5.0)
+
+
+@settings(max_examples=12, deadline=None)
+@given(seed=st.integers(0, 10_000), c2=st.sampled_from([0.0, 0.76, 1.5]))
+def test_strip_is_exact_null_controllable_set_random_states(seed, c2):
+    # the least max|u| bringing x to 0 is |w·x| (the strip is exact): LP on a 16 s horizon,
+    # 800 ZOH steps, measured within 1e-5 relative on such states; 1e-3 is the stated margin
+    p = P.replace(c2=c2)
+    w = br.stabilisable_strip(p).w
+    x = np.random.default_rng(seed).normal(size=5) * np.array([0.01, 0.02, 0.05, 0.1, 2.0])
+    amp = br.min_control_amplitude(p, x)
+    assert amp == pytest.approx(abs(w @ x), rel=1e-3)
