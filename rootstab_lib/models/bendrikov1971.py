@@ -72,6 +72,8 @@ __all__ = [
     "RowCheck",
     "check_row",
     "check_table1",
+    "eliminant_degree",
+    "asymptote_pairs_h",
     "evaluate_row",
     "false_crossings",
     "COUNTEREXAMPLES",
@@ -363,6 +365,7 @@ PRINTED_ROWS: dict[tuple[int, int], PrintedRow] = {(r.n, r.m): r for r in [
 # ------------------------------------------------------------------------------------------
 # Derived (generic) quantities and the row checks
 # ------------------------------------------------------------------------------------------
+@functools.lru_cache(maxsize=512)
 def jomega_parts(n: int, m: int) -> tuple[sp.Expr, sp.Expr, sp.Expr, sp.Expr]:
     r"""``(U_Φ, V_Φ, U_Ψ, V_Ψ)`` in ``x`` for class [n; m], from :math:`\Phi(j\omega)` by sympy.
 
@@ -502,12 +505,49 @@ def check_row(n: int, m: int) -> RowCheck:
     return RowCheck(n, m, row.table, sp.simplify(factor), tuple(entries))
 
 
-def check_table1() -> list[dict[str, Any]]:
-    """Table 1 cell by cell: printed f (or h for [n; 0]) against the library's degree of T.
+@functools.lru_cache(maxsize=512)
+def eliminant_degree(n: int, m: int) -> int:
+    """Degree in x of U_Φ V_Ψ − U_Ψ V_Φ for generic (symbolic) coefficients of class [n; m].
 
-    Each cell: ``{"n", "m", "printed", "derived", "ok"}``; ``derived`` is
-    :func:`rootstab_lib.rootlocus.critical_frequency_degree` (the degree of the eliminant for
-    generic coefficients).  The last two columns (f as a function of n, h) are checked too.
+    Computed from :func:`jomega_parts` (sympy's re/im split of Φ(jω), Ψ(jω)), independently of
+    the library's closed formula :func:`rootstab_lib.rootlocus.critical_frequency_degree`.
+
+    >>> eliminant_degree(12, 0), eliminant_degree(4, 4)
+    (5, 3)
+    """
+    u_phi, v_phi, u_psi, v_psi = jomega_parts(n, m)
+    t = sp.expand(u_phi * v_psi - u_psi * v_phi)
+    return int(sp.Poly(t, X).degree()) if t != 0 else -1
+
+
+def asymptote_pairs_h(n: int, m: int) -> int:
+    """h counted from the asymptotes: directions strictly inside (0°, 90°), both signs of ρ.
+
+    Each such direction, with its mirror image, is a pair of asymptotes that crosses the
+    imaginary axis when the centre lies on the other side; uses
+    :meth:`rootstab_lib.rootlocus.RootLocus.asymptotes` on a class-[n; m] family.
+
+    >>> asymptote_pairs_h(12, 0), asymptote_pairs_h(4, 2)
+    (5, 0)
+    """
+    from rootstab_lib.rootlocus import RootLocus
+
+    n, m = _check_class(n, m)
+    if n == m:
+        return 0
+    asy = RootLocus([1] * (n + 1), [1] * (m + 1)).asymptotes()
+    return sum(1 for sgn in (1, -1) for d in asy.degrees(sgn) if 1e-9 < d < 90 - 1e-9)
+
+
+def check_table1() -> list[dict[str, Any]]:
+    """Table 1 cell by cell: the printed f (or h for [n; 0]) against the computed degree.
+
+    Each cell: ``{"n", "m", "printed", "derived", "library", "ok"}``; ``derived`` is
+    :func:`eliminant_degree` (degree of the symbolic eliminant), ``library`` is
+    :func:`rootstab_lib.rootlocus.critical_frequency_degree` (the closed formula (11)); ``ok``
+    needs all three equal.  The last two columns are checked too: the "f" column (f = n − c on
+    the whole row) and the "h" column (h = degree of T for [n − m; 0] = the number of
+    asymptote pairs that can cross the axis, :func:`asymptote_pairs_h`).
 
     >>> cells = check_table1()
     >>> len(cells), all(c["ok"] for c in cells)
@@ -522,19 +562,18 @@ def check_table1() -> list[dict[str, Any]]:
             n = m + k
             if printed is None:
                 continue
-            derived = int(critical_frequency_degree(n, m))
+            derived = eliminant_degree(n, m)
+            library = int(critical_frequency_degree(n, m))
             cells.append({"n": n, "m": m, "printed": printed, "derived": derived,
-                          "ok": printed == derived})
-        # f column: "n-c" must hold for every n of the row (checked on n = k .. k+7)
+                          "library": library, "ok": printed == derived == library})
         c = int(f_of_n.split("-")[1])
-        ok_f = all(int(critical_frequency_degree(m + k, m)) == m + k - c
-                   for m in range(8) if m + k >= 1)
-        # h column: h = degree of T of the class [k; 0]
-        h_derived = int(critical_frequency_degree(k, 0)) if k >= 1 else 0
+        ok_f = all(eliminant_degree(m + k, m) == m + k - c for m in range(8) if m + k >= 1)
+        h_derived = eliminant_degree(k, 0) if k >= 1 else 0
+        h_asy = asymptote_pairs_h(k + 1, 1) if k >= 1 else 0
         cells.append({"n": f"{f_of_n}", "m": f"row n−m={k}: f column", "printed": f_of_n,
-                      "derived": f_of_n if ok_f else "≠", "ok": ok_f})
+                      "derived": f_of_n if ok_f else "≠", "library": f_of_n, "ok": ok_f})
         cells.append({"n": k, "m": "h column", "printed": h, "derived": h_derived,
-                      "ok": h == h_derived})
+                      "library": h_asy, "ok": h == h_derived == h_asy})
     return cells
 
 
