@@ -63,6 +63,7 @@ import math
 import numbers
 from dataclasses import dataclass, fields
 from fractions import Fraction
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
@@ -367,6 +368,7 @@ def characteristic_coefficients(params: Any, gamma1: float, gamma2: float, gamma
     return [phi[0], phi[1]] + [phi[i + 2] + K * psi[i] for i in range(4)]
 
 
+@lru_cache(maxsize=1)
 def derive_characteristic_equation() -> dict[str, Any]:
     r"""The sympy derivation of (1.7)–(1.8) from the equations of motion (1.1) and law (1.2).
 
@@ -383,6 +385,8 @@ def derive_characteristic_equation() -> dict[str, Any]:
        in the Laplace variable :math:`\lambda`; its determinant divided by the leading
        coefficient :math:`m\tau J_2` is ``charpoly``;
     4. ``residual`` = ``charpoly`` minus (1.7) written with (1.4), (1.5), (1.8) — it is 0.
+
+    The result is cached (sympy objects are immutable; do not modify the dict).
 
     Returns
     -------
