@@ -5,6 +5,12 @@ parts:
   - caption: Front matter
     chapters:
       - file: notation
+  - caption: Chapters
+    numbered: true
+    chapters:
+      - file: notebooks/01_root_trajectories
+      - file: notebooks/03_balancing_robot
+      - file: notebooks/04_three_mass
   - caption: Appendices
     numbered: false
     chapters:

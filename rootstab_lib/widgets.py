@@ -67,6 +67,7 @@ __all__ = [
     "static_slider",
     "live",
     "show",
+    "animation_html",
     "locus_traces",
     "root_locus_frame",
     "HTML_NOTE_LIVE",
@@ -335,6 +336,42 @@ def show(fig: go.Figure) -> _PlotlyDisplay:
     if not isinstance(fig, go.Figure):
         raise TypeError(f"fig must be a plotly Figure, got {type(fig).__name__}")
     return _PlotlyDisplay(fig)
+
+
+# --------------------------------------------------------------------------------------------
+# Animations for the static page
+# --------------------------------------------------------------------------------------------
+#: matplotlib's jshtml player draws its buttons with Font Awesome 4 icons from a CDN; the book
+#: loads nothing from the network, so the icons are replaced by plain unicode symbols.
+_FA_ICONS = {
+    "fa fa-fast-backward": "⏮", "fa fa-step-backward": "◀︎|", "fa fa-play fa-flip-horizontal": "◀",
+    "fa fa-pause": "⏸", "fa fa-play": "▶", "fa fa-step-forward": "|▶︎",
+    "fa fa-fast-forward": "⏭", "fa fa-minus": "−", "fa fa-plus": "+",
+}
+
+
+def animation_html(anim: Any, **kwargs: Any) -> Any:
+    """A matplotlib animation as a self-contained, CDN-free HTML player (``to_jshtml``).
+
+    The frames are embedded (base64 PNG), the player's JavaScript is inline, and its
+    Font Awesome stylesheet link (``maxcdn.bootstrapcdn.com``) is removed, the icons being
+    replaced by unicode symbols — so the animation plays in the static page with no kernel and
+    no network.  Returns an ``IPython.display.HTML`` object; keyword arguments go to
+    ``to_jshtml`` (``fps``, ``default_mode``...).
+    """
+    import re
+
+    from IPython.display import HTML
+
+    if not hasattr(anim, "to_jshtml"):
+        raise TypeError(f"anim must be a matplotlib Animation, got {type(anim).__name__}")
+    html_text = anim.to_jshtml(**kwargs)
+    html_text = re.sub(r"<link[^>]*font-awesome[^>]*>", "", html_text)
+    for cls, symbol in _FA_ICONS.items():
+        html_text = html_text.replace(f'<i class="{cls}"></i>', f"<span>{symbol}</span>")
+    if re.search(r"https?://", html_text):
+        raise RuntimeError("animation_html: the player still names a network address")
+    return HTML(html_text)
 
 
 # --------------------------------------------------------------------------------------------

@@ -125,3 +125,22 @@ def test_root_locus_frame_singular_and_bad_values_give_messages() -> None:
     # slider extremes: very large |ρ| still works (the roots approach the zeros ±2j)
     fr = W.root_locus_frame(rl, 1e6, rho_max=10.0)
     assert np.allclose(np.sort(np.abs(fr.data["roots"].imag)), [2, 2], atol=1e-3)
+
+
+def test_animation_html_is_cdn_free_and_keeps_the_player() -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.animation import FuncAnimation
+
+    fig, ax = plt.subplots()
+    (ln,) = ax.plot([0, 1], [0, 1])
+    anim = FuncAnimation(fig, lambda i: ln.set_ydata([0, i]), frames=3)
+    html = W.animation_html(anim, default_mode="once").data
+    plt.close(fig)
+    assert "http://" not in html and "https://" not in html and "font-awesome" not in html
+    assert '<i class="fa' not in html and "▶" in html and "⏸" in html
+    assert html.count("data:image/png;base64") == 3  # every frame embedded
+    with pytest.raises(TypeError, match="anim"):
+        W.animation_html(fig)
