@@ -177,7 +177,8 @@ ERRATA: list[Erratum] = [
         proof="Elimination of ρ from Re F(jω) = Im F(jω) = 0 in sympy gives "
               "T = U_Φ V_Ψ − U_Ψ V_Φ; its coefficients equal the corrected c_i for every class "
               "n ≤ 8, m ≤ n; the printed c_i already fail for [2;1] (c_0 = (a_2 − a_1) b_0 "
-              "instead of a_2 b_0 − a_1 b_1).",
+              "instead of a_2 b_0 − a_1 b_1). "
+              "Chapter 1, “The general coefficient c_i of the paper's (9)”.",
         effect="The general formula (8)–(9) is unusable as printed; the paper's own (5) and "
                "Tables 2–4 use the correct indices.",
         test=_T + "test_bendrikov_eq9_ci_misprint",
@@ -190,7 +191,8 @@ ERRATA: list[Erratum] = [
         correct="coefficients whose index is negative (or exceeds n, resp. m) are zero",
         proof="With that rule the sums (5), (9) reproduce the sympy elimination for every "
               "class (same test as the c_i check); read literally the sentence is false "
-              "(a_n, b_m have nonnegative indices).",
+              "(a_n, b_m have nonnegative indices). "
+              "Chapter 1, “The general coefficient c_i of the paper's (9)”.",
         effect="Needed to apply (5)/(9) at all; no numerical effect.",
         test=_T + "test_bendrikov_eq9_ci_misprint",
     ),
@@ -200,7 +202,8 @@ ERRATA: list[Erratum] = [
         printed=r"$\dfrac{a_3-a_1\omega_k^2}{b_3-a_1\omega_k^2}$",
         correct=r"$\dfrac{a_3-a_1\omega_k^2}{b_3-b_1\omega_k^2}$",
         proof="Im F(jω)/ω = (a_3 − a_1ω²) + ρ(b_3 − b_1ω²); the printed fraction differs from "
-              "the first one at the critical frequencies of a concrete [4;4] system.",
+              "the first one at the critical frequencies of a concrete [4;4] system. "
+              "Chapter 1, “Tables 2–4 regenerated” and “The wrong rows on concrete systems”.",
         effect="Wrong ρ_k if the second fraction is used.",
         test=_T + "test_bendrikov_table4_rho_misprints",
     ),
@@ -210,7 +213,8 @@ ERRATA: list[Erratum] = [
         printed=r"$\dfrac{a_4-a_2\omega_k^2+a_0\omega_k^{2}}{b_1}$",
         correct=r"$\dfrac{a_4-a_2\omega_k^2+a_0\omega_k^{4}}{b_1}$",
         proof="Im F(jω)/ω = a_4 − a_2ω² + a_0ω⁴ + ρ b_1 (sympy); the printed fraction "
-              "disagrees with the first at the critical frequencies of a concrete system.",
+              "disagrees with the first at the critical frequencies of a concrete system. "
+              "Chapter 1, “Tables 2–4 regenerated” and “The wrong rows on concrete systems”.",
         effect="Wrong ρ_k if the second fraction is used.",
         test=_T + "test_bendrikov_table4_rho_misprints",
     ),
@@ -221,7 +225,8 @@ ERRATA: list[Erratum] = [
         correct=r"$-a_0b_3+a_1b_2-a_2b_1+a_3b_0$",
         proof="Coefficient of x² of the eliminant (sympy, row factor +1); on a concrete [5;3] "
               "system the printed cubic has a positive root at which no root of F lies on the "
-              "imaginary axis.",
+              "imaginary axis. "
+              "Chapter 1, “Tables 2–4 regenerated” and “The wrong rows on concrete systems”.",
         effect="Spurious/missed critical frequencies for [5;3] systems.",
         test=_T + "test_bendrikov_table4_row_misprints_give_false_crossings",
     ),
@@ -231,7 +236,8 @@ ERRATA: list[Erratum] = [
         printed=r"$a_3b_1-a_4b_0$",
         correct=r"$a_4b_0-a_3b_1$ (the row is $-1$ times the eliminant)",
         proof="Row factor −1 fixed by D = a_0b_0 and E; coefficient of x of the eliminant is "
-              "a_3b_1 − a_4b_0, so F must be its negative; concrete counter-example system.",
+              "a_3b_1 − a_4b_0, so F must be its negative; concrete counter-example system. "
+              "Chapter 1, “Tables 2–4 regenerated” and “The wrong rows on concrete systems”.",
         effect="Wrong critical frequencies for [6;1] systems.",
         test=_T + "test_bendrikov_table4_row_misprints_give_false_crossings",
     ),
@@ -240,7 +246,8 @@ ERRATA: list[Erratum] = [
         where="Table 4, row [6;1], coefficient $G$",
         printed=r"$-a_6b_6+a_5b_1$",
         correct=r"$-a_6b_0+a_5b_1$ (a [6;1] system has no $b_6$)",
-        proof="Constant term of the eliminant a_6b_0 − a_5b_1, times the row factor −1.",
+        proof="Constant term of the eliminant a_6b_0 − a_5b_1, times the row factor −1. "
+              "Chapter 1, “Tables 2–4 regenerated”.",
         effect="Formula undefined as printed.",
         test=_T + "test_bendrikov_table4_row_misprints_give_false_crossings",
     ),
@@ -249,7 +256,8 @@ ERRATA: list[Erratum] = [
         where="Table 4, row [7;1], coefficient $F$",
         printed=r"$a_3b_0-a_4b_1$",
         correct=r"$a_5b_0-a_4b_1$",
-        proof="Coefficient of x of the eliminant is a_4b_1 − a_5b_0 (sympy); row factor −1.",
+        proof="Coefficient of x of the eliminant is a_4b_1 − a_5b_0 (sympy); row factor −1. "
+              "Chapter 1, “Tables 2–4 regenerated” and “The wrong rows on concrete systems”.",
         effect="Wrong critical frequencies for [7;1] systems.",
         test=_T + "test_bendrikov_table4_row_misprints_give_false_crossings",
     ),
@@ -259,7 +267,8 @@ ERRATA: list[Erratum] = [
         printed=r"$a_7b_0-a_6b_1$",
         correct=r"$a_6b_1-a_7b_0$",
         proof="Constant term of the eliminant a_7b_0 − a_6b_1 times the row factor −1 "
-              "(fixed by D = a_1b_0 − a_0b_1 and E).",
+              "(fixed by D = a_1b_0 − a_0b_1 and E). "
+              "Chapter 1, “Tables 2–4 regenerated” and “The wrong rows on concrete systems”.",
         effect="Wrong critical frequencies for [7;1] systems.",
         test=_T + "test_bendrikov_table4_row_misprints_give_false_crossings",
     ),
@@ -269,7 +278,8 @@ ERRATA: list[Erratum] = [
         printed=r"$a_7-a_5\omega_k^2-a_3\omega_k^4-a_1\omega_k^6$",
         correct=r"$a_7-a_5\omega_k^2+a_3\omega_k^4-a_1\omega_k^6$",
         proof="Re Φ(jω) = a_7 − a_5ω² + a_3ω⁴ − a_1ω⁶ (sympy); the two printed fractions "
-              "disagree at the critical frequencies of a concrete system.",
+              "disagree at the critical frequencies of a concrete system. "
+              "Chapter 1, “Tables 2–4 regenerated” and “The wrong rows on concrete systems”.",
         effect="Wrong ρ_k if the first fraction is used.",
         test=_T + "test_bendrikov_table4_rho_misprints",
     ),
@@ -280,7 +290,8 @@ ERRATA: list[Erratum] = [
         correct=r"$-\dfrac{39916800}{66}$ ($39916800 = 11!$ = coefficient of p in "
                 r"$p(p+1)\cdots(p+11)$)",
         proof="Exact expansion of p(p+1)…(p+11); the printed ω_k were computed with the "
-              "correct constant (with the misprinted one ω_k1 would be 0.5374, printed 0.538).",
+              "correct constant (with the misprinted one ω_k1 would be 0.5374, printed 0.538). "
+              "Chapter 1, “The [12; 0] system”.",
         effect="None on the results — a typesetting slip.",
         test=_T + "test_bendrikov_12_0_eq16",
     ),
@@ -290,7 +301,8 @@ ERRATA: list[Erratum] = [
         printed="$\\omega_{k5} = 19{,}976$",
         correct="$\\omega_{k5} = 19.981$ (19.98095)",
         proof="Largest root of (16) with the correct constant, float64 and 50-digit mpmath "
-              "agree to 1e-12; neither constant gives 19.976.",
+              "agree to 1e-12; neither constant gives 19.976. "
+              "Chapter 1, “The [12; 0] system” and “float64 against a 50-digit reference”.",
         effect="None on the stability range (ω_k5 is a crossing at a much larger ρ).",
         test=_T + "test_bendrikov_12_0_critical_points",
     ),
@@ -300,7 +312,8 @@ ERRATA: list[Erratum] = [
         printed="$\\rho_{k3} = 1{,}27\\cdot10^9$",
         correct="$\\rho_{k3} = 1.28\\cdot10^{10}$ (1.27886·10¹⁰) — **a factor of ten**",
         proof="ρ_k = −Re Φ(jω_k)/Ψ at ω_k3 = 4.2928 (exact polynomial, 50 digits); a root of "
-              "F sits on the imaginary axis at the corrected ρ and not at the printed one.",
+              "F sits on the imaginary axis at the corrected ρ and not at the printed one. "
+              "Chapter 1, “The [12; 0] system”.",
         effect="Misstates the third crossing by 10×; no effect on the stability range "
                "0 < ρ < ρ_k1.",
         test=_T + "test_bendrikov_12_0_critical_points",
@@ -311,7 +324,8 @@ ERRATA: list[Erratum] = [
         printed="$\\rho_k = -100 - 19\\omega_k^2$",
         correct="$\\rho_k = 100 + 19\\omega_k^2$ (the printed right side is $-\\rho_k$)",
         proof="(6): −ρ_k = (a_3 − a_1ω²)/b_0 = −100 − 19ω²; the printed formula would give "
-              "ρ_k1 = −132, contradicting the printed ρ_k1 = 132.",
+              "ρ_k1 = −132, contradicting the printed ρ_k1 = 132. "
+              "Chapter 1, “A conditionally stable system of class [4; 1]”.",
         effect="Sign only; the printed ρ_k values use the correct sign.",
         test=_T + "test_bendrikov_4_1_conditionally_stable",
     ),
@@ -321,7 +335,8 @@ ERRATA: list[Erratum] = [
         printed="$\\rho_{k2} = 1222$",
         correct="$\\rho_{k2} = (1359 + 19\\sqrt{3321})/2 = 1226.97$",
         proof="ρ_k2 = 100 + 19 x_2 with x_2 = (61 + √3321)/2; exact Routh: F is Hurwitz "
-              "exactly for (1359 − 19√3321)/2 < ρ < (1359 + 19√3321)/2.",
+              "exactly for (1359 − 19√3321)/2 < ρ < (1359 + 19√3321)/2. "
+              "Chapter 1, “A conditionally stable system of class [4; 1]”.",
         effect="Upper end of the conditional-stability interval understated by 5.",
         test=_T + "test_bendrikov_4_1_conditionally_stable",
     ),
@@ -331,7 +346,8 @@ ERRATA: list[Erratum] = [
         printed="according to Table 2",
         correct="according to Table 3 (the [3;2] row; Table 2 holds only first-degree T)",
         proof="Table 2 lists [2;1], [2;2], [3;0], [3;1], [4;0]; the quadratic of the example is "
-              "Table 3's [3;2] row evaluated on the system (computed).",
+              "Table 3's [3;2] row evaluated on the system (computed). "
+              "Chapter 1, “A [3; 2] system with a double crossing”.",
         effect="Cross-reference only.",
         test=_T + "test_bendrikov_3_2_double_crossing",
     ),
@@ -343,7 +359,8 @@ ERRATA: list[Erratum] = [
                 "($C = a_2b_2 - a_3b_1 = 0.72\\cdot5.44 + 0.832\\cdot2.4$)",
         proof="Exact rationals: C = 3.9168 + 1.9968 = 5.9136; roots x = 0.96 and 6.16 "
               "(discriminant 27.04 = 5.2²). The printed ω_k (0.979, 2.481) are the truncated "
-              "roots of the corrected equation; 5.9936 would give 0.9877, 2.4788.",
+              "roots of the corrected equation; 5.9936 would give 0.9877, 2.4788. "
+              "Chapter 1, “A [3; 2] system with a double crossing”.",
         effect="None on the printed frequencies (computed with the right C).",
         test=_T + "test_bendrikov_3_2_double_crossing",
     ),
@@ -353,7 +370,8 @@ ERRATA: list[Erratum] = [
         printed="$\\rho_{k2} = 2{,}666$; stable only for $+\\infty>\\rho>\\rho_{k2}$",
         correct="$\\rho_{k2} = 34/15 = 2.2667$; stable exactly for $\\rho > 34/15$",
         proof="−ρ_k = (a_2 − a_0ω²)/b_1 = (0.72 − 6.16)/2.4 = −34/15; exact Routh: Hurwitz iff "
-              "2.4ρ² − 5.68ρ + 0.544 > 0, ρ > 0.4, i.e. ρ > 34/15; brute-force root scan agrees.",
+              "2.4ρ² − 5.68ρ + 0.544 > 0, ρ > 0.4, i.e. ρ > 34/15; brute-force root scan agrees. "
+              "Chapter 1, “A [3; 2] system with a double crossing”.",
         effect="The printed stability range is too small: 34/15 < ρ ≤ 2.666 (e.g. ρ = 2.5) is "
                "stable but excluded.",
         test=_T + "test_bendrikov_3_2_double_crossing",
@@ -365,7 +383,8 @@ ERRATA: list[Erratum] = [
                 "$(\\rho-0{,}8)[(\\rho+0{,}2)^2+1]+\\rho[\\ldots]$",
         correct="$p(p-1)(p+10)^2+\\rho(p+1)$, $(p-0.8)[(p+0.2)^2+1]+\\rho[(p+1.2)^2+4]$",
         proof="Expanding the corrected products gives the printed expanded coefficients "
-              "(19, 80, −100; −0.4, 0.72, −0.832; 2.4, 5.44).",
+              "(19, 80, −100; −0.4, 0.72, −0.832; 2.4, 5.44). "
+              "Chapter 1, the [4; 1] and [3; 2] examples.",
         effect="Typographical (p and ρ confused), but it makes the printed equations "
                "meaningless; not counted among the 18 substantive misprints.",
         test=_T + "test_bendrikov_examples_expand_as_printed",
