@@ -403,7 +403,7 @@ def test_nonpositive_gammas_are_never_stable() -> None:
 
 
 # ------------------------------------------------------------------ widgets
-@pytest.mark.parametrize("g3", [1e-3, 0.05, 0.3, 1.0, 10.0, 100.0])
+@pytest.mark.parametrize("g3", [1e-3, 0.05, 0.25, 0.5, 2.0, 10.0, 100.0])
 @pytest.mark.parametrize("j,s", [(0.05, 0.05), (0.5, 1.0), (0.95, 20.0)])
 def test_stability_map_frame_extremes(g3: float, j: float, s: float) -> None:
     fr = M.stability_map_frame(g3, j, s)
@@ -420,7 +420,8 @@ def test_stability_map_frame_bad_input_gives_message() -> None:
                                        sigma_tau_over_j1=0.0).message
 
 
-@pytest.mark.parametrize("g3", [1e-3, 1 / 6, 0.5, 1.0, 50.0])
+# for J2/J1 = 0.5, sigma tau/J1 = 1: L1 = 0.25, L2 = 0.5, L3 = 2 (singular gamma3 values)
+@pytest.mark.parametrize("g3", [1e-3, 0.25, 0.5, 1.0, 2.0, 50.0])
 def test_fig3_frame_extremes_and_singular(g3: float) -> None:
     fr = M.fig3_frame(g3, 0.5, 1.0)
     assert isinstance(fr, Frame) and len(fr.traces) == 8
@@ -444,3 +445,20 @@ def test_root_locus_frame_crossings_on_axis() -> None:
     for bad, name in (({"kappa3": 0.0}, "kappa3"), ({"kappa1": 0.0}, "kappa1")):
         kw = {**dict(params=p, kappa1=k1, kappa2=k2, kappa3=k3), **bad}
         assert name in safe_compute(M.root_locus_frame, **kw).message
+
+
+def test_root_locus_frame_singular_gains() -> None:
+    """gamma1 = 0 (kappa2 = -sigma/(beta k)), gamma2 on l1 and on l2, extreme kappa3."""
+    p = ManipulatorParams(M=1, m=2, J=1, rho=1, theta=1, c1=1, c2=1, tau=1, k=1)
+    pl = p.plant()
+    k2_zero = -float(p.sigma) / (float(p.beta) * p.k)
+    fr = M.root_locus_frame(p, 1.0, k2_zero, 0.1)
+    assert fr.data["intervals"] == [] and "∅" in fr.message
+    for g3 in (0.02, 0.1, 3.0):
+        s = slopes(pl, g3)
+        for key in ("l1", "l2", "l5", "l8"):
+            k1, k2, k3 = M.gammas_to_gains(p, 1.0, float(s[key]), g3)
+            fr = safe_compute(M.root_locus_frame, params=p, kappa1=k1, kappa2=k2, kappa3=k3)
+            assert fr.traces and not fr.message.startswith("⚠")
+    fr = M.root_locus_frame(p, -1.0, 0.5, 0.1)            # kappa1 < 0: gamma2 < 0, unstable
+    assert fr.data["intervals"] == []
