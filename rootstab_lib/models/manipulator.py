@@ -594,7 +594,10 @@ def classify(params: Any, gamma1: Any, gamma2: Any, gamma3: Any) -> dict[str, np
     the axis; at :math:`K > 0` a root on the axis is never 0 (§3) and :math:`\pm i\omega` forces
     :math:`\omega^2` to be a root of (3.2) with K given by (3.1); the direction of crossing is
     the sign of (4.1).  Exact-boundary cases (measure zero) are decided exactly by
-    :func:`stable_K_intervals` with rational input.
+    :func:`stable_K_intervals` with rational input.  A point whose float bookkeeping is
+    inconsistent (it would need a negative number of RHP roots — possible only within rounding
+    of a boundary line) is decided by the generic root-locus route
+    (``RootLocus.stability_intervals``).
 
     >>> c = classify(Plant(2, 1, 1, 1, 1), [1.0, 1.0, 1.0], [0.5, 2.75, 5.0], 1.0)
     >>> [LABELS[i] for i in c["code"]]
@@ -1016,8 +1019,7 @@ _COLORS = {"none": "#d9d9d9", "all": "#009E73", "all_but_point": "#009E73", "low
 
 
 def stability_map_frame(gamma3: float, j2_over_j1: float = 0.5,
-                        sigma_tau_over_j1: float = 1.0, ratio_max: float | None = None,
-                        n: int = 120) -> Any:
+                        sigma_tau_over_j1: float = 1.0, ratio_max: float | None = None) -> Any:
     r"""Widget: the (γ1, γ2) plane (γ1 = 1 normalised, ratio r = τγ2/γ1 vertical) at fixed γ3.
 
     The stable-set kind is constant on every ray γ2 = rγ1 (all quantities are homogeneous in
@@ -1059,9 +1061,9 @@ def stability_map_frame(gamma3: float, j2_over_j1: float = 0.5,
                                  "solid"}))
     msg = (f"γ3 = {gamma3:.3g}: stable for all K>0 below γ2 = l5γ1 (l5τ = {sl['l5']:.3g}); "
            f"never above l8τ = {sl['l8']:.3g}")
-    return Frame(traces, msg, layout={"xaxis": {"title": "γ1 (units β/J1 ... τ=1)",
+    return Frame(traces, msg, layout={"xaxis": {"title": "γ1 (units with τ = β = J1 = 1)",
                                                "range": [0, 1]},
-                                     "yaxis": {"title": "τ γ2", "range": [0, rmax]}},
+                                     "yaxis": {"title": "γ2", "range": [0, rmax]}},
                  data={"kinds": kinds, "starts": starts, "slopes": sl})
 
 
