@@ -15,7 +15,7 @@ import mpmath as mp
 import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from rootstab_lib import abscissa as A
@@ -62,11 +62,14 @@ def test_abscissa_fractions_are_exact_in_high_precision() -> None:
 @settings(max_examples=40, deadline=None)
 @given(roots_st)
 def test_abscissa_matches_constructed_roots(pairs: list[tuple[float, float]]) -> None:
+    """Well-separated roots (≥ 0.05 apart): the computed abscissa is within 1e-9 of the
+    constructed one (condition numbers ≤ ~1e4 here, times eps ≈ 2e-16, with margin);
+    clustered roots are covered by the multiple-root tests."""
+    allr = [complex(re, s * im) for re, im in pairs for s in ((1,) if im == 0 else (1, -1))]
+    assume(all(abs(u - v) >= 0.05 for i, u in enumerate(allr) for v in allr[i + 1:]))
     c, alpha = _poly_from_pairs(pairs)
-    # distinct roots are not guaranteed: compare against mpmath at the double coefficients
-    ref = float(A.abscissa(c.tolist(), dps=50))
-    assert abs(ref - alpha) < 1e-3 + 1e-6  # clustered roots: up to eps^(1/8)·scale
-    assert abs(A.abscissa(c) - ref) < 2e-3
+    assert abs(A.abscissa(c) - alpha) < 1e-9
+    assert abs(float(A.abscissa(c.tolist(), dps=40)) - alpha) < 1e-9
 
 
 @settings(max_examples=30, deadline=None)
