@@ -344,7 +344,9 @@ def test_koryukin_t0_threshold() -> None:
     assert_printed(PRINTED["t0"], float(t0))
     assert abs(float(t0) - 0.2012637170533) < 1e-12
     # more digits agree (Newton converged): 40-digit and 30-digit values agree to 1e-28
-    assert abs(tm.threshold_t0(40) - t0) < 1e-28
+    import mpmath as mp
+    with mp.workdps(40):
+        assert abs(tm.threshold_t0(40) - t0) < mp.mpf(10) ** -28
     # at t0 the kind-A and kind-B optima coincide
     eps = 1e-7
     lo, hi = tm.optimal_normalised(float(t0) - eps), tm.optimal_normalised(float(t0) + eps)
