@@ -428,6 +428,16 @@ def test_fig3_frame_extremes_and_singular(g3: float) -> None:
     Kp = np.asarray(fr.data["K_plus"])
     assert np.any(np.isfinite(Kp))
     assert "gamma3" in safe_compute(M.fig3_frame, gamma3=-1.0).message
+    # K8 (K+ = K- on l8, eq. (5.5)) is the common rho of two critical points of RootLocus
+    pl = Plant.dimensionless(0.5, 1.0)
+    s = slopes(pl, g3)
+    phi, psi = phi_psi(pl, 1.0, float(s["l8"]), g3)
+    crit = [pt for pt in RootLocus(phi, psi, exact=False).critical_points() if pt.omega > 0]
+    assert len(crit) == 2 and crit[0].omega != pytest.approx(crit[1].omega)
+    for pt in crit:
+        assert pt.rho == pytest.approx(fr.data["K8"], rel=1e-9)
+    raw = M.fig3_frame(g3, 0.5, 1.0, normalised=False)
+    assert raw.layout["yaxis"]["title"] == "K"
 
 
 def test_root_locus_frame_crossings_on_axis() -> None:

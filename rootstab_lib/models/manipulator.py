@@ -1068,15 +1068,20 @@ def stability_map_frame(gamma3: float, j2_over_j1: float = 0.5,
 
 
 def fig3_frame(gamma3: float, j2_over_j1: float = 0.5, sigma_tau_over_j1: float = 1.0,
-               gamma1: float = 1.0, n: int = 300, K_max: float | None = None) -> Any:
+               gamma1: float = 1.0, n: int = 300, normalised: bool = True) -> Any:
     r"""Widget: Fig. 3 of Borovoy 1990 — :math:`K_+` and :math:`K_-` versus :math:`\gamma_2`.
 
     Plotted only where the crossing exists (D > 0, B > 0), negative values included (they are
-    "no crossing"); the vertical lines mark :math:`l_i\gamma_1`.
+    "no crossing"); the vertical lines mark :math:`l_i\gamma_1`.  With ``normalised`` (the
+    default) the axes are :math:`\gamma_2/(l_8\gamma_1)` and :math:`K/K_8`, where
+    :math:`K_8 = K_+ = K_-` on :math:`\gamma_2 = l_8\gamma_1` (eq. (5.5)), so that frames for
+    different γ3 share the same axes (the two curves always cross at (1, 1)).
 
     >>> fr = fig3_frame(0.1)
     >>> sorted(fr.data)[:3]
-    ['K_minus', 'K_plus', 'gamma2']
+    ['K8', 'K_minus', 'K_plus']
+    >>> round(fr.data["K8"], 12)
+    0.6
     """
     from rootstab_lib.widgets import Frame, line
 
@@ -1084,29 +1089,37 @@ def fig3_frame(gamma3: float, j2_over_j1: float = 0.5, sigma_tau_over_j1: float 
     if not gamma3 > 0:
         raise ValueError("gamma3: must be > 0 (condition (1.3))")
     _check_real("gamma1", gamma1)
+    if not isinstance(normalised, bool):
+        raise TypeError("normalised: must be a bool")
     pl = Plant.dimensionless(float(j2_over_j1), float(sigma_tau_over_j1))
     sl = {k: float(v) for k, v in slopes(pl, gamma3).items()}
+    K8 = float(crossings(pl, gamma1, sl["l8"] * gamma1, gamma3)["K_plus"])
     g2max = 1.25 * max(sl["l8"], sl["l1"], sl["l2"]) * gamma1
     g2 = np.linspace(1e-6, g2max, n)
     c = crossings(pl, gamma1, g2, gamma3)
     ok = (c["D"] > 0) & (c["B"] > 0)
     Kp = np.where(ok, c["K_plus"], np.nan)
     Km = np.where(ok, c["K_minus"], np.nan)
-    fin = np.concatenate([np.abs(Kp[np.isfinite(Kp)]), np.abs(Km[np.isfinite(Km)])])
-    top = K_max or (float(np.percentile(fin, 80)) * 1.5 if fin.size else 1.0)
-    # break the curve at the poles (K -> +-inf where z = b2)
-    for arr in (Kp, Km):
+    xs, ys = (1.0 / (sl["l8"] * gamma1), 1.0 / K8) if normalised else (1.0, 1.0)
+    top = 3.0 / ys
+    yp, ym = Kp.copy(), Km.copy()
+    for arr in (yp, ym):                 # break the curves at the poles (z = b2: K -> +-inf)
         arr[np.abs(arr) > 5 * top] = np.nan
-    traces = [line(g2, Kp, name="K₊ (z₊ pair crosses to the left)", line={"width": 2}),
-              line(g2, Km, name="K₋ (z₋ pair crosses to the right)",
+    traces = [line(g2 * xs, yp * ys, name="K₊ (z₊ pair crosses to the left)",
+                   line={"width": 2}),
+              line(g2 * xs, ym * ys, name="K₋ (z₋ pair crosses to the right)",
                    line={"width": 2, "dash": "dash"})]
     for name in ("l1", "l2", "l5", "l6", "l7", "l8"):
-        x = sl[name] * gamma1
-        traces.append(line([x, x], [-top, top], name=name, line={"width": 1, "dash": "dot"}))
-    msg = f"Fig. 3 at γ3 = {gamma3:.3g}: K± versus γ2 (γ1 = {gamma1:g})"
-    return Frame(traces, msg, layout={"xaxis": {"title": "γ2", "range": [0, g2max]},
-                                      "yaxis": {"title": "K", "range": [-top, top]}},
-                 data={"gamma2": g2, "K_plus": Kp, "K_minus": Km, "slopes": sl})
+        x = sl[name] * gamma1 * xs
+        traces.append(line([x, x], [-3, 3] if normalised else [-top, top], name=name,
+                           line={"width": 1, "dash": "dot"}))
+    msg = f"Fig. 3 at γ3 = {gamma3:.3g}: K± versus γ2 (γ1 = {gamma1:g}; K8 = {K8:.3g})"
+    lay = ({"xaxis": {"title": "γ2 / (l8 γ1)", "range": [0, 1.25 * g2max * xs / 1.25]},
+            "yaxis": {"title": "K / K8", "range": [-3, 3]}} if normalised else
+           {"xaxis": {"title": "γ2", "range": [0, g2max]},
+            "yaxis": {"title": "K", "range": [-top, top]}})
+    return Frame(traces, msg, layout=lay,
+                 data={"gamma2": g2, "K_plus": Kp, "K_minus": Km, "slopes": sl, "K8": K8})
 
 
 def root_locus_frame(params: ManipulatorParams, kappa1: float, kappa2: float, kappa3: float,
