@@ -333,3 +333,31 @@ def test_borovoy_atlas_cells_against_rootlocus_exact() -> None:
             got = stable_K_intervals(pl, 1, r, g3)
             assert len(got) == len(ref)
             assert M.LABELS[int(classify(pl, 1.0, float(r), float(g3))["code"])] == kind
+
+
+def test_borovoy_atlas_crossings_at_negative_K_between_L1_and_L3() -> None:
+    """L1 < gamma3 < L3, l5 < r < min(l1, l2): (3.2) has positive roots, but both crossings
+    are at K < 0 — stable for every K > 0 (a case the paper does not treat)."""
+    for pl in PLANTS:
+        th = thresholds(pl)
+        hi = float(th["L3"]) if th["T"] > 0 else 10 * float(th["L2"])
+        for g3 in np.geomspace(float(th["L1"]) * 1.01, hi * 0.99, 6):
+            s = slopes(pl, g3)
+            lo, up = float(s["l5"]), float(min(s["l1"], s["l2"]))
+            r = lo + np.linspace(0.05, 0.95, 7) * (up - lo)
+            c = crossings(pl, 1.0, r, g3)
+            assert np.all(c["D"] > 0) and np.all(c["z_minus"] > 0)
+            assert np.all(c["K_minus"] < 0) and np.all(c["K_plus"] < 0)
+
+
+def test_borovoy_atlas_line_l5_exact_kinds() -> None:
+    """On gamma2 = l5 gamma1 (D = 0, exact with D1 a square): a removed point K* below L1,
+    stable for all K > 0 between L1 and L2 (the tangency is at K* < 0)."""
+    pl = Plant(2, 1, 1, 1, 1)                      # L1 = 1/6, L2 = 1/3
+    for g3, kinds in ((Fraction(1, 13), 2), (Fraction(4, 13), 1)):
+        l5 = Fraction(str(sp.nsimplify(float(slopes(pl, float(g3))["l5"]))))
+        a1, a2, a3, b1, b2, b3 = M._ab(pl, Fraction(1), l5, g3)
+        A, Bq = a1 - b1, a3 + a1 * b2 - a2 * b1 - b3
+        assert Bq * Bq == 4 * A * (a3 * b2 - a2 * b3)          # exactly D = 0
+        iv = stable_K_intervals(pl, 1, l5, g3)
+        assert len(iv) == kinds and iv[0].lower == 0 and iv[-1].upper == sp.oo
