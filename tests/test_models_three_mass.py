@@ -272,3 +272,19 @@ def test_oval_curves_fig2_fig3() -> None:
         assert np.max(np.abs(vals)) < 1e-2  # linear interpolation on a 240×240 grid
     with pytest.raises(ValueError, match="X_max"):
         tm.oval_curves(0.1, X_max=-1)
+
+
+@pytest.mark.parametrize("t", [0.02, 0.12, 0.19, 0.21, 0.24, 0.3])
+def test_optimum_agrees_with_a_brute_force_scan_of_the_oval(t: float) -> None:
+    """Independent route: trace O = 0 on a fine grid (contourpy), keep the admissible points
+    (q > X, h1 > 0, g2 <= 0) and take the largest X; it must match the algebraic optimum to
+    the grid's resolution (linear interpolation on a 1500² grid: ~1e-4 in X)."""
+    o = tm.optimal_normalised(t)
+    cur = tm.oval_curves(t, X_max=0.16, q_max=0.6, n=1500)
+    fns = tm.oval_functions()
+    pts = np.vstack(cur["O"])
+    Xp, qp = pts[:, 0], pts[:, 1]
+    ok = (qp > Xp) & (np.asarray(fns["h1"](Xp, qp, t)) > 0) & (
+        np.asarray(fns["g2"](Xp, qp, t)) <= 0)
+    assert ok.any()
+    assert abs(Xp[ok].max() - o.X) < 2e-4
