@@ -109,9 +109,10 @@ def test_bendrikov_eq9_ci_misprint() -> None:
     wrong = {(n, m) for n in range(1, 9) for m in range(0, n + 1)
              if any(sp.expand(M.printed_ci(n, m, i) - c) != 0
                     for i, c in enumerate(critical_frequency_coefficients(n, m)))}
-    assert (2, 1) in wrong and (12 - 4, 0) in wrong
-    # the printed formula agrees only for classes where T has no term that tests the b index
-    assert len(wrong) >= 40
+    # the printed formula fails for every one of the 44 classes with n ≤ 8 (for m = 0 its b
+    # index is always negative, so it gives T ≡ 0)
+    assert len(wrong) == 44
+    assert all(M.printed_ci(n, 0, i) == 0 for n in range(1, 9) for i in range(4))
     a, b = M.coefficient_symbols(2, 1)
     assert M.printed_ci(2, 1, 0) == sp.expand((a[2] - a[1]) * b[0])
 
