@@ -247,3 +247,11 @@ def test_batch_shift_family_minimiser_reject_bad_input() -> None:
         A.minimize_abscissa(fam, spread=math.nan)
     with pytest.raises(ValueError, match="starts"):
         A.minimize_abscissa(fam, starts=[[1.0, 2.0]])
+
+
+def test_minimize_abscissa_rejects_bad_refine() -> None:
+    fam = A.AffinePolynomialFamily([1, 0], [[0.0], [1.0]])
+    with pytest.raises(ValueError, match="refine"):
+        A.minimize_abscissa(fam, refine=-1)
+    with pytest.raises(ValueError, match="refine_spread"):
+        A.minimize_abscissa(fam, refine=1, refine_spread=0.0)

@@ -288,3 +288,16 @@ def test_optimum_agrees_with_a_brute_force_scan_of_the_oval(t: float) -> None:
         np.asarray(fns["g2"](Xp, qp, t)) <= 0)
     assert ok.any()
     assert abs(Xp[ok].max() - o.X) < 2e-4
+
+
+def test_worked_example_procedure_other_plants() -> None:
+    """The example's steps (case 2) agree with max_stability_degree on another case-2 plant
+    and refuse a case-1 plant with a message naming the arguments."""
+    ex = tm.worked_example([2, 1, 0.5], [1, 3, 1])
+    r = tm.max_stability_degree([2, 1, 0.5], [1, 3, 1])
+    assert r.case == 2
+    assert np.allclose(ex["f"], r.closed_loop, rtol=1e-10)
+    assert np.allclose(ex["controller_num"], r.controller_num, rtol=1e-8, atol=1e-10)
+    with pytest.raises(ValueError, match="masses, stiffnesses"):
+        tm.worked_example([1, 1, 1], [10, 1, 1])
+

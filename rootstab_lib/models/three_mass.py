@@ -901,6 +901,10 @@ def worked_example(masses: Sequence[Any] = (1, 1, 1), stiffnesses: Sequence[Any]
             8 * xm * (4 * xm**2 + 3 * qm - 1))
         ra = mp.sqrt(mp.mpf(float(a)))
     x, y, z, Xf, qf = float(xm), float(ym), float(zm), float(Xm), float(qm)
+    if not (qf > Xf and z <= x):
+        raise ValueError(f"masses, stiffnesses: t = {float(tv):.6g} <= t0; the paper's example "
+                         "procedure (the rightmost point of the oval, case 2 of Theorem 2) does "
+                         "not apply — use max_stability_degree")
     F = _F_coeffs(x, qf, z)
     f = F * float(ra) ** np.arange(10)
     f[0] = 1.0
