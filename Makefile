@@ -37,7 +37,7 @@ book: venv vendor
 	@echo "Book built: open $(HTML)/index.html (or: make serve)"
 
 test: venv vendor
-	$(BIN)/python -m pytest -p no:cacheprovider -n 2 --dist loadfile
+	$(BIN)/python -m pytest -p no:cacheprovider -n 2 --dist loadgroup
 
 lint: venv
 	$(BIN)/ruff check rootstab_lib tests benchmarks

@@ -9,6 +9,7 @@ parts:
     numbered: true
     chapters:
       - file: notebooks/01_root_trajectories
+      - file: notebooks/02_manipulator
       - file: notebooks/03_balancing_robot
       - file: notebooks/04_three_mass
   - caption: Appendices

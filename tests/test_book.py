@@ -24,7 +24,9 @@ from urllib.parse import urlparse
 import pytest
 from bookbuild import ROOT, build
 
-pytestmark = pytest.mark.book
+# One xdist worker runs every test that starts Jupyter kernels, one after another: kernels
+# started at the same moment by two processes can race for the same ports and hang.
+pytestmark = [pytest.mark.book, pytest.mark.xdist_group("kernels")]
 
 CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
 CHROMIUM_ARGS = [

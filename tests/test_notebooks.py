@@ -20,6 +20,9 @@ ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 SANITIZE = ROOT / "tests" / "nbval_sanitize.cfg"
 
+# Same xdist worker as the book build (tests/test_book.py): kernels start one at a time.
+pytestmark = pytest.mark.xdist_group("kernels")
+
 
 def _nbval(path: Path) -> subprocess.CompletedProcess[str]:
     return subprocess.run(
