@@ -274,7 +274,6 @@ def live(
         The controls, a note, and an output area showing the figure and the message.
     """
     import ipywidgets as W
-    from IPython.display import display
 
     fixed = dict(fixed or {})
     ctrl: dict[str, Any] = {}
@@ -294,10 +293,13 @@ def live(
     out = W.Output()
 
     def update(**params: Any) -> None:
+        # Replace the Output widget's outputs directly rather than `with out: clear_output(
+        # wait=True); display(...)`: under a headless client (nbclient, nbval, jupyter-book)
+        # that capture path intermittently left the client waiting forever for the cell to
+        # finish (measured: 3 hangs in 4 runs of chapter 2's third widget, 0 in 4 this way).
         frame = safe_compute(compute, **fixed, **params)
-        with out:
-            out.clear_output(wait=True)
-            display(show(figure(frame, layout)))
+        out.outputs = ()
+        out.append_display_data(show(figure(frame, layout)))
 
     W.interactive_output(update, ctrl)
     note = W.HTML(f"<small>{html.escape(HTML_NOTE_LIVE)}</small>")

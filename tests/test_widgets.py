@@ -84,6 +84,12 @@ def test_live_builds_controls_and_renders_a_message_for_bad_values() -> None:
     slider = box.children[0]
     assert isinstance(slider, ipywidgets.FloatSlider) and slider.value == 0.0
     slider.value = 1.0  # the callback runs without a kernel front end; no exception
+    outs = box.children[-1].outputs
+    assert len(outs) == 1 and "application/vnd.plotly.v1+json" in outs[0]["data"]
+    slider.value = 0.0  # a = 0 is a parameter error: a message, not a traceback
+    (out,) = box.children[-1].outputs
+    assert "a: must be nonzero" in out["data"]["text/html"] or "a: must be nonzero" in str(
+        out["data"]["application/vnd.plotly.v1+json"])
     box2 = live(_compute, {"a": [1.0, 2.0]})
     assert isinstance(box2.children[0], ipywidgets.Dropdown)
     with pytest.raises(TypeError, match=r"controls\['a'\]"):
