@@ -116,10 +116,16 @@ class Frame:
     data: dict[str, Any] = field(default_factory=dict)
 
 
+#: Significant digits kept in figure data: 7 is far below what a screen resolves (a plot
+#: is ~1000 px wide, 1e-3 relative) and keeps the static twins' pages small.
+FIGURE_DIGITS = 7
+
+
 def _clean(values: Any) -> list[float | None]:
-    """Float list for JSON: NaN/inf become ``None`` (a gap in a plotly line)."""
+    """Float list for JSON, rounded to :data:`FIGURE_DIGITS` significant digits; NaN/inf
+    become ``None`` (a gap in a plotly line)."""
     arr = np.asarray(values, dtype=float).ravel()
-    return [float(v) if math.isfinite(v) else None for v in arr]
+    return [float(f"{v:.{FIGURE_DIGITS}g}") if math.isfinite(v) else None for v in arr]
 
 
 def line(x: Any, y: Any, *, name: str = "", **kw: Any) -> dict[str, Any]:

@@ -150,3 +150,8 @@ def test_animation_html_is_cdn_free_and_keeps_the_player() -> None:
     assert html.count("data:image/png;base64") == 3  # every frame embedded
     with pytest.raises(TypeError, match="anim"):
         W.animation_html(fig)
+
+
+def test_figure_data_rounded_to_seven_significant_digits() -> None:
+    tr = markers([1 / 3, 123456789.0], [2 / 3, -1e-12 / 3])
+    assert tr["x"] == [0.3333333, 123456800.0] and tr["y"] == [0.6666667, -3.333333e-13]
