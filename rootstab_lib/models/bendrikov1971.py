@@ -50,7 +50,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from rootstab_lib.widgets import Frame, line, markers
+from rootstab_lib.widgets import Frame, line, locus_traces, markers, root_locus_frame
 
 __all__ = [
     "ExampleSystem",
@@ -731,21 +731,8 @@ def _intervals_text(intervals: Sequence[Any]) -> str:
 
 
 def _locus_traces(rl: Any, rho_max: float, n_pts: int = 80) -> list[dict[str, Any]]:
-    """Branches for ρ ≥ 0 (solid) and ρ ≤ 0 (dashed) as plotly line traces."""
-    traces = []
-    for sign, dash, nm in ((1.0, "solid", "ρ > 0"), (-1.0, "dash", "ρ < 0")):
-        rhos = sign * rho_max * np.geomspace(1e-4, 1.0, n_pts)
-        rhos = np.concatenate([[0.0], rhos])
-        br = np.asarray(rl.branches(rhos))
-        if br.shape[0] != len(rhos):
-            br = br.T
-        br = np.round(br, 4)  # 4 decimals are plenty on screen and keep the page small
-        for k in range(br.shape[1]):
-            traces.append(line(br[:, k].real, br[:, k].imag, name=nm if k == 0 else "",
-                               showlegend=k == 0, line={"dash": dash,
-                                                        "color": "#0072B2" if sign > 0
-                                                        else "#D55E00"}))
-    return traces
+    """Branches for ρ ≥ 0 (solid) and ρ ≤ 0 (dashed): :func:`rootstab_lib.widgets.locus_traces`."""
+    return locus_traces(rl, rho_max, n_pts=n_pts)
 
 
 def family31_frame(z: float) -> Frame:
@@ -814,17 +801,14 @@ def family31_frame(z: float) -> Frame:
 _SLIDER_SYSTEMS = ("ex32", "ex41")
 
 
-@functools.lru_cache(maxsize=8)
-def _slider_base(key: str) -> tuple[list[dict[str, Any]], float]:
-    rl = root_locus(key)
-    rho_max = {"ex32": 6.0, "ex41": 3000.0}[key]
-    return _locus_traces(rl, rho_max, n_pts=90), rho_max
+_SLIDER_VIEW = {"ex32": (6.0, [-4, 2], [-4, 4]), "ex41": (3000.0, [-30, 8], [-15, 15])}
 
 
 def rho_slider_frame(system: str, rho: float) -> Frame:
     """Widget: the root locus of ``system`` ("ex32" or "ex41") with the roots at ``rho``.
 
-    Shows the number of right-half-plane roots (exact count, rational ρ) and the verdict.
+    Shows the number of right-half-plane roots (exact count, rational ρ) and the verdict —
+    the generic :func:`rootstab_lib.widgets.root_locus_frame` on the paper's system.
 
     >>> rho_slider_frame("ex32", 3.0).data["rhp"]
     0
@@ -834,36 +818,10 @@ def rho_slider_frame(system: str, rho: float) -> Frame:
     if system not in _SLIDER_SYSTEMS:
         raise ValueError(f"system: must be one of {_SLIDER_SYSTEMS}, got {system!r}")
     rho = _finite_real("rho", rho)
-    from rootstab_lib.polynomials import count_imaginary_axis_roots, count_rhp_roots
-
-    s = SYSTEMS[system]
-    rq = Fraction(rho).limit_denominator(10 ** 9) if abs(rho) < 1e9 else Fraction(rho)
-    f = [Fraction(c) for c in s.phi]
-    off = len(s.phi) - len(s.psi)
-    for i, c in enumerate(s.psi):
-        f[off + i] += rq * Fraction(c)
-    if f[0] == 0:
-        raise ValueError("rho: the leading coefficient of F vanishes at this ρ")
-    rhp = count_rhp_roots(f)
-    axis = count_imaginary_axis_roots(f)
-    roots = np.roots(np.array([float(c) for c in f]))
-    base, _ = _slider_base(system)
-    traces = list(base)
-    traces.append(markers(roots.real, roots.imag, name=f"roots at ρ = {_fmt(rho)}",
-                          marker={"size": 11, "color": "black"}))
-    intervals = root_locus(system).stability_intervals()
-    if rhp == 0 and axis == 0:
-        verdict = "stable"
-    elif rhp == 0:
-        verdict = f"on the stability boundary ({axis} root(s) on the jω axis)"
-    else:
-        verdict = f"unstable: {rhp} root(s) in the right half-plane"
-    msg = f"{s.label}, ρ = {_fmt(rho)}: {verdict}. Exactly: {_intervals_text(intervals)}"
-    rng = {"ex32": ([-4, 2], [-4, 4]), "ex41": ([-30, 8], [-15, 15])}[system]
-    return Frame(traces, message=msg,
-                 layout={"xaxis": {"range": rng[0], "title": "Re p"},
-                         "yaxis": {"range": rng[1], "title": "Im p"}},
-                 data={"rhp": rhp, "axis": axis, "roots": roots, "verdict": verdict})
+    rho_max, xr, yr = _SLIDER_VIEW[system]
+    fr = root_locus_frame(root_locus(system), rho, rho_max=rho_max, xrange=xr, yrange=yr)
+    fr.message = f"{SYSTEMS[system].label}, {fr.message}"
+    return fr
 
 
 def _parse_coeffs(name: str, v: Any) -> list[Any]:

@@ -40,6 +40,7 @@ __all__ = [
     "assert_printed",
     "comparison_table",
     "errata_markdown",
+    "errata_by_key",
     "PAPERS",
     "load_paper",
     "errata_report",
@@ -209,12 +210,19 @@ class _ErrataSection:
     errata: list[Erratum] = field(default_factory=list)
 
 
+def errata_by_key(errata: list[Erratum]) -> dict[str, Erratum]:
+    """Errata keyed by :attr:`Erratum.key`; raises ``ValueError`` on a duplicate key."""
+    out: dict[str, Erratum] = {}
+    for e in errata:
+        if e.key in out:
+            raise ValueError(f"duplicate erratum key {e.key!r}")
+        out[e.key] = e
+    return out
+
+
 def errata_markdown(errata: list[Erratum]) -> str:
     """Render errata records as a markdown table for the errata appendix."""
-    keys = [e.key for e in errata]
-    dup = {k for k in keys if keys.count(k) > 1}
-    if dup:
-        raise ValueError(f"duplicate erratum keys: {sorted(dup)}")
+    errata_by_key(errata)  # rejects duplicate keys
     if not errata:
         return "_No errata recorded yet._"
     lines = [

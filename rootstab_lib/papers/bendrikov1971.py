@@ -33,6 +33,7 @@ Examples
 from __future__ import annotations
 
 from rootstab_lib.papers import Erratum, Printed
+from rootstab_lib.papers import errata_by_key as _errata_by_key
 
 __all__ = ["PAPER", "PRINTED", "TABLE1", "STABILITY_CLAIMS", "ERRATA", "errata_by_key",
            "records"]
@@ -394,9 +395,4 @@ ERRATA: list[Erratum] = [
 
 def errata_by_key() -> dict[str, Erratum]:
     """The errata keyed by :attr:`Erratum.key` (raises on duplicate keys)."""
-    out: dict[str, Erratum] = {}
-    for e in ERRATA:
-        if e.key in out:
-            raise ValueError(f"duplicate erratum key {e.key!r}")
-        out[e.key] = e
-    return out
+    return _errata_by_key(ERRATA)

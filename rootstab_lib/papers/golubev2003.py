@@ -24,6 +24,7 @@ True
 from __future__ import annotations
 
 from rootstab_lib.papers import Erratum, Printed
+from rootstab_lib.papers import errata_by_key as _errata_by_key
 
 __all__ = ["PRINTED", "ERRATA", "errata_by_key", "TEST_FILE", "G_PRINTED_DIGITS",
            "POLES_SET1_BAR", "POLES_SET2"]
@@ -324,5 +325,5 @@ ERRATA: list[Erratum] = [
 
 
 def errata_by_key() -> dict[str, Erratum]:
-    """The errata keyed by ``Erratum.key``."""
-    return {e.key: e for e in ERRATA}
+    """The errata keyed by ``Erratum.key`` (raises on a duplicate key)."""
+    return _errata_by_key(ERRATA)

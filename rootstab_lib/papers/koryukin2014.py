@@ -29,6 +29,7 @@ True
 from __future__ import annotations
 
 from rootstab_lib.papers import Erratum, Printed
+from rootstab_lib.papers import errata_by_key as _errata_by_key
 
 __all__ = ["PRINTED", "PRINTED_FORMULAS", "ERRATA", "errata_by_key", "TEST_FILE"]
 
@@ -348,9 +349,4 @@ ERRATA: list[Erratum] = [
 
 def errata_by_key() -> dict[str, Erratum]:
     """The errata keyed by :attr:`Erratum.key` (raises on a duplicate key)."""
-    out: dict[str, Erratum] = {}
-    for e in ERRATA:
-        if e.key in out:
-            raise ValueError(f"duplicate erratum key {e.key!r}")
-        out[e.key] = e
-    return out
+    return _errata_by_key(ERRATA)
