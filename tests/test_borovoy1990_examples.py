@@ -361,3 +361,71 @@ def test_borovoy_atlas_line_l5_exact_kinds() -> None:
         assert Bq * Bq == 4 * A * (a3 * b2 - a2 * b3)          # exactly D = 0
         iv = stable_K_intervals(pl, 1, l5, g3)
         assert len(iv) == kinds and iv[0].lower == 0 and iv[-1].upper == sp.oo
+
+
+# ------------------------------------------------------------------ second pass (§§2–5)
+def _rhp_changes(pl: Plant, g: tuple, Ks: np.ndarray) -> int:
+    """Number of changes of the right-root count of (1.7) along the grid Ks (brute force)."""
+    n = [count_rhp_roots(characteristic_coefficients(pl, *g, float(K))) for K in Ks]
+    return int(sum(a != b for a, b in zip(n[:-1], n[1:], strict=True)))
+
+
+def test_borovoy_section4_roots_cross_at_most_twice(checks: dict) -> None:
+    """§4 prints "exactly twice"; the true count of crossings (ω ≠ 0, D ≠ 0) is 0, 1 or 2.
+
+    Brute force: right-root counts of (1.7) on a log grid of K in ±[1e-4, 1e4] (K = 0 — the
+    double zero root — excluded), against the positive roots of (3.2) with the corrected B.
+    """
+    pl = Plant(2, 1, 1, 1, 1)
+    g3 = 0.1
+    s = {k: float(v) for k, v in slopes(pl, g3).items()}
+    Kpos = np.geomspace(1e-4, 1e4, 1500)
+    for g2, n_cross in ((0.5 * s["l4"], 0), (s["l3"], 0), (-1.0, 1), (0.5 * (s["l5"] + s["l2"]),
+                                                                   2)):
+        g = (1.0, g2, g3)
+        c = crossings(pl, *g)
+        A, Bc, C = float(c["A"]), float(c["B"]), float(c["C"])
+        z = np.roots([A, -Bc, C])
+        zpos = [x.real for x in z if abs(x.imag) < 1e-12 and x.real > 0]
+        assert len(zpos) == n_cross
+        changes = _rhp_changes(pl, g, Kpos) + _rhp_changes(pl, g, -Kpos)
+        assert changes == n_cross
+        # C has the sign of gamma1*gamma2 (one positive root of (3.2) when it is negative)
+        assert np.sign(C) == np.sign(g2)
+    # the printed "exactly two" is contradicted by the cases with 0 and 1 crossing above
+    assert checks["4-twice"].verdict == "misprint"
+
+
+def test_borovoy_sections2_to_5_slope_conditions_need_gamma1_positive(checks: dict) -> None:
+    """For γ1 < 0 the slope conditions of §2, (3.4), (5.1) as printed are false."""
+    pl = Plant(2, 1, 1, 1, 1)
+    g3 = 0.1
+    s = {k: float(v) for k, v in slopes(pl, g3).items()}
+    # §2: on gamma2 = l1 gamma1 with gamma1 = -1 the roots of (2.1) are real (not imaginary)
+    phi, _ = phi_psi(pl, -1.0, -s["l1"], g3)
+    r = np.roots([float(x) for x in phi[:4]])
+    assert np.all(np.abs(r.imag) < 1e-9)
+    a2 = 1.0 * 1.0 / (1.0 * 1.0)                      # |a2| = beta|gamma1|/(J2 tau) = 1
+    assert sorted(r.real) == pytest.approx(sorted([-s["l1"], -math.sqrt(a2), math.sqrt(a2)]))
+    # ... and the count of right roots of (2.1) is 1 on both sides of that half-line
+    for f in (0.9, 1.1):
+        phi, _ = phi_psi(pl, -1.0, -f * s["l1"], g3)
+        assert count_rhp_roots([float(x) for x in phi[:4]]) == 1
+    # (3.4): D < 0 at gamma2 = (l4 + l5)/2 * gamma1 for gamma1 = -1, where the printed
+    # l4 gamma1 <= gamma2 <= l5 gamma1 is empty
+    g1 = -1.0
+    g2 = 0.5 * (s["l4"] + s["l5"]) * g1
+    assert float(crossings(pl, g1, g2, g3)["D"]) < 0
+    assert not (s["l4"] * g1 <= g2 <= s["l5"] * g1)
+    assert float(crossings(pl, 1.0, -g2, g3)["D"]) < 0          # D is a quadratic form
+    # (5.1): at (gamma1, gamma2) = (-1, -3) printed (5.1) holds, but a2 = -1 < z+ = -0.127
+    g1, g2 = -1.0, -3.0
+    c = crossings(pl, g1, g2, g3)
+    assert g2 < s["l1"] * g1 and g2 < s["l6"] * g1
+    assert float(c["D"]) > 0 and float(c["a2"]) < float(c["z_plus"])
+    # for gamma1 > 0 the printed (5.1) is right on a grid
+    for rr in np.linspace(0.05, 4, 80):
+        c = crossings(pl, 1.0, rr, g3)
+        if float(c["D"]) > 0:
+            assert (float(c["a2"]) > float(c["z_plus"])) == (rr < s["l1"] and rr < s["l6"])
+    assert checks["2-5-gamma1"].verdict == "misprint"

@@ -116,6 +116,13 @@ FORMULAS: dict[str, FormulaRecord] = dict([
     _r("7-l1l6", "§7", r"$l_1 < l_6$ on $(0, L_3)$, $l_1 > l_6$ on $(L_3, \infty)$ ($T>0$); "
        r"$l_1 < l_6$ for $T \le 0$"),
     _r("7.5", "(7.5)", r"$T > 0 \Rightarrow 0 < L_1 < L_2 < L_3$"),
+    _r("2-5-gamma1", "§§2–5, lines and regions in the (γ1, γ2) plane",
+       r"$\gamma_2 = l_1\gamma_1$ (and $l_2$): the *line* of imaginary roots; (3.4) "
+       r"$D \le 0 \iff l_4\gamma_1 \le \gamma_2 \le l_5\gamma_1$; (5.1)–(5.4) — "
+       r"no condition on the sign of $\gamma_1$", "misprint", "borovoy-sec2-5-gamma1-positive"),
+    _r("4-twice", "§4, after (4.2)", r"при $\omega \neq 0$, $\Delta_0 \neq 0$, "
+       r"$D \neq 0$ корни (1.7) пересекают мнимую ось ровно два раза", "misprint",
+       "borovoy-sec4-at-most-twice"),
     _r("9.1", "(9.1)", r"$0 < \gamma_3 < L_1 \Rightarrow l_6 > l_1 > l_2 > l_5,\ l_7 > l_2$"),
 ])
 
@@ -208,6 +215,46 @@ ERRATA: list[Erratum] = [
               "the initial Б is printed as В.",
         effect="bibliographic",
         test=_T + "test_borovoy_section2_vyshnegradsky_initial_and_limit_points"),
+    Erratum(
+        key="borovoy-sec2-5-gamma1-positive",
+        where="§2 (Vyshnegradsky lines), (3.4), (5.1)–(5.4)",
+        printed=r"«уравнение $\gamma_2 = l_1\gamma_1$ определяет … прямую, точки которой "
+                r"соответствуют чисто мнимым корням (2.1)» (likewise $l_2$); "
+                r"$D \le 0 \iff l_4\gamma_1 \le \gamma_2 \le l_5\gamma_1$; (5.1)–(5.4) "
+                r"stated for every $\gamma_1$",
+        correct=r"only the half-lines $\gamma_1 > 0$ carry imaginary roots; (3.4) is "
+                r"$l_4 \le \gamma_2/\gamma_1 \le l_5$ (for $\gamma_1 < 0$: "
+                r"$l_5\gamma_1 \le \gamma_2 \le l_4\gamma_1$); (5.1)–(5.4) hold for "
+                r"$\gamma_1 > 0$ (for $\gamma_1 < 0$ the $l_1$, $l_2$, $l_6$, $l_7$ "
+                r"inequalities reverse). Only (3.3) holds for both signs",
+        proof=r"On $\gamma_2 = l_1\gamma_1$, (2.1) factors as $(\lambda + a_1)(\lambda^2 + a_2)$ "
+              r"with $a_2 = \beta\gamma_1/(J_2\tau)$: for $\gamma_1 < 0$ the roots "
+              r"$\pm\sqrt{-a_2}$ are real and the count of right roots is 1 on both sides; "
+              r"$D$ is a quadratic form in $(\gamma_1, \gamma_2)$, so $D < 0$ at "
+              r"$\gamma_2 = \tfrac12(l_4 + l_5)\gamma_1$, $\gamma_1 = -1$, where the printed "
+              r"interval is empty; $Q(a_2) = (a_1a_2 - a_3)(a_2 - b_2)$ and "
+              r"$a_2 - b_2 \propto \gamma_1$. E.g. $J_1 = 2$, $J_2 = \sigma = \beta = \tau = 1$,"
+              r" $\gamma_3 = 0.1$, $(\gamma_1, \gamma_2) = (-1, -3)$: printed (5.1) holds "
+              r"but $a_2 = -1 < z_+ \approx -0.127$.",
+        effect="none on §§8–9 (γ1 ≤ 0 is disposed of in §8 by the argument of §4 alone); an "
+               "unstated hypothesis γ1 > 0",
+        test=_T + "test_borovoy_sections2_to_5_slope_conditions_need_gamma1_positive"),
+    Erratum(
+        key="borovoy-sec4-at-most-twice", where="§4, after (4.2)",
+        printed=r"при выполнении условий $\omega \neq 0$, $\Delta_0 \neq 0$, $D \neq 0$ "
+                r"корни (1.7) пересекают мнимую ось ровно два раза с изменением $K$",
+        correct=r"at most twice: twice iff $D > 0$, $B > 0$, $C > 0$ (both $z_\mp > 0$); once "
+                r"iff $C < 0$, i.e. $\gamma_1\gamma_2 < 0$; never if $D < 0$ or "
+                r"$B < 0 < C$",
+        proof=r"$C = \beta^2\gamma_1\gamma_2\gamma_3/(J_1J_2\tau^2(1+\gamma_3))$ (sympy); "
+              r"a brute-force count of right roots over a grid of real $K \neq 0$ at "
+              r"$J_1 = 2$, $J_2 = \sigma = \beta = \tau = 1$, $\gamma_3 = 0.1$, "
+              r"$\gamma_1 = 1$ changes 0 times for $\gamma_2 = 0.5l_4$ ($D > 0$, "
+              r"$z_\mp < 0$) and for $\gamma_2 = l_3$ ($D < 0$), and once for "
+              r"$\gamma_2 = -1$ ($C < 0$).",
+        effect="overstatement; §9 itself uses the correct count (no crossing for "
+               "0 < γ2 < l5γ1)",
+        test=_T + "test_borovoy_section4_roots_cross_at_most_twice"),
 ]
 
 #: The printed (wrong) L2 of §7, as a function of (J1, J2, sigma, tau).
@@ -494,6 +541,24 @@ def _check_all() -> dict[str, tuple[str, str]]:  # noqa: C901  (one check per fo
     okr = _zero(L2c / L1 - J1 / J2) and _zero(1 / L2c - 1 / L3 - (J2 / (s * t) + 1))
     out["7.5"] = (V if okr else M, "L2/L1 = J1/J2 > 1; 1/L2 − 1/L3 = J2/(στ) + 1 > 0 "
                   "(with the corrected L2)")
+    # §§2–5 with gamma1 < 0 (second pass): the lines are half-lines, (3.4), (5.1)-(5.4) flip
+    cub = lam**3 + a1 * lam**2 + a2 * lam + a3
+    fac = _zero(cub.subs(g2, S["l1"] * g1) - (lam + a1) * (lam**2 + a2))
+    Dhom = _zero(D.subs({g1: -g1, g2: -g2}, simultaneous=True) - D)
+    mid = sp.factor(sp.together(qa * ((S["l4"] + S["l5"]) / 2) ** 2
+                                + qb * (S["l4"] + S["l5"]) / 2 + qc))
+    mid = sp.factor(sp.rem(sp.expand(sp.numer(mid)), q**2 - D1, q)) / sp.denom(mid)
+    ab = sp.factor(a2 - b2)
+    okg = (fac and Dhom and _zero(ab - b * g1 * d / (t * J1 * J2))
+           and _zero(Q.subs(z, a2) + (a1 * a2 - a3) * (b2 - a2)) and mid.is_negative)
+    out["2-5-gamma1"] = (M if okg else V, "on γ2 = l1γ1 (2.1) = (λ + a1)(λ² + a2), a2 ∝ γ1; "
+                         "D(−γ1, −γ2) = D(γ1, γ2) and D < 0 on γ2 = ½(l4 + l5)γ1 for either "
+                         "sign of γ1; a2 − b2 = βdγ1/(τJ1J2) changes sign with γ1")
+    Cf = b**2 * g1 * g2 * g3 / (J1 * J2 * t**2 * (1 + g3))
+    Bl3 = sp.factor(sp.together(D.subs(g2, S["l3"] * g1)))
+    ok2x = _zero(C - Cf) and Bl3.is_negative
+    out["4-twice"] = (M if ok2x else V, "C = β²γ1γ2γ3/(J1J2τ²(1+γ3)): C < 0 (one positive "
+                      f"root of (3.2)) when γ1γ2 < 0; D(γ2 = l3γ1) = {Bl3} < 0 (no root)")
     # (9.1): all are consequences of §7 at 0 < γ3 < L1 (< L2 < L3)
     out["9.1"] = (V if ok72 and f12.is_positive and f72.is_positive and ok16 else M,
                   "γ3 < L1 < L2 < L3: l1 > l2 (L2), l7 > l2 (L1), l6 > l1 (L3), l2 ≥ l5 (7.1)")
