@@ -48,7 +48,7 @@ bench: venv
 serve:
 	$(BIN)/python -m http.server --directory $(HTML) 8000
 
-# Build a one-chapter book (warnings as errors) into /tmp to check a single notebook.
+# Build the book (warnings as errors) into /tmp, executing only notebook NB.
 nbcheck: venv vendor
 	$(BIN)/python tests/bookbuild.py $(NB)
 

@@ -21,7 +21,8 @@ BIN = Path(sys.executable).parent
 
 
 def build(out: Path, *, execute: str = "force", toc: Path | None = None,
-          timeout: float = 1500, book: Path = BOOK) -> subprocess.CompletedProcess[str]:
+          timeout: float = 1500, book: Path = BOOK,
+          skip_execution: list[str] | None = None) -> subprocess.CompletedProcess[str]:
     """Build the book into ``out`` with warnings as errors, executing notebooks ``execute``.
 
     The book's own ``_config.yml`` is used with two overrides: the execution mode, and the
@@ -30,6 +31,8 @@ def build(out: Path, *, execute: str = "force", toc: Path | None = None,
     config = yaml.safe_load((BOOK / "_config.yml").read_text())
     config["execute"]["execute_notebooks"] = execute
     config["execute"]["cache"] = str(out / "jupyter_cache")
+    if skip_execution:  # rendered from their stored outputs instead
+        config["execute"]["exclude_patterns"] = list(skip_execution)
     # paths in _config.yml are relative to the book folder; this copy lives elsewhere
     sphinx = config["sphinx"]
     sphinx["local_extensions"] = {k: str(BOOK / v) for k, v in sphinx["local_extensions"].items()}
@@ -46,7 +49,7 @@ def build(out: Path, *, execute: str = "force", toc: Path | None = None,
 
 
 def nbcheck(notebook: str) -> int:
-    """Build a book holding only the front matter and ``notebook`` (warnings as errors)."""
+    """Build the book with warnings as errors, executing only ``notebook`` afresh."""
     nb = Path(notebook)
     if not nb.is_absolute():
         nb = (Path.cwd() / nb).resolve()
@@ -56,16 +59,9 @@ def nbcheck(notebook: str) -> int:
     out = Path(tempfile.gettempdir()) / f"rootstab-nbcheck-{nb.stem}"
     shutil.rmtree(out, ignore_errors=True)
     out.mkdir(parents=True)
-    toc = yaml.safe_load((BOOK / "_toc.yml").read_text())
-    toc["parts"] = [
-        {"caption": "Front matter", "chapters": [{"file": "notation"}]},
-        {"caption": "Chapter", "numbered": True, "chapters": [{"file": f"notebooks/{nb.stem}"}]},
-        {"caption": "Appendices", "numbered": False,
-         "chapters": [{"file": "errata"}, {"file": "bibliography"}]},
-    ]
-    toc_path = out / "_toc.yml"
-    toc_path.write_text(yaml.safe_dump(toc, sort_keys=False))
-    res = build(out, execute="force", toc=toc_path)
+    # the whole book (so cross-references resolve), executing only this notebook
+    others = [f"notebooks/{p.name}" for p in (ROOT / "notebooks").glob("*.ipynb") if p != nb]
+    res = build(out, execute="force", skip_execution=others)
     print(res.stdout[-6000:])
     print(res.stderr[-6000:], file=sys.stderr)
     print(f"\nnbcheck: exit {res.returncode}; HTML in {out / '_build' / 'html'}")
