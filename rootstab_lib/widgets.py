@@ -351,10 +351,10 @@ def show(fig: go.Figure) -> _PlotlyDisplay:
 # --------------------------------------------------------------------------------------------
 #: matplotlib's jshtml player draws its buttons with Font Awesome 4 icons from a CDN; the book
 #: loads nothing from the network, so the icons are replaced by plain unicode symbols.
-_FA_ICONS = {
-    "fa fa-fast-backward": "⏮", "fa fa-step-backward": "◀︎|", "fa fa-play fa-flip-horizontal": "◀",
-    "fa fa-pause": "⏸", "fa fa-play": "▶", "fa fa-step-forward": "|▶︎",
-    "fa fa-fast-forward": "⏭", "fa fa-minus": "−", "fa fa-plus": "+",
+_FA_ICONS = {  # symbols present in the common sans fonts (⏮/⏸/⏭ are often missing)
+    "fa fa-fast-backward": "«", "fa fa-step-backward": "‹", "fa fa-play fa-flip-horizontal": "◀",
+    "fa fa-pause": "‖", "fa fa-play": "▶", "fa fa-step-forward": "›",
+    "fa fa-fast-forward": "»", "fa fa-minus": "−", "fa fa-plus": "+",
 }
 
 

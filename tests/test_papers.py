@@ -75,9 +75,11 @@ def test_comparison_table_and_errata_markdown() -> None:
     c = compare(Printed("eq. (16)", "ω", "0.538"), 0.53849)
     table = comparison_table([c])
     assert "| eq. (16) | ω | 0.538 | 0.53849 | reproduced |" in table
-    e = Erratum("k1", "eq. (9)", "$|a|$", "$a$", "computed", "none")
+    e = Erratum("k1", "eq. (9)", "$|a|$", "$a$", "computed\n on two lines", "none", test="t::x")
     md = errata_markdown([e])
-    assert "\\|a\\|" in md and md.count("\n") == 2
+    assert md.splitlines() == ["**1. eq. (9)**", "", "- *printed:* $|a|$", "- *correct:* $a$",
+                               "- *proof:* computed on two lines", "- *effect:* none",
+                               "- *test:* `t::x`"]
     with pytest.raises(ValueError, match="duplicate"):
         errata_markdown([e, e])
     assert "No errata" in errata_markdown([])

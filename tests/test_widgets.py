@@ -146,7 +146,7 @@ def test_animation_html_is_cdn_free_and_keeps_the_player() -> None:
     html = W.animation_html(anim, default_mode="once").data
     plt.close(fig)
     assert "http://" not in html and "https://" not in html and "font-awesome" not in html
-    assert '<i class="fa' not in html and "▶" in html and "⏸" in html
+    assert '<i class="fa' not in html and "▶" in html and "‖" in html
     assert html.count("data:image/png;base64") == 3  # every frame embedded
     with pytest.raises(TypeError, match="anim"):
         W.animation_html(fig)

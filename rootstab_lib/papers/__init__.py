@@ -221,19 +221,27 @@ def errata_by_key(errata: list[Erratum]) -> dict[str, Erratum]:
 
 
 def errata_markdown(errata: list[Erratum]) -> str:
-    """Render errata records as a markdown table for the errata appendix."""
+    """Render errata records as MyST markdown for the errata appendix: one numbered block per
+    erratum (where; printed; correct; proof; effect; the test that re-does the proof) — a
+    six-column table is too wide to read next to formulas."""
     errata_by_key(errata)  # rejects duplicate keys
     if not errata:
         return "_No errata recorded yet._"
-    lines = [
-        "| # | where | printed | correct | proof | effect |",
-        "|---|---|---|---|---|---|",
-    ]
+
+    def one_line(text: str) -> str:
+        return " ".join(text.split())
+
+    blocks = []
     for i, e in enumerate(errata, 1):
-        cells = [str(i), e.where, e.printed, e.correct, e.proof, e.effect]
-        lines.append("| " + " | ".join(c.replace("|", "\\|").replace("\n", " ") for c in cells)
-                     + " |")
-    return "\n".join(lines)
+        lines = [f"**{i}. {one_line(e.where)}**", "",
+                 f"- *printed:* {one_line(e.printed)}",
+                 f"- *correct:* {one_line(e.correct)}",
+                 f"- *proof:* {one_line(e.proof)}",
+                 f"- *effect:* {one_line(e.effect)}"]
+        if e.test:
+            lines.append(f"- *test:* `{e.test}`")
+        blocks.append("\n".join(lines))
+    return "\n\n".join(blocks)
 
 
 def load_paper(paper: str):  # noqa: ANN201 - returns a module
