@@ -32,8 +32,22 @@ $(VENDOR)/.installed: package.json package-lock.json
 
 vendor: $(VENDOR)/.installed
 
+# Incremental by default (a rebuild with nothing changed takes seconds). But Sphinx rewrites
+# only the pages whose sources changed, and the execution cache is keyed by the notebooks'
+# code only: so if anything under rootstab_lib/, book/ or notebooks/ is newer than the last
+# build, every page is rewritten (--all; sidebars and cross-page titles stay current), and if
+# rootstab_lib changed, the execution cache is dropped so that every notebook runs afresh.
+STAMP := book/_build/.last-build.stamp
+CHANGED = find rootstab_lib book notebooks \( -path book/_build -o -path book/vendor \) -prune \
+          -o -type f -newer $(STAMP) -print
+
 book: venv vendor
-	$(BIN)/jupyter-book build book -W -n --keep-going
+	@if [ ! -f $(STAMP) ] || [ -n "$$(find rootstab_lib -name '*.py' -newer $(STAMP))" ]; then \
+	  echo "rootstab_lib changed since the last build: executing every notebook afresh"; \
+	  rm -rf book/_build/.jupyter_cache; fi
+	@ALL=""; if [ ! -f $(STAMP) ] || [ -n "$$($(CHANGED) | head -1)" ]; then ALL="--all"; fi; \
+	  set -x; $(BIN)/jupyter-book build book -W -n --keep-going $$ALL
+	touch $(STAMP)
 	@echo "Book built: open $(HTML)/index.html (or: make serve)"
 
 test: venv vendor
