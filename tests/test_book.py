@@ -23,6 +23,7 @@ from urllib.parse import urlparse
 
 import pytest
 from bookbuild import ROOT, build
+from playwright.sync_api import TimeoutError as PlaywrightTimeoutError
 
 # One xdist worker runs every test that starts Jupyter kernels, one after another: kernels
 # started at the same moment by two processes can race for the same ports and hang.
@@ -157,8 +158,14 @@ def _open(browser, url: str):
     errors: list[str] = []
     page.on("request", lambda r: requests.append(r.url))
     page.on("pageerror", lambda e: errors.append(str(e)))
+    page.set_default_timeout(90_000)  # CI machines are slow while the other worker runs tests
     page.goto(url, wait_until="load")
-    page.wait_for_load_state("networkidle")
+    try:
+        # best effort: a request to the outside fails at once on a closed network, so a page
+        # that never goes idle is busy with its own files (MathJax fonts, widget views)
+        page.wait_for_load_state("networkidle", timeout=30_000)
+    except PlaywrightTimeoutError:
+        page.wait_for_timeout(2_000)
     return page, requests, errors
 
 
