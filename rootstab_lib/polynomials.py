@@ -109,6 +109,7 @@ __all__ = [
     "pad",
     "to_sympy_poly",
     "root_scale",
+    "batch_companion_roots",
 ]
 
 #: Default relative margin for float input (see :func:`is_hurwitz`).
@@ -1362,3 +1363,27 @@ def to_sympy_poly(coeffs: Any, var: sympy.Symbol | None = None) -> sympy.Poly:
     if c.kind == "float":
         return sympy.Poly([sympy.Float(float(v)) for v in c.values], var)
     return sympy.Poly(list(c.values), var)
+
+
+def batch_companion_roots(C: np.ndarray) -> np.ndarray:
+    """Roots of many polynomials of one degree at once: rows of ``C`` (highest power first,
+    nonzero leading coefficients), shape ``(N, n+1)`` → ``(N, n)``.
+
+    Builds all companion matrices in one array and calls ``numpy.linalg.eigvals`` once: the
+    eigenvalues of the companion matrix of a monic polynomial are exactly its roots, and one
+    batched LAPACK call avoids a Python loop over the rows.  The caller screens out rows whose
+    leading coefficient vanishes (a degree drop).
+
+    >>> import numpy as np
+    >>> np.sort(batch_companion_roots(np.array([[1.0, -3.0, 2.0]]))[0].real).tolist()
+    [1.0, 2.0]
+    """
+    C = np.asarray(C, dtype=float)
+    N, L = C.shape
+    n = L - 1
+    comp = np.zeros((N, n, n))
+    comp[:, 0, :] = -C[:, 1:] / C[:, :1]
+    if n > 1:
+        idx = np.arange(n - 1)
+        comp[:, idx + 1, idx] = 1.0
+    return np.linalg.eigvals(comp)

@@ -62,6 +62,8 @@ from typing import Any
 
 import numpy as np
 
+from rootstab_lib.polynomials import batch_companion_roots
+
 __all__ = [
     "DDecomposition",
     "Line",
@@ -330,19 +332,12 @@ def rhp_count_batch(C: Any) -> np.ndarray:
         raise ValueError("C: must be a 2-D array with at least two columns")
     if not np.all(np.isfinite(C)):
         raise ValueError("C: coefficients must be finite")
-    N, L = C.shape
-    n = L - 1
+    N = C.shape[0]
     out = np.full(N, -1, dtype=int)
     scale = np.max(np.abs(C), axis=1)
     ok = np.abs(C[:, 0]) > 1e-13 * scale
     if np.any(ok):
-        Cn = C[ok]
-        comp = np.zeros((Cn.shape[0], n, n))
-        comp[:, 0, :] = -Cn[:, 1:] / Cn[:, :1]
-        idx = np.arange(n - 1)
-        comp[:, idx + 1, idx] = 1.0
-        ev = np.linalg.eigvals(comp)
-        out[ok] = np.sum(ev.real > 0, axis=1)
+        out[ok] = np.sum(batch_companion_roots(C[ok]).real > 0, axis=1)
     return out
 
 

@@ -100,7 +100,13 @@ import numpy as np
 import sympy as sp
 from scipy.optimize import linear_sum_assignment
 
-from rootstab_lib.polynomials import as_coeffs, count_rhp_roots, is_hurwitz, root_scale
+from rootstab_lib.polynomials import (
+    as_coeffs,
+    batch_companion_roots,
+    count_rhp_roots,
+    is_hurwitz,
+    root_scale,
+)
 
 __all__ = [
     "RootLocus",
@@ -1220,13 +1226,7 @@ def _batch_roots(C: np.ndarray, n: int, lead_scale: np.ndarray) -> np.ndarray:
     scale = np.max(np.abs(C), axis=1)
     lead_ok = np.abs(C[:, 0]) > 1e-13 * lead_scale
     if np.any(lead_ok):
-        Cn = C[lead_ok]
-        comp = np.zeros((Cn.shape[0], n, n))
-        comp[:, 0, :] = -Cn[:, 1:] / Cn[:, :1]
-        if n > 1:
-            idx = np.arange(n - 1)
-            comp[:, idx + 1, idx] = 1.0
-        out[lead_ok] = np.linalg.eigvals(comp)
+        out[lead_ok] = batch_companion_roots(C[lead_ok])
     for i in np.nonzero(~lead_ok)[0]:
         c = np.trim_zeros(np.where(np.abs(C[i]) > 1e-13 * scale[i], C[i], 0.0), "f")
         r = np.roots(c) if c.size > 1 else np.array([])
