@@ -15,7 +15,7 @@ import mpmath as mp
 import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import assume, given, settings
+from hypothesis import assume, given
 from hypothesis import strategies as st
 
 from rootstab_lib import abscissa as A
@@ -59,7 +59,6 @@ def test_abscissa_fractions_are_exact_in_high_precision() -> None:
         assert abs(x + mp.mpf(1) / 3) < mp.mpf(10) ** -29
 
 
-@settings(max_examples=40, deadline=None)
 @given(roots_st)
 def test_abscissa_matches_constructed_roots(pairs: list[tuple[float, float]]) -> None:
     """Well-separated roots (≥ 0.05 apart): the computed abscissa is within 1e-9 of the
@@ -72,7 +71,6 @@ def test_abscissa_matches_constructed_roots(pairs: list[tuple[float, float]]) ->
     assert abs(float(A.abscissa(c.tolist(), dps=40)) - alpha) < 1e-9
 
 
-@settings(max_examples=30, deadline=None)
 @given(st.lists(st.lists(st.floats(-5, 5), min_size=5, max_size=5), min_size=1, max_size=6))
 def test_abscissa_batch_matches_numpy_roots(rows: list[list[float]]) -> None:
     C = np.array([[1.0, *r] for r in rows])
@@ -81,7 +79,6 @@ def test_abscissa_batch_matches_numpy_roots(rows: list[list[float]]) -> None:
     assert np.allclose(got, want, atol=1e-6 * (1 + np.abs(C).max()))
 
 
-@settings(max_examples=30, deadline=None)
 @given(st.lists(st.integers(-6, 6), min_size=2, max_size=7).filter(lambda c: c[0] != 0),
        st.integers(-3, 3))
 def test_taylor_shift_against_sympy(c: list[int], h: int) -> None:
@@ -108,7 +105,6 @@ def test_affine_family_coeffs_and_abscissa() -> None:
     assert np.allclose(got, [-0.25, -0.5, -2 + math.sqrt(3)], atol=1e-12)
 
 
-@settings(max_examples=20, deadline=None)
 @given(st.integers(3, 9), st.integers(1, 2), st.integers(0, 10_000))
 def test_from_constraints_parametrises_the_constraint_set(n: int, m: int, seed: int) -> None:
     rng = np.random.default_rng(seed)
@@ -124,7 +120,6 @@ def test_from_constraints_parametrises_the_constraint_set(n: int, m: int, seed: 
     assert np.allclose(fam.basis[1:].T @ fam.basis[1:], np.eye(n - m), atol=1e-12)
 
 
-@settings(max_examples=25, deadline=None)
 @given(st.integers(0, 10_000))
 def test_abscissa_gradient_matches_finite_differences(seed: int) -> None:
     rng = np.random.default_rng(seed)

@@ -38,18 +38,9 @@ PAGE_BUDGET = 5 * 1024 * 1024  # bytes of HTML per page (issue 2, budgets)
 
 
 @pytest.fixture(scope="module")
-def built_book(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    out = tmp_path_factory.mktemp("book")
-    res = build(out, execute="force")
-    log = res.stdout + res.stderr
-    assert res.returncode == 0, f"jupyter-book build -W failed:\n{log[-8000:]}"
-    assert "build succeeded" in log
-    # Sphinx warnings ("file: WARNING: ..."); -W already makes them fatal. The kernel's own
-    # "[IPKernelApp] WARNING | ..." notices on stderr are not Sphinx warnings.
-    sphinx_warnings = [ln for ln in log.splitlines()
-                       if "WARNING:" in ln and not ln.startswith("[IPKernelApp]")]
-    assert not sphinx_warnings, sphinx_warnings[:20]
-    return out / "_build" / "html"
+def built_book(book_build: Path) -> Path:
+    """The HTML of the session's test book (``book_build`` in conftest.py)."""
+    return book_build / "_build" / "html"
 
 
 def _pages(html: Path) -> list[Path]:

@@ -13,7 +13,7 @@ import math
 import control
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from rootstab_lib import placement
@@ -72,7 +72,6 @@ def test_mass_matrix_at_rest_is_linear_kinetic_matrix():
     assert np.isclose(np.linalg.det(Mq), P.Delta0, rtol=1e-10)
 
 
-@settings(max_examples=20, deadline=None)
 @given(al=st.floats(-1.5, 1.5), be=st.floats(-2.0, 2.0))
 def test_mass_matrix_positive_definite(al, be):
     assert np.all(np.linalg.eigvalsh(br.mass_matrix(P, al, be)) > 0)
@@ -127,7 +126,6 @@ def test_open_loop_exponents():
 
 # --- gains -----------------------------------------------------------------------------------
 
-@settings(max_examples=25, deadline=None)
 @given(base=st.floats(0.5, 20.0), spacing=st.floats(0.0, 0.5))
 def test_kappa_gains_equal_ackermann(base, spacing):
     poles = -base * (1 + spacing * np.arange(5))
@@ -392,7 +390,6 @@ def test_voltage_gains_complex_pair_and_bad_pairs():
         br.voltage_gains(P, 5.0)
 
 
-@settings(max_examples=12, deadline=None)
 @given(seed=st.integers(0, 10_000), c2=st.sampled_from([0.0, 0.76, 1.5]))
 def test_strip_is_exact_null_controllable_set_random_states(seed, c2):
     # the least max|u| bringing x to 0 is |w·x| (the strip is exact): LP on a 16 s horizon,

@@ -13,7 +13,7 @@ from fractions import Fraction
 import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from rootstab_lib.models import bendrikov1971 as M
@@ -96,7 +96,6 @@ def test_evaluate_row_degree_mismatch() -> None:
         M.evaluate_row(5, 3, [1, 2, 3], [1, 2])
 
 
-@settings(max_examples=25, deadline=None)
 @given(st.integers(1, 8).flatmap(lambda n: st.tuples(st.just(n), st.integers(0, n))))
 def test_corrected_ci_property(nm: tuple[int, int]) -> None:
     """Random class: the corrected eq. (9) reproduces the library's eliminant."""
@@ -108,7 +107,6 @@ def test_corrected_ci_property(nm: tuple[int, int]) -> None:
 _CORRECT_ROWS = [k for k in M.PRINTED_ROWS if k not in {(5, 3), (6, 1), (7, 1)}]
 
 
-@settings(max_examples=30, deadline=None, derandomize=True)
 @given(st.sampled_from(_CORRECT_ROWS), st.integers(0, 10**6))
 def test_correct_rows_give_genuine_crossings(key: tuple[int, int], seed: int) -> None:
     """On random integer systems every positive root of a *correct* printed row is a real
@@ -143,7 +141,6 @@ def test_family31_frame_closed_forms_match_library() -> None:
         assert [iv.upper_float for iv in fr.data["intervals"]] == pytest.approx([pts[0].rho])
 
 
-@settings(max_examples=25, deadline=None)
 @given(st.floats(-50.0, -3.001))
 def test_family31_frame_property(z: float) -> None:
     """ρ_k = −6/(3+z) is the exact upper stability bound (exact Routh just inside/outside)."""

@@ -14,7 +14,7 @@ from fractions import Fraction
 import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from rootstab_lib.models import manipulator as M
@@ -281,7 +281,6 @@ def test_analytic_classification_agrees_with_exact_hurwitz_on_10000_points() -> 
     assert bad == 0
 
 
-@settings(max_examples=25, deadline=None)
 @given(j=st.fractions(Fraction(1, 20), Fraction(19, 20), max_denominator=50),
        s=st.fractions(Fraction(1, 20), 20, max_denominator=50),
        seed=st.integers(0, 2**32 - 1))

@@ -16,7 +16,7 @@ import math
 import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from rootstab_lib.abscissa import abscissa, abscissa_batch
@@ -36,7 +36,6 @@ def test_plant_parameters_unit_example() -> None:
     assert pl.gain == 1.0
 
 
-@settings(max_examples=30, deadline=None)
 @given(triple, triple)
 def test_plant_denominator_matches_the_mass_spring_matrix(m: tuple, k: tuple) -> None:
     """D_ob(s) = det(s² I + N K) and N_ob = n1 n2 n3 k2 k3 (numerical route)."""
@@ -50,7 +49,6 @@ def test_plant_denominator_matches_the_mass_spring_matrix(m: tuple, k: tuple) ->
     assert np.all(lam.real > 0)
 
 
-@settings(max_examples=20, deadline=None)
 @given(triple, triple)
 def test_from_p_inverts_eq3(m: tuple, k: tuple) -> None:
     pl = tm.ThreeMassPlant(m, k)
@@ -113,7 +111,6 @@ def test_closed_loop_and_recovery_reject_bad_input() -> None:
         tm.direct_minimisation("plant")  # type: ignore[arg-type]
 
 
-@settings(max_examples=30, deadline=None)
 @given(triple, triple, st.lists(st.floats(-50, 50), min_size=7, max_size=7))
 def test_recover_controller_inverts_the_closed_loop(m: tuple, k: tuple, th: list) -> None:
     """Formulas (5) recover any controller from its closed loop, which obeys the links."""
@@ -166,7 +163,6 @@ def test_optimal_normalised_rejects_bad_t(bad: object, exc: type) -> None:
         tm.optimal_normalised(bad)  # type: ignore[arg-type]
 
 
-@settings(max_examples=25, deadline=None)
 @given(triple, triple)
 def test_max_stability_degree_closed_loop_equals_returned_F(m: tuple, k: tuple) -> None:
     """Plant + returned controller = returned f (coefficients, not roots)."""
@@ -210,12 +206,13 @@ def test_direct_minimiser_never_beats_the_quadruple_pair(m: list, k: list) -> No
     assert res.abscissa <= 0.5 * r.abscissa  # and it does reach the neighbourhood
 
 
-@settings(max_examples=4, deadline=None)
 @given(triple, triple, st.integers(0, 1000))
 def test_random_plants_direct_minimiser_never_beats(m: tuple, k: tuple, seed: int) -> None:
+    # one short start per example (the profile sets how many plants): "never beats" must hold
+    # for any run, and a short run is the cheapest way to try many plants
     pl = tm.ThreeMassPlant(m, k)
     r = tm.max_stability_degree(m, k)
-    res = tm.direct_minimisation(pl, n_starts=2, seed=seed, maxiter=300)
+    res = tm.direct_minimisation(pl, n_starts=1, seed=seed, maxiter=120)
     assert float(abscissa(res.coeffs.tolist(), dps=40)) >= r.abscissa - 1e-6
 
 

@@ -1,10 +1,19 @@
-"""Every notebook, executed afresh by nbval: one test target per notebook.
+"""Every notebook: its stored outputs reproduce, here and under perturbed numerics.
 
-nbval re-executes the notebook top to bottom in a fresh kernel and compares each cell's output
-with the stored one (cells tagged ``nbval-ignore-output`` — figures, widgets — are executed but
-not compared). A cell error fails, and so does an exception raised inside an ipywidgets
-``interact`` callback (nbval sees the error message the kernel sends; nbclient, nbmake and
-``jupyter-book build`` do not).
+Two passes, each a test per notebook:
+
+1. **The normal pass executes nothing of its own.** The session's test book build
+   (``book_build`` in conftest.py, ``execute_notebooks: force``) executes every notebook once;
+   its executed copy is compared with the stored notebook by nbval's comparison code
+   (``tests/nbcompare.py``: same sanitizers, skipped MIME types, ``nbval-ignore-output`` tags),
+   and an error inside an ipywidgets callback (filed by nbclient in the widget state) fails it.
+2. **The perturbed pass** runs nbval itself on each notebook with round-off perturbed
+   (``tests/perturbed_numerics.py``: the oldest OpenBLAS kernels and numpy's SIMD features
+   beyond its baseline disabled), so that a cell printing floating-point noise fails here as it
+   would on another CPU. nbval also fails on an exception inside an ``interact`` callback.
+
+Cells whose output is by nature machine-specific (figures, widgets, random-start optimiser
+runs) are tagged ``nbval-ignore-output``; their assertions live in compared cells next to them.
 """
 
 from __future__ import annotations
@@ -14,32 +23,62 @@ import subprocess
 import sys
 from pathlib import Path
 
+import nbcompare
 import pytest
+from perturbed_numerics import found_simd_features, perturbed_env
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 SANITIZE = ROOT / "tests" / "nbval_sanitize.cfg"
+IDS = [p.stem for p in NOTEBOOKS]
 
 # Same xdist worker as the book build (tests/test_book.py): kernels start one at a time.
 pytestmark = pytest.mark.xdist_group("kernels")
 
 
-def _nbval(path: Path) -> subprocess.CompletedProcess[str]:
+def _nbval(path: Path, env: dict[str, str] | None = None) -> subprocess.CompletedProcess[str]:
     return subprocess.run(
         [sys.executable, "-m", "pytest", "-p", "no:cacheprovider", "-p", "no:randomly", "-q",
          "--nbval", str(path), "--nbval-sanitize-with", str(SANITIZE),
          "--nbval-cell-timeout", "600", "--override-ini", "addopts=", "--rootdir", str(ROOT)],
-        capture_output=True, text=True, cwd=ROOT, timeout=1200,
+        capture_output=True, text=True, cwd=ROOT, timeout=1200, env=env,
     )
 
 
-@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
-def test_notebook_nbval(notebook: Path) -> None:
-    res = _nbval(notebook)
+@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=IDS)
+def test_notebook_outputs_match_stored(notebook: Path, book_build: Path) -> None:
+    executed = book_build / "_build" / "jupyter_execute" / "notebooks" / notebook.name
+    assert executed.is_file(), f"the book build wrote no executed copy of {notebook.name}"
+    problems = nbcompare.compare(notebook, executed, SANITIZE)
+    assert not problems, "\n\n".join(map(str, problems))[-8000:]
+
+
+@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=IDS)
+def test_notebook_nbval_perturbed_numerics(notebook: Path) -> None:
+    res = _nbval(notebook, env=perturbed_env())
     assert res.returncode == 0, res.stdout[-6000:] + res.stderr[-3000:]
 
 
-@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
+def test_perturbed_numerics_take_effect() -> None:
+    """The perturbed settings reach numpy and both bundled OpenBLAS libraries."""
+    env = perturbed_env()
+    code = (
+        "import json, numpy, scipy.linalg, threadpoolctl\n"
+        "from numpy._core import _multiarray_umath as m\n"
+        "blas = [d for d in threadpoolctl.threadpool_info() if d['internal_api'] == 'openblas']\n"
+        "print(json.dumps({'on': [f for f, v in m.__cpu_features__.items() if v],\n"
+        "                  'cores': [d.get('architecture') for d in blas]}))"
+    )
+    got = json.loads(subprocess.run([sys.executable, "-c", code], env=env, capture_output=True,
+                                    text=True, check=True).stdout)
+    for feature in found_simd_features():
+        assert feature not in got["on"], f"{feature} still enabled under the perturbed env"
+    if "OPENBLAS_CORETYPE" in env:
+        assert got["cores"], "no OpenBLAS found"
+        assert all(c == env["OPENBLAS_CORETYPE"] for c in got["cores"]), got["cores"]
+
+
+@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=IDS)
 def test_notebook_stored_executed_in_order(notebook: Path) -> None:
     nb = json.loads(notebook.read_text())
     code = [c for c in nb["cells"] if c["cell_type"] == "code" and "".join(c["source"]).strip()]
@@ -51,10 +90,22 @@ def test_notebook_stored_executed_in_order(notebook: Path) -> None:
             assert out.get("output_type") != "error", "stored output holds an error"
 
 
-def test_nbval_fails_on_an_exception_inside_a_widget_callback(tmp_path: Path) -> None:
-    """The guard itself: a notebook whose interact callback raises must fail under nbval."""
+def test_no_wall_clock_assertion_in_notebooks() -> None:
+    """Times belong in benchmarks/: a notebook may print one, in an ignored cell only."""
+    for nb_path in NOTEBOOKS:
+        nb = json.loads(nb_path.read_text())
+        for i, c in enumerate(c for c in nb["cells"] if c["cell_type"] == "code"):
+            src = "".join(c["source"])
+            if "perf_counter" in src or "time.time" in src or "timeit" in src:
+                tags = c.get("metadata", {}).get("tags", [])
+                assert "nbval-ignore-output" in tags, f"{nb_path.name} cell {i} prints a time"
+                for line in src.splitlines():
+                    assert not line.lstrip().startswith("assert"), \
+                        f"{nb_path.name} cell {i}: assertion in a timed cell: {line}"
+
+
+def _raising_widget_notebook():
     import nbformat
-    from nbclient import NotebookClient
 
     nb = nbformat.v4.new_notebook()
     nb.cells = [nbformat.v4.new_code_cell(
@@ -66,6 +117,55 @@ def test_nbval_fails_on_an_exception_inside_a_widget_callback(tmp_path: Path) ->
     nb.cells[0].metadata["tags"] = ["nbval-ignore-output"]
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
                                  "language": "python"}
+    return nb
+
+
+def test_comparison_fails_on_an_exception_inside_a_widget_callback(tmp_path: Path) -> None:
+    """The guard of pass 1: executed as the book build executes (myst-nb's direct path), a
+    notebook whose interact callback raises is reported by nbcompare."""
+    import nbformat
+    from jupyter_cache.executors.utils import single_nb_execution
+
+    nb = _raising_widget_notebook()
+    stored = tmp_path / "stored.ipynb"
+    nbformat.write(nb, stored)
+    res = single_nb_execution(nb, cwd=str(tmp_path), timeout=120, allow_errors=False)
+    assert res.err is None  # the cell itself succeeds: only the widget state knows
+    executed = tmp_path / "executed.ipynb"
+    nbformat.write(nb, executed)
+    # the stored copy must look executed for the comparison to apply
+    ref = nbformat.read(executed, as_version=4)
+    nbformat.write(ref, stored)
+    problems = nbcompare.compare(stored, executed, SANITIZE)
+    assert any(p.kind == "widget-error" and "boom in callback" in p.detail for p in problems), \
+        problems
+
+
+def test_comparison_fails_when_an_output_changes(tmp_path: Path) -> None:
+    """The guard of pass 1: a compared cell whose output differs is reported."""
+    import nbformat
+
+    nb = nbformat.v4.new_notebook()
+    cell = nbformat.v4.new_code_cell("print(1)", execution_count=1)
+    cell.outputs = [nbformat.v4.new_output("stream", name="stdout", text="1\n")]
+    nb.cells = [cell]
+    stored, executed = tmp_path / "s.ipynb", tmp_path / "e.ipynb"
+    nbformat.write(nb, stored)
+    cell.outputs = [nbformat.v4.new_output("stream", name="stdout", text="2\n")]
+    nbformat.write(nb, executed)
+    problems = nbcompare.compare(stored, executed, SANITIZE)
+    assert [p.kind for p in problems] == ["differs"], problems
+    cell.metadata["tags"] = ["nbval-ignore-output"]
+    nbformat.write(nb, stored)
+    assert nbcompare.compare(stored, executed, SANITIZE) == []
+
+
+def test_nbval_fails_on_an_exception_inside_a_widget_callback(tmp_path: Path) -> None:
+    """The guard of pass 2: a notebook whose interact callback raises must fail under nbval."""
+    import nbformat
+    from nbclient import NotebookClient
+
+    nb = _raising_widget_notebook()
     NotebookClient(nb, timeout=120, kernel_name="python3").execute()
     path = tmp_path / "raises.ipynb"
     nbformat.write(nb, path)

@@ -12,7 +12,7 @@ import control
 import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from rootstab_lib.placement import (
@@ -88,7 +88,6 @@ def test_place_complex_pair():
         place(A, B, [-1 + 2j, -1 + 2j])
 
 
-@settings(max_examples=30, deadline=None)
 @given(n=st.integers(2, 6), seed=st.integers(0, 10_000),
        mult=st.integers(1, 3))
 def test_place_random_systems_against_control_and_eigenvalues(n, seed, mult):

@@ -11,7 +11,7 @@ from fractions import Fraction
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from rootstab_lib.polynomials import count_rhp_roots, is_hurwitz
@@ -125,7 +125,6 @@ def test_bad_input_methods() -> None:
         DDecomposition([1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 0], names="ab")
 
 
-@settings(max_examples=40, deadline=None)
 @given(st.lists(st.integers(-6, 6), min_size=2, max_size=8).filter(lambda c: c[0] != 0))
 def test_hurwitz_batch_matches_exact_routh(c: list[int]) -> None:
     assert bool(hurwitz_batch([c])[0]) == is_hurwitz(c)
@@ -135,7 +134,6 @@ def test_hurwitz_batch_matches_exact_routh(c: list[int]) -> None:
         assert cnt == count_rhp_roots(c)
 
 
-@settings(max_examples=30, deadline=None)
 @given(phi=st.lists(st.integers(0, 9), min_size=3, max_size=6).filter(lambda c: c[0] != 0),
        psi=st.lists(st.integers(-5, 9), min_size=1, max_size=3).filter(lambda c: c[0] != 0))
 def test_stable_parameter_set_matches_scan(phi: list[int], psi: list[int]) -> None:

@@ -18,7 +18,7 @@ import mpmath
 import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import HealthCheck, assume, event, given, settings
+from hypothesis import assume, event, given
 from hypothesis import strategies as st
 
 from rootstab_lib.polynomials import is_hurwitz
@@ -385,11 +385,8 @@ def _critical_or_skip(rl: RootLocus, exact: bool | None = None):
         assume(False)
 
 
-SETTINGS = settings(max_examples=150, deadline=None, derandomize=True,
-                    suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 
 
-@SETTINGS
 @given(int_family())
 def test_property_exact_intervals_integer_families(fam) -> None:
     """Exact path, integer coefficients: intervals agree with exact Routh inside and just
@@ -411,7 +408,6 @@ def test_property_exact_intervals_integer_families(fam) -> None:
     check_intervals_by_eigen_scan(phi, psi, iv, split_values(rl, True))
 
 
-@SETTINGS
 @given(float_family())
 def test_property_float_intervals_float_families(fam) -> None:
     """Float path, float coefficients (3 decimals): the same checks; "just outside" is 1e-6
@@ -430,8 +426,6 @@ def test_property_float_intervals_float_families(fam) -> None:
     check_intervals_by_eigen_scan(phi, psi, iv, split_values(rl, False))
 
 
-@settings(max_examples=80, deadline=None, derandomize=True,
-          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 @given(int_family(max_n=7))
 def test_property_float_path_agrees_with_exact_path(fam) -> None:
     """On exact families the fast float path finds the same critical points (to 1e-9) and the
@@ -454,7 +448,6 @@ def test_property_float_path_agrees_with_exact_path(fam) -> None:
             assert v == pytest.approx(u, rel=1e-9, abs=1e-9)
 
 
-@settings(max_examples=40, deadline=None, derandomize=True)
 @given(int_family(), st.lists(st.fractions(-20, 20, max_denominator=50), min_size=1, max_size=4))
 def test_property_branches_and_rhp_count_match_numpy(fam, rhos) -> None:
     """branches() rows are the roots of F (as multisets, vs numpy.roots per ρ), and the exact
@@ -483,8 +476,6 @@ def test_property_branches_and_rhp_count_match_numpy(fam, rhos) -> None:
 
 
 @pytest.mark.filterwarnings("ignore::RuntimeWarning")  # raised inside control.margins
-@settings(max_examples=80, deadline=None, derandomize=True,
-          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 @given(int_family(max_n=6))
 def test_property_positive_critical_rho_match_control_stability_margins(fam) -> None:
     """F = den + ρ num: every phase crossover of python-control (G(jω) real negative,
