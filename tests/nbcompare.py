@@ -18,6 +18,7 @@ types, the same cell tags and comment markers), and two kinds of error are caugh
 
 from __future__ import annotations
 
+import difflib
 from dataclasses import dataclass
 from pathlib import Path
 from types import SimpleNamespace
@@ -41,11 +42,22 @@ SKIP_COMPARE = ("metadata", "traceback", "prompt_number", "output_type", "name",
 
 
 class _Comparer:
-    """The three methods of nbval's cell item that do the comparison, on a minimal host."""
+    """nbval's comparison (``compare_outputs``, ``sanitize``) on a minimal host.
+
+    nbval's own ``format_output_compare`` needs a pytest item (it asks pytest's hooks for the
+    diff); the report here is a plain unified diff of the same two values.
+    """
 
     compare_outputs = IPyNbCell.compare_outputs
     sanitize = IPyNbCell.sanitize
-    format_output_compare = IPyNbCell.format_output_compare
+
+    def format_output_compare(self, key: str, left: object, right: object) -> None:
+        self.comparison_traceback.append(f"mismatch {key!r} (- stored, + executed):")
+        if isinstance(left, str) and isinstance(right, str):
+            diff = difflib.unified_diff(left.splitlines(), right.splitlines(), lineterm="", n=1)
+            self.comparison_traceback.extend(list(diff)[2:])
+        else:
+            self.comparison_traceback += [f"- {left!r}"[:2000], f"+ {right!r}"[:2000]]
 
     def __init__(self, patterns: dict[str, str]) -> None:
         self.parent = SimpleNamespace(skip_compare=SKIP_COMPARE, sanitize_patterns=patterns)

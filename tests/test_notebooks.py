@@ -60,22 +60,31 @@ def test_notebook_nbval_perturbed_numerics(notebook: Path) -> None:
 
 
 def test_perturbed_numerics_take_effect() -> None:
-    """The perturbed settings reach numpy and both bundled OpenBLAS libraries."""
-    env = perturbed_env()
+    """The perturbed settings reach numpy and both bundled OpenBLAS libraries (numpy's, scipy's):
+    the SIMD features are off and OpenBLAS runs another kernel family than it picks itself."""
     code = (
         "import json, numpy, scipy.linalg, threadpoolctl\n"
         "from numpy._core import _multiarray_umath as m\n"
         "blas = [d for d in threadpoolctl.threadpool_info() if d['internal_api'] == 'openblas']\n"
         "print(json.dumps({'on': [f for f, v in m.__cpu_features__.items() if v],\n"
-        "                  'cores': [d.get('architecture') for d in blas]}))"
+        "                  'cores': sorted(d.get('architecture') for d in blas)}))"
     )
-    got = json.loads(subprocess.run([sys.executable, "-c", code], env=env, capture_output=True,
-                                    text=True, check=True).stdout)
+
+    def probe(env: dict[str, str]) -> dict:
+        out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True,
+                             text=True, check=True).stdout
+        return json.loads(out)
+
+    env = perturbed_env()
+    plain = probe({k: v for k, v in env.items()
+                   if k not in ("OPENBLAS_CORETYPE", "NPY_DISABLE_CPU_FEATURES")})
+    got = probe(env)
     for feature in found_simd_features():
-        assert feature not in got["on"], f"{feature} still enabled under the perturbed env"
+        assert feature in plain["on"] and feature not in got["on"], (feature, got["on"])
     if "OPENBLAS_CORETYPE" in env:
-        assert got["cores"], "no OpenBLAS found"
-        assert all(c == env["OPENBLAS_CORETYPE"] for c in got["cores"]), got["cores"]
+        assert len(got["cores"]) == 2, got  # numpy's and scipy's OpenBLAS
+        assert all(c != d for c, d in zip(got["cores"], plain["cores"], strict=True)), \
+            (plain["cores"], got["cores"])
 
 
 @pytest.mark.parametrize("notebook", NOTEBOOKS, ids=IDS)

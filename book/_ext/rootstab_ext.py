@@ -18,10 +18,18 @@ scripts):
   ``MathJax.typesetPromise``;
 * drops sphinx-thebe's scripts: the book does not use thebe (``launch_buttons.thebe: false``),
   yet they are added twice (a JS error on every page) and name a CDN.
+
+And one fix in myst-nb itself: its ``nb_merge_streams`` merges a cell's stream outputs *in
+place* (``myst_nb.core.render`` calls ``coalesce_streams`` on the notebook's own output nodes:
+the first stream gets every stream's text while the others stay), so the executed copy that
+myst-nb writes to ``_build/jupyter_execute`` held duplicated text. The merge is made on copies:
+the page renders as before, and the executed copy is what the kernel printed (the tests compare
+it with the stored notebook, ``tests/nbcompare.py``).
 """
 
 from __future__ import annotations
 
+import copy
 import json
 from typing import Any
 
@@ -72,6 +80,20 @@ def _page_scripts(app: Sphinx, pagename: str, templatename: str, context: dict[s
         app.add_js_file(None, body=MATHJAX2_SHIM, priority=1)
 
 
+def _merge_streams_on_copies() -> None:
+    from myst_nb.core import render, utils
+
+    if getattr(render.coalesce_streams, "_rootstab_copies", False):
+        return
+
+    def coalesce_copies(outputs: list[Any]) -> list[Any]:
+        return utils.coalesce_streams(copy.deepcopy(outputs))
+
+    coalesce_copies._rootstab_copies = True  # type: ignore[attr-defined]
+    render.coalesce_streams = coalesce_copies
+
+
 def setup(app: Sphinx) -> dict[str, Any]:
+    _merge_streams_on_copies()
     app.connect("html-page-context", _page_scripts, priority=900)
     return {"parallel_read_safe": True, "parallel_write_safe": True, "version": "0.1"}
