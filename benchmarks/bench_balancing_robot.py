@@ -19,9 +19,10 @@ import time
 import numpy as np
 import plotly.io as pio
 
+from rootstab_lib.chapters import ch3_balancing_robot as ch3
 from rootstab_lib.models import balancing_robot as br
 from rootstab_lib.papers import golubev2003 as gp
-from rootstab_lib.widgets import figure, safe_compute
+from rootstab_lib.viz import figure, safe_compute
 
 SIM_TARGET_S = 0.2
 WIDGET_TARGET_MS = 100.0
@@ -49,14 +50,14 @@ def bench_simulation() -> list[tuple[str, float, int]]:
 
 def bench_widgets() -> list[tuple[str, float, float]]:
     sweeps = {
-        "gains_frame": (br.gains_frame, br.GAINS_LAYOUT,
+        "gains_frame": (ch3.gains_frame, ch3.GAINS_LAYOUT,
                         [{"scale": s, "spacing": d, "k4_zero": z, "alpha0": math.radians(0.1)}
                          for s in (0.2, 0.5, 1.0, 2.0, 5.0) for d in (0.0, 0.01, 0.3)
                          for z in (False, True)]),
-        "f_gamma_frame": (br.f_gamma_frame, None,
+        "f_gamma_frame": (ch3.f_gamma_frame, None,
                           [{"j": j, "gamma": g} for j in (0.1, 3.0, 300.0, 1000.0)
                            for g in (-1000.0, -10.0, 0.0, 50.0)]),
-        "strip_frame": (br.strip_frame, None, [{"c2": c} for c in np.linspace(0, 2, 21)]),
+        "strip_frame": (ch3.strip_frame, None, [{"c2": c} for c in np.linspace(0, 2, 21)]),
     }
     out = []
     for name, (compute, layout, params) in sweeps.items():

@@ -2,12 +2,12 @@
 
 Run: ``.venv/bin/python benchmarks/bench_bendrikov1971_widgets.py``
 
-For each widget of chapter 1 (``rootstab_lib.models.bendrikov1971``) we time, over a sweep of
-slider positions, what one slider move costs in the live front end: the pure compute function
-(through ``safe_compute``), building the plotly figure (``widgets.figure``) and serialising it
-to the JSON the browser redraws from (``plotly.io.to_json``).  The first call of each widget
-(imports, caches) is excluded; the median over the sweep is compared with the 100 ms target.
-Exit status 1 if a median exceeds it.
+For each widget of chapter 1 (``rootstab_lib.chapters.ch1_root_trajectories``) we time, over a
+sweep of slider positions, what one slider move costs in the live front end: the pure compute
+function (through ``safe_compute``), building the plotly figure (``viz.figure``) and
+serialising it to the JSON the browser redraws from (``plotly.io.to_json``).  The first call of
+each widget (imports, caches) is excluded; the median over the sweep is compared with the 100 ms
+target.  Exit status 1 if a median exceeds it.
 """
 
 from __future__ import annotations
@@ -19,8 +19,9 @@ import time
 import numpy as np
 import plotly.io as pio
 
+from rootstab_lib.chapters import ch1_root_trajectories as ch1
 from rootstab_lib.models import bendrikov1971 as M
-from rootstab_lib.widgets import figure, safe_compute
+from rootstab_lib.viz import figure, safe_compute
 
 TARGET_MS = 100.0
 
@@ -38,15 +39,15 @@ def _time(compute, params: list[dict]) -> list[float]:
 
 def main() -> int:
     cases = {
-        "family31_frame (z slider)": (M.family31_frame,
+        "family31_frame (z slider)": (ch1.family31_frame,
                                       [{"z": float(z)} for z in np.linspace(-8, 0, 41)]),
-        "rho_slider_frame ex32 (ρ slider)": (M.rho_slider_frame,
+        "rho_slider_frame ex32 (ρ slider)": (ch1.rho_slider_frame,
                                              [{"system": "ex32", "rho": float(r)}
                                               for r in np.linspace(-1, 6, 41)]),
-        "rho_slider_frame ex41 (ρ slider)": (M.rho_slider_frame,
+        "rho_slider_frame ex41 (ρ slider)": (ch1.rho_slider_frame,
                                              [{"system": "ex41", "rho": float(r)}
                                               for r in np.linspace(-100, 3000, 41)]),
-        "table_checker_frame (class menu)": (M.table_checker_frame,
+        "table_checker_frame (class menu)": (ch1.table_checker_frame,
                                              [{"cls": f"{k[0]};{k[1]}"} for k in M.PRINTED_ROWS]),
     }
     worst = 0.0

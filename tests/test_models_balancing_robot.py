@@ -4,6 +4,7 @@ Independent routes: the sympy derivation vs the paper's printed formulas; the li
 from the paper's coefficients vs a finite-difference Jacobian of the generated nonlinear
 equations; the paper's gain formulas (3.7)-(4.4) vs generic Ackermann placement and
 python-control; the null-controllable strip vs a linear program; energy conservation.
+The widget frames: tests/test_chapters_ch3_balancing_robot.py.
 """
 
 from __future__ import annotations
@@ -18,7 +19,6 @@ from hypothesis import strategies as st
 
 from rootstab_lib import placement
 from rootstab_lib.models import balancing_robot as br
-from rootstab_lib.widgets import Frame, safe_compute
 
 P = br.RobotParams()
 SET2 = [-1.0, -1.01, -1.02, -1.03, -1.04]
@@ -306,55 +306,6 @@ def test_maneuver_formula_against_full_equation():
         approx = br.maneuver_increment(P, a0, 5.0)
         # (1.10) neglects O(alpha^2) terms: relative error O(alpha0)
         assert abs(beta[-1] - approx) < 2 * a0 * abs(approx)
-
-
-# --- widgets ---------------------------------------------------------------------------------
-
-@pytest.mark.parametrize("kw", [
-    {"scale": 0.3, "spacing": 0.0}, {"scale": 3.0, "spacing": 0.5}, {"scale": 1.0},
-    {"scale": 0.8, "spacing": 0.0, "k4_zero": True}, {"scale": 20.0, "spacing": 0.07,
-                                                      "k4_zero": True},
-])
-def test_gains_frame_extremes(kw):
-    fr = br.gains_frame(**kw)
-    assert isinstance(fr, Frame) and fr.traces
-    A, B = br.linear_model(P, "voltage")
-    r = placement.closed_loop_check(A, B, -fr.data["gains"].reshape(1, 5), fr.data["poles"])
-    assert r["poly_rel_err"] < 1e-6
-    if kw.get("k4_zero"):
-        assert abs(fr.data["gains"][3]) < 1e-8 * np.abs(fr.data["gains"]).max()
-
-
-def test_gains_frame_singular_and_bad():
-    assert safe_compute(br.gains_frame, scale=0.0).message.startswith("⚠ scale")
-    assert safe_compute(br.gains_frame, scale=1.0, spacing=-1).message.startswith("⚠ spacing")
-    fr = safe_compute(br.gains_frame, scale=1.0, k4_zero=True,
-                      params=P.replace(l=0.1, a=0.1))
-    assert "4.6" in fr.message
-
-
-@pytest.mark.parametrize("j, gamma", [(1e-3, -10.0), (1e4, 1e3), (300.0, -300.0), (300.0, 0.0)])
-def test_f_gamma_frame_extremes(j, gamma):
-    fr = br.f_gamma_frame(j, gamma)
-    assert fr.data["fmax"] > 1 and fr.traces
-    if j == -gamma:
-        assert "γ*" in fr.message and fr.data["f"] == 0
-
-
-def test_f_gamma_frame_bad():
-    assert safe_compute(br.f_gamma_frame, j=0.0).message.startswith("⚠ j")
-
-
-@pytest.mark.parametrize("c2", [0.0, 0.76, 2.0])
-def test_strip_frame_extremes(c2):
-    fr = br.strip_frame(c2)
-    assert fr.traces and fr.data["max_tilt"] > 0
-    if c2 == 0.0:
-        assert np.isclose(fr.data["max_tilt"], P.u0 / abs(fr.data["a_alpha"]))
-
-
-def test_strip_frame_bad():
-    assert safe_compute(br.strip_frame, c2=-1.0).message.startswith("⚠ c2")
 
 
 def test_recoverable_tilt_scan_has_interior_optimum_below_strip():

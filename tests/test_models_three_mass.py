@@ -1,4 +1,4 @@
-"""rootstab_lib.models.three_mass: plant, controller recovery, the optimum, the widgets.
+"""rootstab_lib.models.three_mass: plant, controller recovery, the optimum.
 
 Tolerances: closed-loop coefficients are compared to 1e-12 relative (a handful of float
 operations on O(1..1e4) numbers); poles are never compared at the quadruple pair (an m-fold
@@ -6,7 +6,8 @@ root of a double-precision polynomial is only defined to ~eps^(1/m) ≈ 1e-4), c
 are.  The direct minimiser may come within ~1e-3 of the optimum but, evaluated at its own
 coefficients to 40 digits, must not go below it by more than 1e-6 (the ε^(1/4) effect of
 rounding θ to double precision is ≲ 1e-4·|α| on the *exact* family only at the optimum,
-which the minimiser does not reach).
+which the minimiser does not reach).  The widget frames and the oval curves:
+tests/test_chapters_ch4_three_mass.py.
 """
 
 from __future__ import annotations
@@ -21,7 +22,6 @@ from hypothesis import strategies as st
 
 from rootstab_lib.abscissa import abscissa, abscissa_batch
 from rootstab_lib.models import three_mass as tm
-from rootstab_lib.widgets import safe_compute
 
 pos = st.floats(0.05, 20.0, allow_nan=False, allow_infinity=False)
 triple = st.tuples(pos, pos, pos)
@@ -225,66 +225,6 @@ def test_candidates_and_derivation_consistency() -> None:
     assert d["O"].subs({t: 0, X: sp.Rational(1, 28), q: sp.Rational(2, 7)}) == 0
     kinds = {c.kind for c in tm.candidates(0.15)}
     assert kinds == {"A", "B"}
-
-
-# ----------------------------------------------------------------------------- widgets
-
-
-@pytest.mark.parametrize("t", [0.0, 1e-9, 0.1, float(tm.threshold_t0()), 0.24, 0.3,
-                               1 / 3 - 1e-6, 1 / 3 - 1e-12])
-def test_t_widget_frame_extremes(t: float) -> None:
-    fr = safe_compute(tm.t_widget_frame, t=t)
-    assert fr.message and not fr.message.startswith("⚠")
-    assert fr.traces and fr.data["case"] in (1, 2)
-
-
-@pytest.mark.parametrize("t", [1 / 3, 0.5, -0.01])
-def test_t_widget_frame_outside_the_range_gives_a_message(t: float) -> None:
-    fr = safe_compute(tm.t_widget_frame, t=t)
-    assert fr.message.startswith("⚠") and "t:" in fr.message
-
-
-@pytest.mark.parametrize("params", [
-    {}, {"k1": 30.0}, {"m3": 0.05}, {"m1": 20.0, "k3": 0.05}, {"k2": 0.05, "k3": 20.0},
-])
-def test_plant_widget_frame(params: dict) -> None:
-    fr = safe_compute(tm.plant_widget_frame, **params)
-    assert not fr.message.startswith("⚠")
-    assert fr.data["abscissa"] < 0 and fr.data["case"] in (1, 2)
-
-
-@pytest.mark.parametrize("params", [{"m1": 0.0}, {"k2": -1.0}, {"m3": math.nan}])
-def test_plant_widget_frame_bad_parameters_give_a_message(params: dict) -> None:
-    fr = safe_compute(tm.plant_widget_frame, **params)
-    assert fr.message.startswith("⚠") and fr.traces == []
-
-
-def test_oval_curves_fig2_fig3() -> None:
-    for t in (0.0, 0.24):
-        cur = tm.oval_curves(t)
-        assert cur["O"] and cur["g2"] and cur["h1"] and cur["g1"]
-        fns = tm.oval_functions()
-        pts = np.vstack(cur["O"])
-        vals = np.asarray(fns["O"](pts[:, 0], pts[:, 1], t))
-        assert np.max(np.abs(vals)) < 1e-2  # linear interpolation on a 240×240 grid
-    with pytest.raises(ValueError, match="X_max"):
-        tm.oval_curves(0.1, X_max=-1)
-
-
-@pytest.mark.parametrize("t", [0.02, 0.12, 0.19, 0.21, 0.24, 0.3])
-def test_optimum_agrees_with_a_brute_force_scan_of_the_oval(t: float) -> None:
-    """Independent route: trace O = 0 on a fine grid (contourpy), keep the admissible points
-    (q > X, h1 > 0, g2 <= 0) and take the largest X; it must match the algebraic optimum to
-    the grid's resolution (linear interpolation on a 1500² grid: ~1e-4 in X)."""
-    o = tm.optimal_normalised(t)
-    cur = tm.oval_curves(t, X_max=0.16, q_max=0.6, n=1500)
-    fns = tm.oval_functions()
-    pts = np.vstack(cur["O"])
-    Xp, qp = pts[:, 0], pts[:, 1]
-    ok = (qp > Xp) & (np.asarray(fns["h1"](Xp, qp, t)) > 0) & (
-        np.asarray(fns["g2"](Xp, qp, t)) <= 0)
-    assert ok.any()
-    assert abs(Xp[ok].max() - o.X) < 2e-4
 
 
 def test_worked_example_procedure_other_plants() -> None:

@@ -4,7 +4,7 @@ On each HTML page (``html-page-context``, run after myst-nb and sphinx-thebe hav
 scripts):
 
 * adds the vendored plotly.js (``_static/plotly.min.js``, npm ``plotly.js-dist-min``) to exactly
-  the pages holding a figure written by :func:`rootstab_lib.widgets.show`, once, and *before*
+  the pages holding a figure written by :func:`rootstab_lib.viz.show`, once, and *before*
   require.js — loaded after it, plotly's UMD wrapper registers an AMD module instead of
   ``window.Plotly``;
 * on pages with ipywidgets, configures require.js (a global ``require`` object read by

@@ -25,9 +25,10 @@ What is here (equation numbers of Golubev 2003):
   programming (:func:`min_control_amplitude`);
 * :func:`simulate` — the nonlinear robot (1.5) with the motor law (4.1) and the saturated
   voltage (4.5) (``scipy.integrate.solve_ivp``); :func:`max_recoverable_tilt`;
-* the special motions 1°–2° and the manoeuvre (1.6)–(1.10);
-* the widget compute functions :func:`gains_frame`, :func:`f_gamma_frame`,
-  :func:`strip_frame`.
+* the special motions 1°–2° and the manoeuvre (1.6)–(1.10).
+
+The chapter's widget frames and the robot drawing are in
+:mod:`rootstab_lib.chapters.ch3_balancing_robot`.
 
 The OCR of the paper prints :math:`\kappa` as ``k`` (in (1.3), (1.6), (1.8), (4.4)), drops the
 dot of :math:`\dot\varphi` (in (3.1)–(3.3), (4.1)) and prints :math:`\bar u` as ``y`` (in
@@ -94,12 +95,8 @@ __all__ = [
     "beta_prescribed_alpha",
     "maneuver_increment",
     "relay_trajectory",
-    "robot_drawing",
     "camera_ratio",
     "flywheel_offset_speed",
-    "gains_frame",
-    "f_gamma_frame",
-    "strip_frame",
 ]
 
 
@@ -1134,6 +1131,16 @@ def max_recoverable_tilt(params: RobotParams, gains: Any, hi: float = 0.6, t_fin
     return lo
 
 
+def _design_poles(scale: float, spacing: float) -> np.ndarray:
+    scale = _num("scale", scale)
+    spacing = _num("spacing", spacing)
+    if not scale > 0:
+        raise ValueError(f"scale: must be > 0, got {scale}")
+    if spacing < 0:
+        raise ValueError(f"spacing: must be >= 0, got {spacing}")
+    return -scale * (1.0 + spacing * np.arange(5))
+
+
 def recoverable_tilt_scan(params: RobotParams, scales: Sequence[float], spacing: float,
                           t_final: float = 20.0, rel_tol: float = 1e-2) -> np.ndarray:
     r"""Largest recoverable tilt (rad) for the poles :math:`-s(1 + \delta i)`, i = 0…4, per
@@ -1324,39 +1331,6 @@ def relay_trajectory(mu2: float, u_minus: float, u_plus: float, xi0: float, xi_d
     return np.array(xs), np.array(xds), reached
 
 
-def robot_drawing(params: RobotParams, alpha: float, beta: float, phi: float,
-                  board_length: float = 0.6, wheel_radius: float | None = None) -> dict:
-    r"""Coordinates (y, z) of the parts of the robot for a drawing, from the geometry (1.1).
-
-    The paper gives no board length; ``board_length`` (m) is for the picture only.  The
-    flywheel is drawn with its radius of gyration :math:`\sqrt{J_m/m}` (0.1 m in §7) unless
-    ``wheel_radius`` is given.  Keys: ``G`` (cylinder centre), ``R``, ``mark`` (a material point
-    of the cylinder, turning with :math:`\psi = \alpha-\beta`), ``board`` (2×2 end points),
-    ``rod`` (O', B), ``wheel_r``, ``spoke`` (B and a point turning with :math:`\alpha+\varphi`).
-
-    Examples
-    --------
-    >>> robot_drawing(RobotParams(), 0.0, 0.0, 0.0)["rod"]     # O' on top of the cylinder
-    array([[0. , 0.1],
-           [0. , 1.1]])
-    """
-    p = _check_params(params)
-    R = p.R
-    psi = alpha - beta
-    G = np.array([-R * psi, R])
-    nrm = np.array([-math.sin(alpha), math.cos(alpha)])
-    tng = np.array([math.cos(alpha), math.sin(alpha)])
-    Pc = G + R * nrm
-    O = Pc + R * beta * tng
-    B = O + p.l * nrm
-    r = math.sqrt(p.J_m / p.m) if wheel_radius is None else float(wheel_radius)
-    th = alpha + phi
-    return {"G": G, "R": R, "mark": G + R * np.array([-math.sin(psi), math.cos(psi)]),
-            "board": np.array([O - board_length / 2 * tng, O + board_length / 2 * tng]),
-            "rod": np.array([O, B]), "wheel_r": r,
-            "spoke": np.array([B, B + r * np.array([-math.sin(th), math.cos(th)])])}
-
-
 # ----------------------------------------------------------------------------------------------
 # §6 camera errors
 # ----------------------------------------------------------------------------------------------
@@ -1392,164 +1366,6 @@ def flywheel_offset_speed(params: RobotParams, gains: Any, delta_u: float) -> fl
     p = _check_params(params)
     k = np.asarray(gains, dtype=float).ravel()
     return p.c1 * float(delta_u) / (p.c2 - p.c1 * float(k[4]))
-
-
-# ----------------------------------------------------------------------------------------------
-# widget compute functions
-# ----------------------------------------------------------------------------------------------
-
-def _design_poles(scale: float, spacing: float) -> np.ndarray:
-    scale = _num("scale", scale)
-    spacing = _num("spacing", spacing)
-    if not scale > 0:
-        raise ValueError(f"scale: must be > 0, got {scale}")
-    if spacing < 0:
-        raise ValueError(f"spacing: must be >= 0, got {spacing}")
-    return -scale * (1.0 + spacing * np.arange(5))
-
-
-def gains_frame(scale: float = 1.0, spacing: float = 0.01, k4_zero: bool = False,
-                alpha0: float = math.radians(0.1), params: RobotParams | None = None) -> Any:
-    r"""Widget: poles :math:`-s(1 + \delta i)`, i = 0…4 (or their χ-scaled k4 = 0 version) →
-    gains, closed-loop eigenvalues of the voltage model, peak voltage and a nonlinear run.
-
-    ``spacing = 0`` is a 5-fold pole: the Ackermann/companion route of the paper works there.
-
-    Examples
-    --------
-    >>> fr = gains_frame(1.0, 0.01)                        # §7 set 2, from 0.1°
-    >>> bool(fr.data["ok"]), np.round(fr.data["gains"], 2)
-    (True, array([-64.02,   4.5 , -14.37,   0.53,  -0.95]))
-    """
-    from rootstab_lib.placement import closed_loop_eigenvalues
-    from rootstab_lib.widgets import Frame, line, markers
-
-    p = RobotParams() if params is None else _check_params(params)
-    poles = _design_poles(scale, spacing)
-    if not isinstance(k4_zero, (bool, np.bool_)):
-        raise TypeError("k4_zero: must be a bool")
-    x = None
-    if k4_zero:
-        x, poles, k = gains_k4_zero(p, poles)
-    else:
-        k = voltage_gains(p, poles)
-    A, B = linear_model(p, "voltage")
-    ev = closed_loop_eigenvalues(A, B, -k.reshape(1, 5))
-    alpha0 = _num("alpha0", alpha0)
-    r = simulate(p, k, {"alpha": alpha0}, 15.0, rtol=1e-6, atol=1e-8)
-    ok = (not r.fell) and max(abs(r.alpha[-1]), abs(r.beta[-1])) < 1e-2
-    Vpeak = float(np.max(np.abs(r.V)))
-    traces = [
-        markers(poles, np.zeros(5), name="chosen poles",
-                marker={"size": 12, "symbol": "circle-open"}),
-        markers(ev.real, ev.imag, name="eig(A + B k) (voltage model)", marker={"size": 6}),
-        line(r.t, np.degrees(r.alpha), name="α(t), deg (nonlinear, saturated)", xaxis="x2",
-             yaxis="y2"),
-        line(r.t, np.degrees(r.beta), name="β(t), deg", xaxis="x2", yaxis="y2"),
-    ]
-    msg = (f"k = ({k[0]:.3g}, {k[1]:.3g}, {k[2]:.3g}, {k[3]:.3g}, {k[4]:.3g})"
-           + (f", χ = {x:.3f}" if x is not None else "")
-           + f"; peak |V| = {Vpeak:.3g} V; α0 = {np.degrees(alpha0):.2g}°: "
-           + ("recovers" if ok else "FALLS / fails"))
-    return Frame(traces=traces, message=msg,
-                 data={"poles": poles, "gains": k, "eig": ev, "V_peak": Vpeak, "ok": ok,
-                       "chi": x})
-
-
-GAINS_LAYOUT = {
-    "xaxis": {"domain": [0, 0.42], "title": {"text": "Re λ"}},
-    "yaxis": {"title": {"text": "Im λ"}, "range": [-1, 1]},
-    "xaxis2": {"domain": [0.55, 1], "title": {"text": "t, s"}, "anchor": "y2"},
-    "yaxis2": {"anchor": "x2", "title": {"text": "deg"}},
-    "title": {"font": {"size": 12}},
-}
-
-
-def f_gamma_frame(j: float = 300.0, gamma: float = -10.0) -> Any:
-    r"""Widget: :math:`f(\gamma)` for :math:`j = J_m/J_u`, its zero, extrema and the chosen γ.
-
-    The abscissa is :math:`\operatorname{asinh}\gamma` (linear near 0, logarithmic far out),
-    labelled in γ.
-
-    Examples
-    --------
-    >>> f_gamma_frame(300.0, -10.0).data["f"]
-    0.725
-    """
-    from rootstab_lib.widgets import Frame, line, markers
-
-    j = _num("j", j)
-    gamma = _num("gamma", gamma)
-    if not j > 0:
-        raise ValueError(f"j: J_m/J_u must be > 0, got {j}")
-    ex = f_gamma_extrema(j)
-    span = max(10 * abs(ex["gamma1"]), 10.0)
-    xs = np.linspace(-math.asinh(span), math.asinh(span), 301)
-    gs = np.sinh(xs)
-    fs = f_gamma(gs, j)
-    pts = [("γ*", ex["gamma_star"], 0.0), ("γ1 (min)", ex["gamma1"], ex["fmin"]),
-           ("γ2 (max)", ex["gamma2"], ex["fmax"])]
-    traces = [line(xs, fs, name="f(γ)")]
-    for name, gv, fv in pts:
-        traces.append(markers([math.asinh(gv)], [fv], name=f"{name} = {gv:.4g}"))
-    fg = f_gamma(gamma, j)
-    traces.append(markers([math.asinh(gamma)], [fg], name=f"γ = {gamma:g}",
-                          marker={"size": 12, "symbol": "x"}))
-    ticks = [v for v in (-1e4, -1e3, -100, -10, -1, 0, 1, 10, 100, 1e3, 1e4) if abs(v) <= span]
-    msg = (f"j = {j:.4g}: f(γ) = {fg:.4g}; min f = {ex['fmin']:.4g} at γ1 = {ex['gamma1']:.4g}, "
-           f"max f = {ex['fmax']:.4g} at γ2 = {ex['gamma2']:.4g}")
-    if abs(j + gamma) < 1e-12 * max(1.0, j):
-        msg += " — γ = γ*: the flywheel has no effect on α, β"
-    layout = {"xaxis": {"tickvals": [math.asinh(v) for v in ticks],
-                        "ticktext": [f"{v:g}" for v in ticks],
-                        "title": {"text": "γ (asinh scale)"}},
-              "yaxis": {"title": {"text": "f(γ)"}}}
-    return Frame(traces=traces, message=msg, layout=layout, data={**ex, "f": fg})
-
-
-def strip_frame(c2: float = 0.76, params: RobotParams | None = None) -> Any:
-    r"""Widget: the back-EMF coefficient :math:`c_2` → the stabilisable strip in the
-    :math:`(\alpha, \dot\alpha)` plane at :math:`\beta = \dot\beta = \dot\varphi = 0`.
-
-    Shows the exact strip of the voltage model (:func:`stabilisable_strip`), the corrected
-    (5.14) (:func:`region_coefficients`, exact at :math:`c_2 = 0`) and the paper's printed
-    §7 values :math:`a_\alpha \approx -3.6` (whose strip does not fit in the window).
-
-    Examples
-    --------
-    >>> round(float(np.degrees(strip_frame(0.0).data["max_tilt"])), 2)   # no back-EMF
-    12.35
-    """
-    from rootstab_lib.widgets import Frame, line
-
-    base = RobotParams() if params is None else _check_params(params)
-    c2 = _num("c2", c2)
-    if c2 < 0:
-        raise ValueError(f"c2: must be >= 0, got {c2}")
-    p = base.replace(c2=c2)
-    st = stabilisable_strip(p)
-    aa, ab = region_coefficients(p)
-    _, mu2 = mu_roots(p)
-    sq = math.sqrt(mu2)
-    al = np.linspace(-0.5, 0.5, 3)
-    traces = []
-    for sgn in (1, -1):
-        # exact: w0 alpha + w2 alpha_dot = ±u0
-        ad = (sgn * p.u0 - st.w[0] * al) / st.w[2]
-        traces.append(line(al, ad, name="exact strip (with back-EMF)" if sgn > 0 else "",
-                           line={"color": "#0072B2"}, showlegend=sgn > 0))
-        # corrected (5.14): -aa (alpha + alpha_dot/sqrt mu2) = ±u0
-        ad2 = (sgn * p.u0 / (-aa) - al) * sq
-        traces.append(line(al, ad2, name="corrected (5.14), no back-EMF" if sgn > 0 else "",
-                           line={"color": "#D55E00", "dash": "dash"}, showlegend=sgn > 0))
-    msg = (f"c2 = {c2:.3g} N·m·s: s+ = {st.s_plus:.4g} 1/s, largest tilt at rest "
-           f"|α| < {np.degrees(st.max_tilt):.3g}° (corrected (5.14): "
-           f"{np.degrees(p.u0 / abs(aa)):.3g}°; paper's claim: 180°)")
-    layout = {"xaxis": {"title": {"text": "α, rad"}, "range": [-0.5, 0.5]},
-              "yaxis": {"title": {"text": "α̇, rad/s"}, "range": [-2.0, 2.0]}}
-    return Frame(traces=traces, message=msg, layout=layout,
-                 data={"w": st.w, "s_plus": st.s_plus, "max_tilt": st.max_tilt,
-                       "a_alpha": aa, "a_beta": ab})
 
 
 # ----------------------------------------------------------------------------------------------

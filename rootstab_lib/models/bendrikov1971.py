@@ -24,9 +24,9 @@ On the imaginary axis, :math:`p = j\omega`, :math:`x = \omega^2`, write
   as printed (and :func:`corrected_ci`);
 * checks of the printed rows against the generic derivation in
   :mod:`rootstab_lib.rootlocus` (:func:`check_row`, :func:`check_table1`) and the concrete
-  counter-example of each wrong row (:func:`false_crossings`);
-* the chapter's widget compute functions (:func:`family31_frame`, :func:`rho_slider_frame`,
-  :func:`table_checker_frame`), pure and returning :class:`rootstab_lib.widgets.Frame`.
+  counter-example of each wrong row (:func:`false_crossings`).
+
+The chapter's widget frames are in :mod:`rootstab_lib.chapters.ch1_root_trajectories`.
 
 Examples
 --------
@@ -49,8 +49,6 @@ from typing import Any
 
 import numpy as np
 import sympy as sp
-
-from rootstab_lib.widgets import Frame, line, locus_traces, markers, root_locus_frame
 
 __all__ = [
     "ExampleSystem",
@@ -77,9 +75,6 @@ __all__ = [
     "evaluate_row",
     "false_crossings",
     "COUNTEREXAMPLES",
-    "family31_frame",
-    "rho_slider_frame",
-    "table_checker_frame",
 ]
 
 P = sp.Symbol("p")
@@ -700,211 +695,6 @@ COUNTEREXAMPLES: dict[tuple[int, int], tuple[tuple[int, ...], tuple[int, ...]]] 
     (4, 4): ((1, 2, 5, 3, 2), (1, -1, 3, -2, 1)),
     (5, 2): ((1, 2, 4, 3, 2, 1), (1, -1, 2)),
 }
-
-
-# ------------------------------------------------------------------------------------------
-# Widgets (pure compute functions → Frame)
-# ------------------------------------------------------------------------------------------
-def _finite_real(name: str, v: Any) -> float:
-    if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating,
-                                                  Fraction)):
-        raise TypeError(f"{name}: must be a real number, got {type(v).__name__}")
-    f = float(v)
-    if not math.isfinite(f):
-        raise ValueError(f"{name}: must be finite, got {v!r}")
-    return f
-
-
-def _fmt(v: float) -> str:
-    if v == math.inf:
-        return "∞"
-    if v == -math.inf:
-        return "−∞"
-    return f"{v:.4g}".replace("-", "−")
-
-
-def _intervals_text(intervals: Sequence[Any]) -> str:
-    if not intervals:
-        return "stable for no ρ"
-    parts = [f"{_fmt(iv.lower_float)} < ρ < {_fmt(iv.upper_float)}" for iv in intervals]
-    return "stable for " + " or ".join(parts)
-
-
-def _locus_traces(rl: Any, rho_max: float, n_pts: int = 80) -> list[dict[str, Any]]:
-    """Branches for ρ ≥ 0 (solid) and ρ ≤ 0 (dashed): :func:`rootstab_lib.widgets.locus_traces`."""
-    return locus_traces(rl, rho_max, n_pts=n_pts)
-
-
-def family31_frame(z: float) -> Frame:
-    r"""Widget: the [3; 1] family F = p(p+1)(p+2) + ρ(p − z) with the zero at ``z``.
-
-    Closed forms (Table 2, row [3; 1], with a = (1, 3, 2, 0), b = (1, −z)):
-    centre of asymptotes :math:`a^* = -(3 + z)/2`,
-    :math:`\omega_k^2 = 2z/(3 + z)`, :math:`\rho_k = -6/(3 + z)` (a crossing exists iff
-    z < −3).  z = −3 is the degenerate case: T(x) = −6 is a nonzero constant, the vertical
-    asymptotes *are* the imaginary axis and no root crosses; z ∈ {0, −1, −2} puts the zero on a
-    pole (a root fixed for every ρ).
-
-    >>> f = family31_frame(-5.0)
-    >>> round(f.data["omega_k"] ** 2, 12), round(f.data["rho_k"], 12), f.data["a_star"]
-    (5.0, 3.0, 1.0)
-    >>> family31_frame(-3.0).data["omega_k"] is None
-    True
-    """
-    z = _finite_real("z", z)
-    if z > 0:
-        raise ValueError(f"z: the zero must lie in the left half-plane or at 0 (z ≤ 0), got {z}")
-    from rootstab_lib.rootlocus import RootLocus
-
-    zq = Fraction(z).limit_denominator(10 ** 6)
-    rl = RootLocus([1, 3, 2, 0], [1, -zq])
-    a_star = -(3 + z) / 2
-    notes = []
-    if z in (0.0, -1.0, -2.0):
-        notes.append(f"zero on the pole p = {_fmt(z)}: that root stays there for every ρ")
-    if z < -3:
-        x = 2 * z / (3 + z)
-        omega_k, rho_k = math.sqrt(x), -6 / (3 + z)
-        crit = f"ω_k = √(2z/(3+z)) = {_fmt(omega_k)}, ρ_k = −6/(3+z) = {_fmt(rho_k)}"
-    elif z == -3:
-        omega_k = rho_k = None
-        crit = "T(x) ≡ −6 (degenerate: vertical asymptotes on the jω axis), no crossing"
-    else:
-        omega_k = rho_k = None
-        crit = f"ω_k² = 2z/(3+z) = {_fmt(2 * z / (3 + z))} ≤ 0: no crossing for ω > 0"
-    intervals = rl.stability_intervals()
-    rho_max = 60.0
-    traces = _locus_traces(rl, rho_max)
-    traces.append(markers([0, -1, -2], [0, 0, 0], name="poles (ρ = 0)",
-                          marker={"symbol": "x", "size": 10, "color": "black"}))
-    traces.append(markers([z], [0], name="zero", marker={"symbol": "circle-open", "size": 11,
-                                                          "color": "black"}))
-    ys = np.array([-6.0, 6.0])
-    traces.append(line([a_star, a_star], ys, name="asymptotes ρ > 0",
-                       line={"dash": "dot", "color": "#009E73"}))
-    traces.append(line([a_star - 6, a_star + 6], [0, 0], name="asymptotes ρ < 0",
-                       line={"dash": "dot", "color": "#CC79A7"}))
-    if omega_k is not None:
-        traces.append(markers([0, 0], [omega_k, -omega_k], name="critical points",
-                              marker={"size": 10, "color": "#E69F00"}))
-    msg = f"z = {z:.6g}: a* = −(3+z)/2 = {_fmt(a_star)}; {crit}; " \
-          f"{_intervals_text(intervals)}"
-    if notes:
-        msg += "; " + "; ".join(notes)
-    return Frame(traces, message=msg,
-                 layout={"xaxis": {"range": [-8, 3], "title": "Re p"},
-                         "yaxis": {"range": [-6, 6], "title": "Im p"}},
-                 data={"a_star": a_star, "omega_k": omega_k, "rho_k": rho_k,
-                       "intervals": intervals})
-
-
-_SLIDER_SYSTEMS = ("ex32", "ex41")
-
-
-_SLIDER_VIEW = {"ex32": (6.0, [-4, 2], [-4, 4]), "ex41": (3000.0, [-30, 8], [-15, 15])}
-
-
-def rho_slider_frame(system: str, rho: float) -> Frame:
-    """Widget: the root locus of ``system`` ("ex32" or "ex41") with the roots at ``rho``.
-
-    Shows the number of right-half-plane roots (exact count, rational ρ) and the verdict —
-    the generic :func:`rootstab_lib.widgets.root_locus_frame` on the paper's system.
-
-    >>> rho_slider_frame("ex32", 3.0).data["rhp"]
-    0
-    >>> rho_slider_frame("ex32", 0.15).data["rhp"], rho_slider_frame("ex32", 1.0).data["rhp"]
-    (3, 2)
-    """
-    if system not in _SLIDER_SYSTEMS:
-        raise ValueError(f"system: must be one of {_SLIDER_SYSTEMS}, got {system!r}")
-    rho = _finite_real("rho", rho)
-    rho_max, xr, yr = _SLIDER_VIEW[system]
-    fr = root_locus_frame(root_locus(system), rho, rho_max=rho_max, xrange=xr, yrange=yr)
-    fr.message = f"{SYSTEMS[system].label}, {fr.message}"
-    return fr
-
-
-def _parse_coeffs(name: str, v: Any) -> list[Any]:
-    if isinstance(v, str):
-        try:
-            out = [Fraction(t.strip()) for t in v.replace(";", ",").split(",") if t.strip()]
-        except (ValueError, ZeroDivisionError) as exc:
-            raise ValueError(f"{name}: cannot read coefficients from {v!r}") from exc
-        return [int(c) if c.denominator == 1 else c for c in out]
-    return list(v)
-
-
-def table_checker_frame(cls: str, phi: Any = None, psi: Any = None) -> Frame:
-    """Widget: evaluate the printed row of class ``cls`` ("5;3") on Φ, Ψ and test it.
-
-    ``phi``/``psi``: coefficient lists or comma-separated strings ("1, 2, 3"); ``None`` or an
-    empty string selects the default: the counter-example of the row (misprinted rows) or a
-    fixed example.  Shows
-    the critical frequencies from the printed row next to the derived ones, and for each
-    printed one whether a root of F really sits on the imaginary axis there.
-
-    >>> fr = table_checker_frame("5;3")
-    >>> fr.data["printed_ok"], fr.data["derived_ok"]
-    (False, True)
-    """
-    if not isinstance(cls, str):
-        raise TypeError(f"cls: expected a string like '5;3', got {type(cls).__name__}")
-    try:
-        n, m = (int(t) for t in cls.replace(" ", "").split(";"))
-    except ValueError as exc:
-        raise ValueError(f"cls: expected 'n;m', got {cls!r}") from exc
-    if (n, m) not in PRINTED_ROWS:
-        raise ValueError(f"cls: class [{n};{m}] is not in Tables 2–4")
-    phi = None if isinstance(phi, str) and not phi.strip() else phi
-    psi = None if isinstance(psi, str) and not psi.strip() else psi
-    if phi is None or psi is None:
-        dphi, dpsi = COUNTEREXAMPLES.get((n, m), _default_system(n, m))
-        phi = dphi if phi is None else phi
-        psi = dpsi if psi is None else psi
-    phi, psi = _parse_coeffs("phi", phi), _parse_coeffs("psi", psi)
-    res = false_crossings(n, m, phi, psi)
-    derived_checks = [(math.sqrt(x), *_axis_distance(phi, psi, math.sqrt(x)))
-                      for x in res["derived_x"]]
-    tol = 1e-7
-    printed_ok = all(d <= tol for _, _, d in res["checks"])
-    derived_ok = all(d <= tol for _, _, d in derived_checks)
-    traces = []
-    for label, checks, color, y in (("printed row", res["checks"], "#D55E00", 1.0),
-                                    ("derived T", derived_checks, "#0072B2", 0.0)):
-        xs = [c[0] for c in checks]
-        ds = [max(c[2], 1e-17) for c in checks]
-        traces.append(markers(xs, ds, name=f"{label}: ω_k", marker={"size": 12,
-                                                                  "color": color,
-                                                                  "symbol": "diamond"
-                                                                  if y else "circle"}))
-    traces.append(line([0, max([c[0] for c in res["checks"] + derived_checks] + [1]) * 1.2],
-                       [tol, tol], name="on the axis below this line",
-                       line={"dash": "dot", "color": "gray"}))
-
-    def lst(ch: list[tuple[float, float, float]]) -> str:
-        return ", ".join(f"ω={_fmt(w)} (ρ={_fmt(r)}, {'on axis' if d <= tol else 'NO root'})"
-                         for w, r, d in ch) or "none"
-
-    rho_checks = rho_formula_check(n, m, phi, psi) if derived_checks else []
-    rho_ok = [all(d <= tol for d in [c["distance"][k] for c in rho_checks])
-              for k in range(len(PRINTED_ROWS[(n, m)].rho))]
-    rho_txt = ", ".join(f"({k + 1}) {'right' if ok else 'WRONG'}" for k, ok in enumerate(rho_ok))
-    msg = (f"[{n};{m}] Φ={phi}, Ψ={psi}. Printed row: {lst(res['checks'])}. "
-           f"Derived: {lst(derived_checks)}. Printed −ρ_k formulas at the true ω_k: "
-           f"{rho_txt or '—'}")
-    return Frame(traces, message=msg,
-                 layout={"xaxis": {"title": "critical frequency ω"},
-                         "yaxis": {"type": "log", "title": "distance of nearest root from jω",
-                                   "range": [-17, 1]}},
-                 data={"printed": res["checks"], "derived": derived_checks,
-                       "printed_ok": printed_ok, "derived_ok": derived_ok, "rho_ok": rho_ok})
-
-
-def _default_system(n: int, m: int) -> tuple[tuple[int, ...], tuple[int, ...]]:
-    """A fixed concrete system for a correct row: Φ with a small RHP-crossing family."""
-    phi = tuple([1] + [((3 * k + 1) % 7) + 1 for k in range(n)])
-    psi = tuple([1] + [((2 * k + 3) % 5) - 1 for k in range(m)])
-    return phi, psi
 
 
 # ------------------------------------------------------------------------------------------

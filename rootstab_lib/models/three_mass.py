@@ -66,11 +66,7 @@ __all__ = [
     "direct_minimisation",
     "worked_example",
     "refine_optimum",
-    "oval_curves",
     "abscissa_curve",
-    "t_widget_frame",
-    "plant_widget_frame",
-    "WIDGET_LAYOUT",
 ]
 
 
@@ -921,30 +917,7 @@ def worked_example(masses: Sequence[Any] = (1, 1, 1), stiffnesses: Sequence[Any]
     }
 
 
-# ---------------------------------------------------------------------------- figure data
-
-
-def oval_curves(t: float, *, X_max: float = 0.2, q_max: float = 0.6, n: int = 240
-                ) -> dict[str, list[np.ndarray]]:
-    """Curves of the (X, q) plane for one t (the paper's Figs. 1–3), as lists of polylines.
-
-    Keys ``"O"`` (the oval O = 0, eq. (11)), ``"g2"`` (the hyperbola (14)/(15)), ``"g1"``
-    (the hyperbola of (12)), ``"h1"`` (the line 4X + 3q − 1 = 0); each is a list of (m, 2)
-    arrays of (X, q) points, from ``contourpy`` on an n×n grid of the vectorised polynomials.
-    """
-    import contourpy
-
-    tv = _check_t(t)
-    if not (X_max > 0 and q_max > 0 and n >= 10):
-        raise ValueError("X_max, q_max, n: must be positive (n >= 10)")
-    fns = oval_functions()
-    Xg, qg = np.meshgrid(np.linspace(0, X_max, n), np.linspace(0, q_max, n))
-    out: dict[str, list[np.ndarray]] = {}
-    for name in ("O", "g2", "g1", "h1"):
-        Z = np.asarray(fns[name](Xg, qg, tv), dtype=float) * np.ones_like(Xg)
-        gen = contourpy.contour_generator(Xg, qg, Z)
-        out[name] = [np.asarray(seg) for seg in gen.lines(0) if len(seg) > 1]
-    return out
+# ------------------------------------------------------------------ the optimum over t
 
 
 @functools.lru_cache(maxsize=8)
@@ -960,98 +933,3 @@ def abscissa_curve(n: int = 121) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         o = optimal_normalised(float(tv))
         xs[i], cs[i] = o.x, o.case
     return ts, xs, cs
-
-
-#: Layout shared by the two chapter-4 widgets: two panels side by side.
-WIDGET_LAYOUT: dict[str, Any] = {
-    "xaxis": {"domain": [0.0, 0.46], "title": {"text": "X = x²"}, "range": [0, 0.16]},
-    "yaxis": {"title": {"text": "q = x² + y²"}, "range": [0.2, 0.5]},
-    "xaxis2": {"domain": [0.56, 1.0], "anchor": "y2"},
-    "yaxis2": {"anchor": "x2"},
-    "height": 480,
-}
-
-
-def _oval_traces(tv: float, opt: NormalisedOptimum | None) -> list[dict[str, Any]]:
-    from rootstab_lib.widgets import line, markers
-
-    cur = oval_curves(tv, X_max=0.16, q_max=0.5, n=120)
-    traces: list[dict[str, Any]] = []
-    styles = {"O": ("oval O(X, q) = 0", "#0072B2"), "g2": ("hyperbola g₂ = 0 (z = x)", "#D55E00"),
-              "h1": ("line 4X + 3q − 1 = 0", "#009E73")}
-    for key, (nm, col) in styles.items():
-        xs: list[float] = []
-        ys: list[float] = []
-        for seg in cur[key]:
-            seg = np.round(seg[:: 2 if len(seg) > 40 else 1], 5)  # keep the static twin small
-            xs += [*seg[:, 0].tolist(), math.nan]
-            ys += [*seg[:, 1].tolist(), math.nan]
-        traces.append(line(xs, ys, name=nm, line={"color": col}))
-    traces.append(line([0, 0.5], [0, 0.5], name="q = X", line={"color": "#999", "dash": "dot"}))
-    if opt is not None:
-        traces.append(markers([opt.X], [opt.q], name=f"optimum (case {opt.case})",
-                              marker={"size": 11, "color": "black", "symbol": "x"}))
-    return traces
-
-
-def t_widget_frame(t: float) -> Any:
-    """Widget: a t slider → the oval picture and the optimal abscissa curve x_opt(t).
-
-    Left: the (X, q) plane (Figs. 2–3) at this t with the optimum; right: the optimal
-    normalised abscissa over (0, 1/3), the switch t0 and the current t.
-    """
-    from rootstab_lib.widgets import Frame, line, markers
-
-    tv = _check_t(t)
-    opt = optimal_normalised(tv)
-    ts, xs, _ = abscissa_curve()
-    t0 = float(threshold_t0())
-    traces = _oval_traces(tv, opt)
-    traces.append(line(ts, np.round(xs, 5), name="optimal x(t)", xaxis="x2", yaxis="y2",
-                       line={"color": "#0072B2"}))
-    traces.append(line([t0, t0], [-0.35, 0.0], name=f"t0 = {t0:.6f}", xaxis="x2", yaxis="y2",
-                       line={"color": "#CC79A7", "dash": "dash"}))
-    traces.append(markers([tv], [opt.x], name="this t", xaxis="x2", yaxis="y2",
-                          marker={"size": 10, "color": "black"}))
-    where = "all 9 roots on one vertical" if opt.case == 1 else "ninth root to the left"
-    msg = (f"t = {tv:.4f}: case {opt.case} ({where}); x = {opt.x:.4f}, y = {opt.y:.4f}, "
-           f"z = {opt.z:.4f}")
-    layout = {"xaxis2": {"title": {"text": "t = b/a²"}, "range": [0, 1 / 3]},
-              "yaxis2": {"title": {"text": "optimal x (S units)"}, "range": [-0.35, 0.0]}}
-    return Frame(traces, msg, layout, data={"t": tv, "case": opt.case, "x": opt.x,
-                                            "y": opt.y, "z": opt.z, "X": opt.X, "q": opt.q})
-
-
-def plant_widget_frame(m1: float = 1.0, m2: float = 1.0, m3: float = 1.0, k1: float = 1.0,
-                       k2: float = 1.0, k3: float = 1.0) -> Any:
-    """Widget: masses and stiffnesses → t, the oval and hyperbola, the optimal controller and
-    the closed-loop pole map (s-plane: the quadruple pair, the ninth root, the plant's
-    open-loop poles ±iω)."""
-    from rootstab_lib.widgets import Frame, line, markers
-
-    res = max_stability_degree([m1, m2, m3], [k1, k2, k3])
-    opt = res.normalised
-    traces = _oval_traces(res.t, opt)
-    ol = np.roots(res.plant.denominator)
-    traces.append(markers(ol.real, ol.imag, name="plant poles ±iω", xaxis="x2", yaxis="y2",
-                          marker={"symbol": "x", "size": 9, "color": "#999"}))
-    pr = res.poles
-    traces.append(markers(pr[:2].real, pr[:2].imag, name="quadruple pair", xaxis="x2",
-                          yaxis="y2", marker={"size": 13, "color": "#D55E00"}))
-    traces.append(markers([pr[8].real], [0.0], name="ninth root", xaxis="x2", yaxis="y2",
-                          marker={"size": 10, "color": "#009E73"}))
-    ymax = float(max(np.abs(ol.imag).max(), abs(pr[0].imag))) * 1.15
-    traces.append(line([res.abscissa, res.abscissa], [-ymax, ymax],
-                       name="rightmost vertical", xaxis="x2", yaxis="y2",
-                       line={"color": "#D55E00", "dash": "dot"}))
-    num = ", ".join(f"{v:.4g}" for v in res.controller_num)
-    den = ", ".join(f"{v:.4g}" for v in res.controller_den)
-    msg = (f"t = {res.t:.4f}, case {res.case}: abscissa {res.abscissa:.4f}; "
-           f"C(s) = [{num}] / [{den}]")
-    xmin = float(min(pr.real.min(), -0.1)) * 1.3
-    layout = {"xaxis2": {"title": {"text": "Re s"}, "range": [xmin, 0.2]},
-              "yaxis2": {"title": {"text": "Im s"}, "range": [-ymax, ymax]}}
-    return Frame(traces, msg, layout, data={"t": res.t, "case": res.case,
-                                            "abscissa": res.abscissa,
-                                            "controller_num": res.controller_num.tolist(),
-                                            "controller_den": res.controller_den.tolist()})

@@ -1,4 +1,5 @@
-"""Tests of rootstab_lib.plotting: the book style and the root-locus figure."""
+"""Tests of rootstab_lib.viz.style and rootstab_lib.viz.figures: the book style and the
+root-locus figure."""
 
 from __future__ import annotations
 
@@ -13,14 +14,14 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
-from rootstab_lib.plotting import (  # noqa: E402
+from rootstab_lib.rootlocus import RootLocus  # noqa: E402
+from rootstab_lib.viz import (  # noqa: E402
     COLORS,
     STYLE,
     root_locus_figure,
     root_locus_gains,
     use_style,
 )
-from rootstab_lib.rootlocus import RootLocus  # noqa: E402
 
 PHI_12 = [1]
 for _k in range(12):

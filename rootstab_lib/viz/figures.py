@@ -1,15 +1,16 @@
-"""One figure style for the whole book (matplotlib).
+"""Static matplotlib figures of the book (generic: they know no paper).
 
-Call :func:`use_style` once at the top of a notebook; every static figure then shares fonts,
-sizes, colours and grid.  Figure-making helpers for specific kinds of figure (root loci…) live
-here too, so that no notebook styles a figure by hand.
+:func:`root_locus_figure` draws the root locus of a :class:`~rootstab_lib.rootlocus.RootLocus`
+for both signs of ρ, in the book's style (:mod:`rootstab_lib.viz.style`);
+:func:`root_locus_gains` is the gain grid it uses.
 
 Examples
 --------
->>> use_style()
->>> import matplotlib.pyplot as plt
->>> plt.rcParams["axes.grid"]
-True
+>>> from rootstab_lib.rootlocus import RootLocus
+>>> fig, ax = root_locus_figure(RootLocus([1, 3, 2, 0], [1, 5]), n_points=40)
+>>> ax.get_title()
+'Root locus, class [3; 1]'
+>>> import matplotlib.pyplot as plt; plt.close(fig)
 """
 
 from __future__ import annotations
@@ -17,38 +18,11 @@ from __future__ import annotations
 import math
 from typing import Any
 
-import matplotlib as mpl
 import numpy as np
 
-__all__ = ["use_style", "COLORS", "STYLE", "root_locus_figure", "root_locus_gains"]
+from rootstab_lib.viz.style import COLORS
 
-#: Colour cycle of the book (colour-blind safe, Okabe–Ito).
-COLORS = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442", "#000000"]
-
-STYLE: dict[str, object] = {
-    "figure.figsize": (7.0, 4.2),
-    "figure.dpi": 100,
-    "savefig.dpi": 100,
-    "savefig.bbox": "tight",
-    "font.size": 10,
-    "axes.titlesize": 11,
-    "axes.labelsize": 10,
-    "axes.grid": True,
-    "grid.alpha": 0.3,
-    "axes.spines.top": False,
-    "axes.spines.right": False,
-    "axes.prop_cycle": mpl.cycler(color=COLORS),
-    "lines.linewidth": 1.6,
-    "legend.frameon": False,
-    "legend.fontsize": 9,
-    "image.cmap": "viridis",
-    "svg.hashsalt": "rootstab",
-}
-
-
-def use_style() -> None:
-    """Apply the book's matplotlib style (idempotent)."""
-    mpl.rcParams.update(STYLE)
+__all__ = ["root_locus_figure", "root_locus_gains"]
 
 
 # --------------------------------------------------------------------------------------------
@@ -64,6 +38,28 @@ def root_locus_gains(rl: Any, rho_max: float | None = None, n_points: int = 300)
     are inserted so that the plotted branches pass exactly through their axis crossings.
     Negative gains are ``-root_locus_gains(...)`` of the same magnitudes (see
     :func:`root_locus_figure`).
+
+    Parameters
+    ----------
+    rl : RootLocus
+        The family :math:`\Phi + \rho\Psi`.
+    rho_max : float, optional
+        Largest gain (finite, > 0); automatic by default (see above).
+    n_points : int, default 300
+        Number of log-spaced gains (>= 2), before ρ = 0 and the critical values are added.
+
+    Returns
+    -------
+    numpy.ndarray
+        Sorted, unique gains in :math:`[0, \rho_{max}]`, starting with 0.
+
+    Raises
+    ------
+    TypeError
+        If ``rl`` is not a ``RootLocus``, ``n_points`` not an integer or ``rho_max`` not a real
+        number.
+    ValueError
+        If ``n_points < 2`` or ``rho_max`` is not finite and positive.
 
     Examples
     --------
@@ -140,6 +136,7 @@ def root_locus_figure(
     Parameters
     ----------
     rl : RootLocus
+        The family :math:`\Phi + \rho\Psi`.
     rho_max : float, optional
         Largest :math:`|\rho|` drawn (default: automatic, see :func:`root_locus_gains`).
     ax : matplotlib Axes, optional
@@ -155,6 +152,7 @@ def root_locus_figure(
     xlim, ylim : (float, float), optional
         Axis limits; by default a box around poles, zeros, centre and critical points.
     title : str, optional
+        Axes title (default ``"Root locus, class [n; m]"``).
 
     Returns
     -------
@@ -162,6 +160,14 @@ def root_locus_figure(
         The critical points drawn are stored, as :class:`CriticalPoint` records, in
         ``ax.rootstab_critical_points`` (the scatter labelled ``"critical points"`` holds
         their positions).
+
+    Raises
+    ------
+    TypeError
+        If ``rl`` is not a ``RootLocus`` (and as :func:`root_locus_gains`).
+    ValueError
+        If ``xlim``/``ylim`` is not a finite (low, high) pair with low < high (and as
+        :func:`root_locus_gains`).
 
     Examples
     --------

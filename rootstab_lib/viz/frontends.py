@@ -1,8 +1,10 @@
-"""Widgets: one pattern for the whole book.
+"""Widget front ends: one pattern for the whole book.
 
 Every widget of the book has three parts:
 
-1. a **pure function** ``compute(**params) -> Frame`` in the library, which computes the data of
+1. a **pure function** ``compute(**params) -> Frame`` in the library (the chapters' frame
+   functions live in :mod:`rootstab_lib.chapters`; :class:`~rootstab_lib.viz.frame.Frame` and
+   its trace builders in :mod:`rootstab_lib.viz.frame`), which computes the data of
    the figure (plotly trace dicts) and a short message (the verdict, a warning) from the
    parameters.  It is unit tested like any other library function;
 2. a **live front end**, :func:`live`, that wires ipywidgets sliders to ``compute`` in Jupyter
@@ -27,6 +29,7 @@ files (plotly.js is never inlined per figure and never loaded from a CDN).
 
 Examples
 --------
+>>> from rootstab_lib.viz.frame import Frame, line
 >>> def compute(a: float) -> Frame:
 ...     if a == 0:
 ...         raise ValueError("a must be nonzero")
@@ -49,28 +52,25 @@ from __future__ import annotations
 import hashlib
 import html
 import json
-import math
+import re
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 import plotly.graph_objects as go
 import plotly.io as pio
 
+from rootstab_lib.viz.frame import Frame
+
 __all__ = [
-    "Frame",
-    "line",
-    "markers",
-    "safe_compute",
-    "figure",
-    "static_slider",
-    "live",
-    "show",
-    "animation_html",
-    "locus_traces",
-    "root_locus_frame",
     "HTML_NOTE_LIVE",
+    "PARAMETER_ERRORS",
+    "animation_html",
+    "figure",
+    "live",
+    "safe_compute",
+    "show",
+    "static_slider",
 ]
 
 #: Errors that mean "these parameters are invalid or singular", not "the code is wrong".
@@ -80,6 +80,7 @@ PARAMETER_ERRORS: tuple[type[BaseException], ...] = (
     np.linalg.LinAlgError,
 )
 
+#: The note shown under every live widget.
 HTML_NOTE_LIVE = (
     "Live widget (needs a running Jupyter kernel; in the static page only its initial state is "
     "shown — use the kernel-free twin below it)."
@@ -93,59 +94,39 @@ _BASE_LAYOUT: dict[str, Any] = {
 }
 
 
-@dataclass
-class Frame:
-    """Data of one state of a widget figure.
-
-    Parameters
-    ----------
-    traces : list of dict
-        Plotly trace dicts (``{"type": "scatter", "x": [...], "y": [...], ...}``).
-    message : str
-        Shown as the figure title: the verdict for these parameters or a warning.
-    layout : dict
-        Extra layout entries for this frame (axis ranges, annotations) — applied by the live
-        front end; the static twin uses the layout of the initial frame plus ``layout_fixed``.
-    data : dict
-        Numbers behind the figure (for tests and for the text under the figure).
-    """
-
-    traces: list[dict[str, Any]] = field(default_factory=list)
-    message: str = ""
-    layout: dict[str, Any] = field(default_factory=dict)
-    data: dict[str, Any] = field(default_factory=dict)
-
-
-#: Significant digits kept in figure data: 7 is far below what a screen resolves (a plot
-#: is ~1000 px wide, 1e-3 relative) and keeps the static twins' pages small.
-FIGURE_DIGITS = 7
-
-
-def _clean(values: Any) -> list[float | None]:
-    """Float list for JSON, rounded to :data:`FIGURE_DIGITS` significant digits; NaN/inf
-    become ``None`` (a gap in a plotly line)."""
-    arr = np.asarray(values, dtype=float).ravel()
-    return [float(f"{v:.{FIGURE_DIGITS}g}") if math.isfinite(v) else None for v in arr]
-
-
-def line(x: Any, y: Any, *, name: str = "", **kw: Any) -> dict[str, Any]:
-    """A plotly line trace dict (NaN breaks the line)."""
-    return {"type": "scatter", "mode": "lines", "x": _clean(x), "y": _clean(y), "name": name,
-            **kw}
-
-
-def markers(x: Any, y: Any, *, name: str = "", **kw: Any) -> dict[str, Any]:
-    """A plotly marker trace dict."""
-    return {"type": "scatter", "mode": "markers", "x": _clean(x), "y": _clean(y), "name": name,
-            **kw}
-
-
 def safe_compute(compute: Callable[..., Frame], /, **params: Any) -> Frame:
     """Call ``compute(**params)``; turn a parameter error into a frame with a message.
 
     Only the errors in :data:`PARAMETER_ERRORS` are caught: they mean the parameters are
     invalid, singular or at an extreme where the quantity does not exist.  The message starts
     with "⚠" and repeats the error text, which by the library's convention names the argument.
+    Any other exception is a bug and propagates.
+
+    Parameters
+    ----------
+    compute : callable
+        The widget's pure function, returning a :class:`Frame`.
+    **params
+        Its keyword arguments.
+
+    Returns
+    -------
+    Frame
+        ``compute``'s frame, or an empty frame whose message is ``"⚠ <error text>"``.
+
+    Raises
+    ------
+    TypeError
+        If ``compute`` returns something other than a :class:`Frame`.
+
+    Examples
+    --------
+    >>> def compute(a):
+    ...     if a < 0:
+    ...         raise ValueError("a: must be >= 0")
+    ...     return Frame(message=f"a = {a}")
+    >>> safe_compute(compute, a=1).message, safe_compute(compute, a=-1).message
+    ('a = 1', '⚠ a: must be >= 0')
     """
     try:
         frame = compute(**params)
@@ -157,7 +138,32 @@ def safe_compute(compute: Callable[..., Frame], /, **params: Any) -> Frame:
 
 
 def figure(frame: Frame, layout: Mapping[str, Any] | None = None) -> go.Figure:
-    """A plotly figure of one frame."""
+    """A plotly figure of one frame, in the widgets' base layout.
+
+    Parameters
+    ----------
+    frame : Frame
+        Traces, message (the title, HTML-escaped) and the frame's own layout entries.
+    layout : mapping, optional
+        Layout entries applied before the frame's own.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        Display it with :func:`show`.
+
+    Raises
+    ------
+    ValueError
+        If a trace or layout entry is not valid plotly (raised by plotly).
+
+    Examples
+    --------
+    >>> from rootstab_lib.viz.frame import line
+    >>> fig = figure(Frame([line([0, 1], [0, 1])], message="a < b"), {"height": 300})
+    >>> fig.layout.title.text, fig.layout.height
+    ('a &lt; b', 300)
+    """
     fig = go.Figure(data=frame.traces)
     fig.update_layout(_BASE_LAYOUT)
     if layout:
@@ -208,11 +214,26 @@ def static_slider(
     plotly.graph_objects.Figure
         Display it with :func:`show`.
 
+    Raises
+    ------
+    TypeError
+        If ``param`` is not a non-empty string.
+    ValueError
+        If ``values`` is empty, ``param`` is also in ``fixed`` or ``initial`` is not one of
+        ``values``.
+
     Notes
     -----
     All frames' traces are stored in one figure; a slider step sets the ``visible`` mask and
     the title (the frame's message).  This uses only plotly.js's built-in ``update`` method,
     so it works in a static page.
+
+    Examples
+    --------
+    >>> from rootstab_lib.viz.frame import line
+    >>> fig = static_slider(lambda a: Frame([line([0, 1], [0, a])], f"a = {a}"), "a", [1, 2])
+    >>> [s.label for s in fig.layout.sliders[0].steps], fig.layout.title.text
+    (['1', '2'], 'a = 2')
     """
     if not isinstance(param, str) or not param:
         raise TypeError("param must be a non-empty string")
@@ -278,6 +299,21 @@ def live(
     -------
     ipywidgets.VBox
         The controls, a note, and an output area showing the figure and the message.
+
+    Raises
+    ------
+    TypeError
+        If a control is neither a widget, a 3- or 4-tuple nor a list of options.
+
+    Examples
+    --------
+    >>> import contextlib, io
+    >>> from rootstab_lib.viz.frame import line
+    >>> with contextlib.redirect_stdout(io.StringIO()):  # no kernel here: drop the terminal echo
+    ...     box = live(lambda a: Frame([line([0, 1], [0, a])], f"a = {a:g}"),
+    ...                {"a": (0.0, 2.0, 0.1)})
+    >>> type(box).__name__, box.children[0].value
+    ('VBox', 1.0)
     """
     import ipywidgets as W
 
@@ -340,7 +376,33 @@ class _PlotlyDisplay:
 
 
 def show(fig: go.Figure) -> _PlotlyDisplay:
-    """Wrap a plotly figure for display in Jupyter *and* in the static book (no CDN)."""
+    """Wrap a plotly figure for display in Jupyter *and* in the static book (no CDN).
+
+    The returned object's mime bundle holds the plotly JSON (rendered by JupyterLab) and an
+    HTML ``<div>`` with a deterministic id (a hash of the figure) drawn by the ``Plotly``
+    object the book serves once from its static files.
+
+    Parameters
+    ----------
+    fig : plotly.graph_objects.Figure
+        The figure (:func:`figure`, :func:`static_slider`).
+
+    Returns
+    -------
+    object
+        Displayable (``_repr_mimebundle_``); the last expression of a cell.
+
+    Raises
+    ------
+    TypeError
+        If ``fig`` is not a plotly Figure.
+
+    Examples
+    --------
+    >>> bundle = show(figure(Frame(message="empty")))._repr_mimebundle_()
+    >>> sorted(bundle)
+    ['application/vnd.plotly.v1+json', 'text/html', 'text/plain']
+    """
     if not isinstance(fig, go.Figure):
         raise TypeError(f"fig must be a plotly Figure, got {type(fig).__name__}")
     return _PlotlyDisplay(fig)
@@ -364,11 +426,38 @@ def animation_html(anim: Any, **kwargs: Any) -> Any:
     The frames are embedded (base64 PNG), the player's JavaScript is inline, and its
     Font Awesome stylesheet link (``maxcdn.bootstrapcdn.com``) is removed, the icons being
     replaced by unicode symbols — so the animation plays in the static page with no kernel and
-    no network.  Returns an ``IPython.display.HTML`` object; keyword arguments go to
-    ``to_jshtml`` (``fps``, ``default_mode``...).
-    """
-    import re
+    no network.
 
+    Parameters
+    ----------
+    anim : matplotlib.animation.Animation
+        The animation (its frames are drawn now).
+    **kwargs
+        Passed to ``anim.to_jshtml`` (``fps``, ``default_mode``...).
+
+    Returns
+    -------
+    IPython.display.HTML
+        The player.
+
+    Raises
+    ------
+    TypeError
+        If ``anim`` has no ``to_jshtml`` method.
+    RuntimeError
+        If the player still names a network address (a matplotlib change to look at).
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> from matplotlib.animation import FuncAnimation
+    >>> fig, ax = plt.subplots()
+    >>> anim = FuncAnimation(fig, lambda i: ax.plot([0, i], [0, 1]), frames=2)
+    >>> "maxcdn" in animation_html(anim).data
+    False
+    >>> plt.close(fig)
+    """
     from IPython.display import HTML
 
     if not hasattr(anim, "to_jshtml"):
@@ -382,84 +471,3 @@ def animation_html(anim: Any, **kwargs: Any) -> Any:
     return HTML(html_text)
 
 
-# --------------------------------------------------------------------------------------------
-# A generic widget: a root locus with the roots at the current ρ and the stability verdict
-# --------------------------------------------------------------------------------------------
-def locus_traces(rl: Any, rho_max: float, *, n_pts: int = 120) -> list[dict[str, Any]]:
-    """Root-locus branches of ``rl`` (a :class:`~rootstab_lib.rootlocus.RootLocus`) as traces.
-
-    ρ runs over ``[0, rho_max]`` (solid, blue) and ``[-rho_max, 0]`` (dashed, orange) on a
-    geometric grid (dense near ρ = 0, where the roots move fastest), continued smoothly by
-    :meth:`RootLocus.branches`.
-    """
-    rho_max = float(rho_max)
-    if not (math.isfinite(rho_max) and rho_max > 0):
-        raise ValueError(f"rho_max: must be a positive finite number, got {rho_max!r}")
-    traces: list[dict[str, Any]] = []
-    for sign, dash, colour, name in ((1.0, "solid", "#0072B2", "ρ > 0"),
-                                     (-1.0, "dash", "#D55E00", "ρ < 0")):
-        rhos = np.concatenate([[0.0], sign * rho_max * np.geomspace(1e-4, 1.0, n_pts)])
-        br = np.asarray(rl.branches(rhos))
-        for k in range(br.shape[1]):
-            traces.append(line(br[:, k].real, br[:, k].imag, name=name if k == 0 else "",
-                               showlegend=k == 0, line={"dash": dash, "color": colour},
-                               hoverinfo="skip"))
-    return traces
-
-
-def root_locus_frame(rl: Any, rho: float, *, rho_max: float,
-                     xrange: Sequence[float] | None = None,
-                     yrange: Sequence[float] | None = None) -> Frame:
-    """Widget frame: the root locus of ``rl``, the roots at ``rho``, the number of roots in
-    the right half-plane and the stability verdict (exact for an exact family: ρ is turned
-    into a nearby rational, and the count comes from the exact Routh test).
-
-    The verdict text also gives the exact stability intervals in ρ, so a reader sees where the
-    current ρ sits.
-
-    Examples
-    --------
-    >>> from rootstab_lib.rootlocus import RootLocus
-    >>> rl = RootLocus([1, 3, 2, 0], [1, 5])      # Bendrikov's [3;1] case д): ρ_k = 3
-    >>> root_locus_frame(rl, 1.0, rho_max=20).data["rhp"]
-    0
-    >>> root_locus_frame(rl, 4.0, rho_max=20).data["rhp"]
-    2
-    >>> root_locus_frame(rl, 3.0, rho_max=20).data["verdict"]
-    'on the stability boundary (2 roots on the jω axis)'
-    """
-    from fractions import Fraction
-
-    from rootstab_lib.polynomials import count_imaginary_axis_roots, count_rhp_roots
-
-    rho_f = float(rho)
-    if not math.isfinite(rho_f):
-        raise ValueError(f"rho: must be finite, got {rho!r}")
-    rho_q: Any = Fraction(rho_f).limit_denominator(10**9) if rl.exact else rho_f
-    c = rl.coefficients(rho_q)
-    if c[0] == 0:
-        raise ValueError(f"rho: at ρ = {rho_f:g} the leading coefficient of F vanishes "
-                         "(a root passes through infinity)")
-    rhp, axis = int(count_rhp_roots(c)), int(count_imaginary_axis_roots(c))
-    roots = np.roots(np.asarray([float(v) for v in c]))
-    if rhp == 0 and axis == 0:
-        verdict = "stable"
-    elif rhp == 0:
-        verdict = f"on the stability boundary ({axis} root{'s' if axis > 1 else ''} on the jω axis)"
-    else:
-        verdict = f"unstable: {rhp} root{'s' if rhp > 1 else ''} in the right half-plane"
-    intervals = rl.stability_intervals()
-    ivs = ", ".join(f"({iv.lower_float:.6g}, {iv.upper_float:.6g})" for iv in intervals)
-    traces = locus_traces(rl, rho_max)
-    traces.append(markers(roots.real, roots.imag, name=f"roots at ρ = {rho_f:.4g}",
-                          marker={"size": 11, "color": "black"}))
-    layout: dict[str, Any] = {"xaxis": {"title": {"text": "Re p"}},
-                              "yaxis": {"title": {"text": "Im p"}}}
-    if xrange is not None:
-        layout["xaxis"]["range"] = list(xrange)
-    if yrange is not None:
-        layout["yaxis"]["range"] = list(yrange)
-    msg = (f"ρ = {rho_f:.4g}: {verdict}. Stable for ρ in " + (ivs or "no interval"))
-    return Frame(traces, message=msg, layout=layout,
-                 data={"rhp": rhp, "axis": axis, "roots": roots, "verdict": verdict,
-                       "intervals": intervals})

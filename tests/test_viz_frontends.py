@@ -1,4 +1,5 @@
-"""rootstab_lib.widgets: the widget pattern (pure compute, live front end, static twin)."""
+"""rootstab_lib.viz (frame, frontends): the widget pattern (pure compute, live front end,
+static twin)."""
 
 from __future__ import annotations
 
@@ -7,8 +8,8 @@ import math
 import numpy as np
 import pytest
 
-from rootstab_lib import widgets as W
-from rootstab_lib.widgets import Frame, line, live, markers, safe_compute, show, static_slider
+from rootstab_lib import viz as W
+from rootstab_lib.viz import Frame, line, live, markers, safe_compute, show, static_slider
 
 
 def _compute(a: float) -> Frame:

@@ -1,0 +1,273 @@
+r"""Chapter 2 (Borovoy 1990): the widget frame functions of the manipulator.
+
+Each function maps the widget's parameters to a :class:`~rootstab_lib.viz.frame.Frame` (pure
+data); the mathematics is in :mod:`rootstab_lib.models.manipulator` (slopes
+:math:`l_1 \dots l_8`, the crossing values :math:`K_\mp` of eq. (3.2), the stable sets of K).
+
+* :func:`stability_map_frame` — the kind of stable K-set over the (γ1, γ2) plane at fixed γ3;
+* :func:`fig3_frame` — Fig. 3 of the paper: :math:`K_+`, :math:`K_-` versus γ2;
+* :func:`root_locus_frame` — the root locus of (1.7) as the sensor stiffness K grows.
+
+Examples
+--------
+>>> stability_map_frame(0.2).data["kinds"][0]
+'all'
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from rootstab_lib.chapters._common import finite_real
+from rootstab_lib.models.manipulator import (
+    LABEL_TEXT,
+    ManipulatorParams,
+    Plant,
+    characteristic_coefficients,
+    classify,
+    crossings,
+    gains_to_gammas,
+    phi_psi,
+    ray_kinds,
+    slopes,
+    stable_K_intervals,
+)
+from rootstab_lib.rootlocus import RootLocus
+from rootstab_lib.viz.frame import Frame, line, markers
+
+__all__ = ["KIND_COLORS", "fig3_frame", "root_locus_frame", "stability_map_frame"]
+
+#: Colour of each kind of stable set (:data:`rootstab_lib.models.manipulator.LABELS`).
+KIND_COLORS = {"none": "#d9d9d9", "all": "#009E73", "all_but_point": "#009E73", "low": "#56B4E9",
+           "two": "#0072B2", "high": "#E69F00", "band": "#CC79A7"}
+
+
+def stability_map_frame(gamma3: float, j2_over_j1: float = 0.5,
+                        sigma_tau_over_j1: float = 1.0, ratio_max: float | None = None) -> Frame:
+    r"""Widget: the (γ1, γ2) plane (γ1 = 1 normalised, ratio r = τγ2/γ1 vertical) at fixed γ3.
+
+    The stable-set kind is constant on every ray γ2 = rγ1 (all quantities are homogeneous in
+    (γ1, γ2)), so the map is a strip of rays: the figure shows the kind as colored bands of
+    r and the lines :math:`l_1, l_2, l_5, l_6, l_7, l_8` as rays in the (γ1, γ2) plane.
+
+    Parameters
+    ----------
+    gamma3 : float
+        :math:`\gamma_3 = \kappa_3 > 0` (condition (1.3)).
+    j2_over_j1, sigma_tau_over_j1 : float, optional
+        The dimensionless plant (:meth:`~rootstab_lib.models.manipulator.Plant.dimensionless`).
+    ratio_max : float, optional
+        Top of the drawn range of :math:`\tau\gamma_2/\gamma_1` (default 1.3 × the largest of
+        :math:`l_5, l_6, l_8`).
+
+    Returns
+    -------
+    Frame
+        ``data``: ``"kinds"`` (labels of
+        :data:`~rootstab_lib.models.manipulator.LABELS`, bottom to top), ``"starts"`` (the
+        ratio where each band starts) and ``"slopes"`` (dict ``l1`` … ``l8`` → float).
+
+    Raises
+    ------
+    TypeError
+        If ``gamma3`` is not a real number.
+    ValueError
+        If ``gamma3`` is not finite and positive, or the plant ratios are out of range.
+
+    Examples
+    --------
+    >>> fr = stability_map_frame(0.2)
+    >>> fr.data["kinds"][0]
+    'all'
+    >>> stability_map_frame(0.0).message
+    Traceback (most recent call last):
+    ...
+    ValueError: gamma3: must be > 0 (condition (1.3))
+    """
+    gamma3 = finite_real("gamma3", gamma3)
+    if not gamma3 > 0:
+        raise ValueError("gamma3: must be > 0 (condition (1.3))")
+    pl = Plant.dimensionless(float(j2_over_j1), float(sigma_tau_over_j1))
+    sl = {k: float(v) for k, v in slopes(pl, gamma3).items()}
+    rmax = ratio_max or 1.3 * max(sl["l8"], sl["l6"], sl["l5"], 1e-9)
+    traces: list[dict[str, Any]] = []
+    kinds: list[str] = []
+    starts: list[float] = []
+    for lo, hi, lab in ray_kinds(pl, gamma3):     # bands of constant kind, as wedges
+        hi = min(hi, rmax)
+        if lo >= rmax:
+            break
+        traces.append({"type": "scatter", "mode": "lines", "x": [0, 1, 1, 0],
+                       "y": [0, lo, hi, 0], "fill": "toself", "fillcolor": KIND_COLORS[lab],
+                       "line": {"width": 0}, "opacity": 0.55, "name": LABEL_TEXT[lab],
+                       "hoverinfo": "name"})
+        kinds.append(lab)
+        starts.append(lo)
+    for name in ("l1", "l2", "l5", "l6", "l7", "l8"):
+        traces.append(line([0, 1], [0, sl[name]], name=f"γ2 = {name} γ1",
+                           line={"width": 1.5, "dash": "dot" if name in ("l6", "l7") else
+                                 "solid"}))
+    msg = (f"γ3 = {gamma3:.3g}: stable for all K>0 below γ2 = l5γ1 (l5τ = {sl['l5']:.3g}); "
+           f"never above l8τ = {sl['l8']:.3g}")
+    return Frame(traces, msg, layout={"xaxis": {"title": "γ1 (units with τ = β = J1 = 1)",
+                                               "range": [0, 1]},
+                                     "yaxis": {"title": "γ2", "range": [0, rmax]}},
+                 data={"kinds": kinds, "starts": starts, "slopes": sl})
+
+
+def fig3_frame(gamma3: float, j2_over_j1: float = 0.5, sigma_tau_over_j1: float = 1.0,
+               gamma1: float = 1.0, n: int = 300, normalised: bool = True) -> Frame:
+    r"""Widget: Fig. 3 of Borovoy 1990 — :math:`K_+` and :math:`K_-` versus :math:`\gamma_2`.
+
+    Plotted only where the crossing exists (D > 0, B > 0), negative values included (they are
+    "no crossing"); the vertical lines mark :math:`l_i\gamma_1`.  With ``normalised`` (the
+    default) the axes are :math:`\gamma_2/(l_8\gamma_1)` and :math:`K/K_8`, where
+    :math:`K_8 = K_+ = K_-` on :math:`\gamma_2 = l_8\gamma_1` (eq. (5.5)), so that frames for
+    different γ3 share the same axes (the two curves always cross at (1, 1)).
+
+    Parameters
+    ----------
+    gamma3 : float
+        :math:`\gamma_3 > 0` (condition (1.3)).
+    j2_over_j1, sigma_tau_over_j1 : float, optional
+        The dimensionless plant.
+    gamma1 : float, default 1.0
+        :math:`\gamma_1 > 0`.
+    n : int, default 300
+        Number of γ2 samples.
+    normalised : bool, default True
+        Plot :math:`\gamma_2/(l_8\gamma_1)` and :math:`K/K_8` instead of γ2 and K.
+
+    Returns
+    -------
+    Frame
+        ``data``: ``"gamma2"``, ``"K_plus"``, ``"K_minus"`` (arrays; NaN where no crossing),
+        ``"slopes"`` (dict) and ``"K8"`` (float).
+
+    Raises
+    ------
+    TypeError
+        If ``gamma3`` or ``gamma1`` is not a real number or ``normalised`` not a bool.
+    ValueError
+        If ``gamma3`` or ``gamma1`` is not finite and positive.
+
+    Examples
+    --------
+    >>> fr = fig3_frame(0.1)
+    >>> sorted(fr.data)[:3]
+    ['K8', 'K_minus', 'K_plus']
+    >>> round(fr.data["K8"], 12)
+    0.6
+    """
+    gamma3 = finite_real("gamma3", gamma3)
+    if not gamma3 > 0:
+        raise ValueError("gamma3: must be > 0 (condition (1.3))")
+    gamma1 = finite_real("gamma1", gamma1)
+    if not gamma1 > 0:
+        raise ValueError(f"gamma1: must be > 0, got {gamma1!r}")
+    if not isinstance(normalised, bool):
+        raise TypeError("normalised: must be a bool")
+    pl = Plant.dimensionless(float(j2_over_j1), float(sigma_tau_over_j1))
+    sl = {k: float(v) for k, v in slopes(pl, gamma3).items()}
+    K8 = float(crossings(pl, gamma1, sl["l8"] * gamma1, gamma3)["K_plus"])
+    g2max = 1.25 * max(sl["l8"], sl["l1"], sl["l2"]) * gamma1
+    g2 = np.linspace(1e-6, g2max, n)
+    c = crossings(pl, gamma1, g2, gamma3)
+    ok = (c["D"] > 0) & (c["B"] > 0)
+    Kp = np.where(ok, c["K_plus"], np.nan)
+    Km = np.where(ok, c["K_minus"], np.nan)
+    xs, ys = (1.0 / (sl["l8"] * gamma1), 1.0 / K8) if normalised else (1.0, 1.0)
+    top = 3.0 / ys
+    yp, ym = Kp.copy(), Km.copy()
+    for arr in (yp, ym):                 # break the curves at the poles (z = b2: K -> +-inf)
+        arr[np.abs(arr) > 5 * top] = np.nan
+    traces = [line(g2 * xs, yp * ys, name="K₊ (z₊ pair crosses to the left)",
+                   line={"width": 2}),
+              line(g2 * xs, ym * ys, name="K₋ (z₋ pair crosses to the right)",
+                   line={"width": 2, "dash": "dash"})]
+    for name in ("l1", "l2", "l5", "l6", "l7", "l8"):
+        x = sl[name] * gamma1 * xs
+        traces.append(line([x, x], [-3, 3] if normalised else [-top, top], name=name,
+                           line={"width": 1, "dash": "dot"}))
+    msg = f"Fig. 3 at γ3 = {gamma3:.3g}: K± versus γ2 (γ1 = {gamma1:g}; K8 = {K8:.3g})"
+    lay = ({"xaxis": {"title": "γ2 / (l8 γ1)", "range": [0, 1.25 * g2max * xs / 1.25]},
+            "yaxis": {"title": "K / K8", "range": [-3, 3]}} if normalised else
+           {"xaxis": {"title": "γ2", "range": [0, g2max]},
+            "yaxis": {"title": "K", "range": [-top, top]}})
+    return Frame(traces, msg, layout=lay,
+                 data={"gamma2": g2, "K_plus": Kp, "K_minus": Km, "slopes": sl, "K8": K8})
+
+
+def root_locus_frame(params: ManipulatorParams, kappa1: float, kappa2: float, kappa3: float,
+                     K_max: float | None = None, n: int = 200) -> Frame:
+    r"""Widget: the root locus of (1.7) as the sensor stiffness (K) grows, at given gains.
+
+    The branches start at the initial points (roots of :math:`\Phi_5`: the double zero and
+    (2.1)) and end at the roots of :math:`\Psi_3` or along the two vertical asymptotes; the
+    crossings :math:`\pm i\omega` at :math:`K_\mp` are marked.
+
+    Parameters
+    ----------
+    params : ManipulatorParams
+        The physical parameters (eq. (1.1)).
+    kappa1, kappa2, kappa3 : float
+        The gains of the control law (1.2).
+    K_max : float, optional
+        Largest K drawn (default: 3 × the largest crossing value, at least 1).
+    n : int, default 200
+        Number of K samples.
+
+    Returns
+    -------
+    Frame
+        ``data``: ``"intervals"`` (list of (low, high) floats: the stable K-set of
+        :func:`~rootstab_lib.models.manipulator.stable_K_intervals`) and ``"gammas"``
+        (γ1, γ2, γ3) of eq. (1.5).
+
+    Raises
+    ------
+    ValueError
+        If ``kappa3`` gives :math:`\gamma_3 \le 0` or ``kappa1`` gives :math:`\gamma_2 = 0`
+        (condition (1.3)), or a gain is not finite.
+
+    Examples
+    --------
+    >>> p = ManipulatorParams(M=1, m=1, J=1, rho=1, theta=0, c1=1, c2=1, tau=1, k=1)
+    >>> fr = root_locus_frame(p, 1.0, 1.0, 0.5)
+    >>> fr.data["intervals"]
+    [(0.0, inf)]
+    """
+    g1, g2, g3 = gains_to_gammas(params, kappa1, kappa2, kappa3)
+    if not g3 > 0:
+        raise ValueError("kappa3: must be > 0 (condition (1.3))")
+    if g2 == 0:
+        raise ValueError("kappa1: must be nonzero (condition (1.3))")
+    pl = params.plant()
+    phi, psi = phi_psi(pl, float(g1), float(g2), float(g3))
+    iv = stable_K_intervals(pl, float(g1), float(g2), float(g3))
+    c = classify(pl, float(g1), float(g2), float(g3))
+    ends = [float(v) for v in (c["K_minus"], c["K_plus"]) if np.isfinite(v)]
+    Kmax = K_max or 3 * max(ends + [float(np.max(np.abs(phi))) ** 0.5, 1.0])
+    Ks = np.concatenate([[0.0], np.geomspace(Kmax * 1e-6, Kmax, n)])
+    br = RootLocus(phi, psi, exact=False).branches(Ks)
+    traces = [line(br[:, j].real, br[:, j].imag, name=f"branch {j + 1}") for j in
+              range(br.shape[1])]
+    traces.append(markers(np.real(br[0]), np.imag(br[0]), name="initial points (K=0)",
+                          marker={"symbol": "x", "size": 9}))
+    zr = np.roots(psi)
+    traces.append(markers(zr.real, zr.imag, name="limit points (roots of Ψ3)",
+                          marker={"symbol": "circle-open", "size": 9}))
+    for lab, Kk in (("K₋", c["K_minus"]), ("K₊", c["K_plus"])):
+        if np.isfinite(Kk):
+            rts = np.roots(characteristic_coefficients(pl, float(g1), float(g2), float(g3),
+                                                       float(Kk)))
+            on = rts[np.argsort(np.abs(rts.real))[:2]]
+            traces.append(markers(on.real, on.imag, name=f"{lab} = {float(Kk):.4g}",
+                                  marker={"size": 10}))
+    txt = " ∪ ".join(f"({iv_.lower_float:.4g}, {iv_.upper_float:.4g})" for iv_ in iv) or "∅"
+    msg = f"γ1={float(g1):.3g}, γ2={float(g2):.3g}, γ3={float(g3):.3g}: stable for K ∈ {txt}"
+    return Frame(traces, msg, layout={"xaxis": {"title": "Re λ"}, "yaxis": {"title": "Im λ"}},
+                 data={"intervals": [(iv_.lower_float, iv_.upper_float) for iv_ in iv],
+                       "gammas": (float(g1), float(g2), float(g3))})

@@ -1,0 +1,353 @@
+r"""Chapter 3 (Golubev 2003): the widget frame functions and the drawing of the robot.
+
+Each ``*_frame`` function maps the widget's parameters to a
+:class:`~rootstab_lib.viz.frame.Frame` (pure data); the mechanics and the design are in
+:mod:`rootstab_lib.models.balancing_robot`.
+
+* :func:`gains_frame` — chosen poles → gains (4.4), closed-loop eigenvalues, a nonlinear run;
+* :func:`f_gamma_frame` — the gear function :math:`f(\gamma)` of §1 and its extrema;
+* :func:`strip_frame` — the back-EMF coefficient :math:`c_2` → the stabilisable strip (5.14);
+* :func:`robot_drawing` — coordinates of the robot's parts for the animation (geometry (1.1)).
+
+Examples
+--------
+>>> fr = f_gamma_frame(300.0, -10.0)
+>>> fr.data["f"], fr.message.startswith("j = 300")
+(0.725, True)
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from rootstab_lib.chapters._common import finite_real
+from rootstab_lib.models.balancing_robot import (
+    RobotParams,
+    _design_poles,
+    f_gamma,
+    f_gamma_extrema,
+    gains_k4_zero,
+    linear_model,
+    mu_roots,
+    region_coefficients,
+    simulate,
+    stabilisable_strip,
+    voltage_gains,
+)
+from rootstab_lib.placement import closed_loop_eigenvalues
+from rootstab_lib.viz.frame import Frame, line, markers
+
+__all__ = ["GAINS_LAYOUT", "RobotDrawing", "f_gamma_frame", "gains_frame", "robot_drawing",
+           "strip_frame"]
+
+
+def _params(params: Any) -> RobotParams:
+    if not isinstance(params, RobotParams):
+        raise TypeError(f"params: must be a RobotParams, got {type(params).__name__}")
+    return params
+
+
+def gains_frame(scale: float = 1.0, spacing: float = 0.01, k4_zero: bool = False,
+                alpha0: float = math.radians(0.1), params: RobotParams | None = None) -> Frame:
+    r"""Widget: poles :math:`-s(1 + \delta i)`, i = 0…4 (or their χ-scaled k4 = 0 version) →
+    gains, closed-loop eigenvalues of the voltage model, peak voltage and a nonlinear run.
+
+    ``spacing = 0`` is a 5-fold pole: the Ackermann/companion route of the paper works there.
+    The gains are :func:`~rootstab_lib.models.balancing_robot.voltage_gains` (eq. (4.4)) or,
+    with ``k4_zero``, :func:`~rootstab_lib.models.balancing_robot.gains_k4_zero` (χ of
+    eq. (4.8)); the run is :func:`~rootstab_lib.models.balancing_robot.simulate` (the nonlinear
+    (1.5) with the saturated voltage (4.5)) over 15 s.
+
+    Parameters
+    ----------
+    scale : float, default 1.0
+        s > 0, the pole scale (1/s).
+    spacing : float, default 0.01
+        δ ≥ 0, the relative spacing of the five poles.
+    k4_zero : bool, default False
+        Rescale the poles by χ so that :math:`k_4 = 0` (no :math:`\dot\beta` feedback).
+    alpha0 : float, default 0.1° (in rad)
+        Initial tilt of the run.
+    params : RobotParams, optional
+        The robot (default: §7).
+
+    Returns
+    -------
+    Frame
+        ``data``: ``"poles"``, ``"gains"`` (k of (4.4)), ``"eig"`` (closed-loop eigenvalues),
+        ``"V_peak"`` (V), ``"ok"`` (recovered: did not fall, |α|, |β| < 0.01 at the end) and
+        ``"chi"`` (float or ``None``).
+
+    Raises
+    ------
+    TypeError
+        If a number is not real, ``k4_zero`` is not a bool or ``params`` not a RobotParams.
+    ValueError
+        If ``scale <= 0``, ``spacing < 0``, a number is not finite, or χ does not exist for
+        these poles (criterion (4.6)).
+
+    Examples
+    --------
+    >>> fr = gains_frame(1.0, 0.01)                        # §7 set 2, from 0.1°
+    >>> bool(fr.data["ok"]), np.round(fr.data["gains"], 2)
+    (True, array([-64.02,   4.5 , -14.37,   0.53,  -0.95]))
+    """
+    p = RobotParams() if params is None else _params(params)
+    poles = _design_poles(scale, spacing)
+    if not isinstance(k4_zero, (bool, np.bool_)):
+        raise TypeError("k4_zero: must be a bool")
+    x = None
+    if k4_zero:
+        x, poles, k = gains_k4_zero(p, poles)
+    else:
+        k = voltage_gains(p, poles)
+    A, B = linear_model(p, "voltage")
+    ev = closed_loop_eigenvalues(A, B, -k.reshape(1, 5))
+    alpha0 = finite_real("alpha0", alpha0)
+    r = simulate(p, k, {"alpha": alpha0}, 15.0, rtol=1e-6, atol=1e-8)
+    ok = (not r.fell) and max(abs(r.alpha[-1]), abs(r.beta[-1])) < 1e-2
+    Vpeak = float(np.max(np.abs(r.V)))
+    traces = [
+        markers(poles, np.zeros(5), name="chosen poles",
+                marker={"size": 12, "symbol": "circle-open"}),
+        markers(ev.real, ev.imag, name="eig(A + B k) (voltage model)", marker={"size": 6}),
+        line(r.t, np.degrees(r.alpha), name="α(t), deg (nonlinear, saturated)", xaxis="x2",
+             yaxis="y2"),
+        line(r.t, np.degrees(r.beta), name="β(t), deg", xaxis="x2", yaxis="y2"),
+    ]
+    msg = (f"k = ({k[0]:.3g}, {k[1]:.3g}, {k[2]:.3g}, {k[3]:.3g}, {k[4]:.3g})"
+           + (f", χ = {x:.3f}" if x is not None else "")
+           + f"; peak |V| = {Vpeak:.3g} V; α0 = {np.degrees(alpha0):.2g}°: "
+           + ("recovers" if ok else "FALLS / fails"))
+    return Frame(traces=traces, message=msg,
+                 data={"poles": poles, "gains": k, "eig": ev, "V_peak": Vpeak, "ok": ok,
+                       "chi": x})
+
+
+#: Layout of :func:`gains_frame`: poles (left) and the nonlinear run (right).
+GAINS_LAYOUT: dict[str, Any] = {
+    "xaxis": {"domain": [0, 0.42], "title": {"text": "Re λ"}},
+    "yaxis": {"title": {"text": "Im λ"}, "range": [-1, 1]},
+    "xaxis2": {"domain": [0.55, 1], "title": {"text": "t, s"}, "anchor": "y2"},
+    "yaxis2": {"anchor": "x2", "title": {"text": "deg"}},
+    "title": {"font": {"size": 12}},
+}
+
+
+def f_gamma_frame(j: float = 300.0, gamma: float = -10.0) -> Frame:
+    r"""Widget: :math:`f(\gamma)` for :math:`j = J_m/J_u`, its zero, extrema and the chosen γ.
+
+    The abscissa is :math:`\operatorname{asinh}\gamma` (linear near 0, logarithmic far out),
+    labelled in γ.  The extrema are
+    :func:`~rootstab_lib.models.balancing_robot.f_gamma_extrema` (§1 of Golubev 2003).
+
+    Parameters
+    ----------
+    j : float, default 300.0
+        :math:`j = J_m/J_u > 0`.
+    gamma : float, default -10.0
+        The chosen gear ratio γ.
+
+    Returns
+    -------
+    Frame
+        ``data``: the extrema (``"gamma_star"``, ``"gamma1"``, ``"gamma2"``, ``"fmin"``,
+        ``"fmax"``) and ``"f"`` = f(γ).
+
+    Raises
+    ------
+    TypeError
+        If ``j`` or ``gamma`` is not a real number.
+    ValueError
+        If ``j <= 0`` or a value is not finite.
+
+    Examples
+    --------
+    >>> f_gamma_frame(300.0, -10.0).data["f"]
+    0.725
+    """
+    j = finite_real("j", j)
+    gamma = finite_real("gamma", gamma)
+    if not j > 0:
+        raise ValueError(f"j: J_m/J_u must be > 0, got {j}")
+    ex = f_gamma_extrema(j)
+    span = max(10 * abs(ex["gamma1"]), 10.0)
+    xs = np.linspace(-math.asinh(span), math.asinh(span), 301)
+    gs = np.sinh(xs)
+    fs = f_gamma(gs, j)
+    pts = [("γ*", ex["gamma_star"], 0.0), ("γ1 (min)", ex["gamma1"], ex["fmin"]),
+           ("γ2 (max)", ex["gamma2"], ex["fmax"])]
+    traces = [line(xs, fs, name="f(γ)")]
+    for name, gv, fv in pts:
+        traces.append(markers([math.asinh(gv)], [fv], name=f"{name} = {gv:.4g}"))
+    fg = f_gamma(gamma, j)
+    traces.append(markers([math.asinh(gamma)], [fg], name=f"γ = {gamma:g}",
+                          marker={"size": 12, "symbol": "x"}))
+    ticks = [v for v in (-1e4, -1e3, -100, -10, -1, 0, 1, 10, 100, 1e3, 1e4) if abs(v) <= span]
+    msg = (f"j = {j:.4g}: f(γ) = {fg:.4g}; min f = {ex['fmin']:.4g} at γ1 = {ex['gamma1']:.4g}, "
+           f"max f = {ex['fmax']:.4g} at γ2 = {ex['gamma2']:.4g}")
+    if abs(j + gamma) < 1e-12 * max(1.0, j):
+        msg += " — γ = γ*: the flywheel has no effect on α, β"
+    layout = {"xaxis": {"tickvals": [math.asinh(v) for v in ticks],
+                        "ticktext": [f"{v:g}" for v in ticks],
+                        "title": {"text": "γ (asinh scale)"}},
+              "yaxis": {"title": {"text": "f(γ)"}}}
+    return Frame(traces=traces, message=msg, layout=layout, data={**ex, "f": fg})
+
+
+def strip_frame(c2: float = 0.76, params: RobotParams | None = None) -> Frame:
+    r"""Widget: the back-EMF coefficient :math:`c_2` → the stabilisable strip in the
+    :math:`(\alpha, \dot\alpha)` plane at :math:`\beta = \dot\beta = \dot\varphi = 0`.
+
+    Shows the exact strip of the voltage model (:func:`stabilisable_strip`), the corrected
+    (5.14) (:func:`region_coefficients`, exact at :math:`c_2 = 0`) and the paper's printed
+    §7 values :math:`a_\alpha \approx -3.6` (whose strip does not fit in the window).
+
+    Parameters
+    ----------
+    c2 : float, default 0.76
+        Back-EMF coefficient :math:`c_2 \ge 0` (N·m·s).
+    params : RobotParams, optional
+        The other parameters (default: §7).
+
+    Returns
+    -------
+    Frame
+        ``data``: ``"w"`` (the strip's normal), ``"s_plus"`` (1/s), ``"max_tilt"`` (rad) of
+        :class:`~rootstab_lib.models.balancing_robot.Strip`, and ``"a_alpha"``, ``"a_beta"``
+        of the corrected (5.14).
+
+    Raises
+    ------
+    TypeError
+        If ``c2`` is not a real number or ``params`` not a RobotParams.
+    ValueError
+        If ``c2 < 0`` or not finite.
+
+    Examples
+    --------
+    >>> round(float(np.degrees(strip_frame(0.0).data["max_tilt"])), 2)   # no back-EMF
+    12.35
+    """
+    base = RobotParams() if params is None else _params(params)
+    c2 = finite_real("c2", c2)
+    if c2 < 0:
+        raise ValueError(f"c2: must be >= 0, got {c2}")
+    p = base.replace(c2=c2)
+    st = stabilisable_strip(p)
+    aa, ab = region_coefficients(p)
+    _, mu2 = mu_roots(p)
+    sq = math.sqrt(mu2)
+    al = np.linspace(-0.5, 0.5, 3)
+    traces = []
+    for sgn in (1, -1):
+        # exact: w0 alpha + w2 alpha_dot = ±u0
+        ad = (sgn * p.u0 - st.w[0] * al) / st.w[2]
+        traces.append(line(al, ad, name="exact strip (with back-EMF)" if sgn > 0 else "",
+                           line={"color": "#0072B2"}, showlegend=sgn > 0))
+        # corrected (5.14): -aa (alpha + alpha_dot/sqrt mu2) = ±u0
+        ad2 = (sgn * p.u0 / (-aa) - al) * sq
+        traces.append(line(al, ad2, name="corrected (5.14), no back-EMF" if sgn > 0 else "",
+                           line={"color": "#D55E00", "dash": "dash"}, showlegend=sgn > 0))
+    msg = (f"c2 = {c2:.3g} N·m·s: s+ = {st.s_plus:.4g} 1/s, largest tilt at rest "
+           f"|α| < {np.degrees(st.max_tilt):.3g}° (corrected (5.14): "
+           f"{np.degrees(p.u0 / abs(aa)):.3g}°; paper's claim: 180°)")
+    layout = {"xaxis": {"title": {"text": "α, rad"}, "range": [-0.5, 0.5]},
+              "yaxis": {"title": {"text": "α̇, rad/s"}, "range": [-2.0, 2.0]}}
+    return Frame(traces=traces, message=msg, layout=layout,
+                 data={"w": st.w, "s_plus": st.s_plus, "max_tilt": st.max_tilt,
+                       "a_alpha": aa, "a_beta": ab})
+
+
+@dataclass(frozen=True)
+class RobotDrawing:
+    r"""Coordinates (y, z) of the parts of the robot, from the geometry (1.1) of Golubev 2003.
+
+    Attributes
+    ----------
+    G : numpy.ndarray
+        Centre of the cylinder, shape (2,).
+    R : float
+        Radius of the cylinder.
+    mark : numpy.ndarray
+        A material point of the cylinder's rim (turns with :math:`\psi = \alpha-\beta`).
+    board : numpy.ndarray
+        End points of the board, shape (2, 2).
+    rod : numpy.ndarray
+        O' (on the board) and B (the flywheel's axis), shape (2, 2).
+    wheel_r : float
+        Drawn radius of the flywheel.
+    spoke : numpy.ndarray
+        B and a point of the flywheel turning with :math:`\alpha+\varphi`, shape (2, 2).
+    """
+
+    G: np.ndarray
+    R: float
+    mark: np.ndarray
+    board: np.ndarray
+    rod: np.ndarray
+    wheel_r: float
+    spoke: np.ndarray
+
+
+def robot_drawing(params: RobotParams, alpha: float, beta: float, phi: float,
+                  board_length: float = 0.6, wheel_radius: float | None = None) -> RobotDrawing:
+    r"""Coordinates (y, z) of the parts of the robot for a drawing, from the geometry (1.1).
+
+    The paper gives no board length; ``board_length`` (m) is for the picture only.  The
+    flywheel is drawn with its radius of gyration :math:`\sqrt{J_m/m}` (0.1 m in §7) unless
+    ``wheel_radius`` is given.  The board touches the cylinder at P; O' is P moved along the
+    board by the rolled arc :math:`R\beta` (rolling without slipping), B is at height
+    :math:`l` on the normal through O'.
+
+    Parameters
+    ----------
+    params : RobotParams
+        The robot (uses ``R``, ``l``, ``J_m``, ``m``).
+    alpha, beta, phi : float
+        Tilt of the board, rolling angle of the board on the cylinder, flywheel angle (rad).
+    board_length : float, default 0.6
+        Drawn length of the board (m).
+    wheel_radius : float, optional
+        Drawn radius of the flywheel (m).
+
+    Returns
+    -------
+    RobotDrawing
+        The parts' coordinates.
+
+    Raises
+    ------
+    TypeError
+        If ``params`` is not a :class:`~rootstab_lib.models.balancing_robot.RobotParams` or an
+        angle is not a real number.
+    ValueError
+        If an angle is not finite.
+
+    Examples
+    --------
+    >>> robot_drawing(RobotParams(), 0.0, 0.0, 0.0).rod     # O' on top of the cylinder
+    array([[0. , 0.1],
+           [0. , 1.1]])
+    """
+    p = _params(params)
+    alpha, beta, phi = (finite_real(n, v) for n, v in (("alpha", alpha), ("beta", beta),
+                                                          ("phi", phi)))
+    R = p.R
+    psi = alpha - beta
+    G = np.array([-R * psi, R])
+    nrm = np.array([-math.sin(alpha), math.cos(alpha)])
+    tng = np.array([math.cos(alpha), math.sin(alpha)])
+    Pc = G + R * nrm
+    O = Pc + R * beta * tng
+    B = O + p.l * nrm
+    r = math.sqrt(p.J_m / p.m) if wheel_radius is None else float(wheel_radius)
+    th = alpha + phi
+    return RobotDrawing(G=G, R=R, mark=G + R * np.array([-math.sin(psi), math.cos(psi)]),
+                        board=np.array([O - board_length / 2 * tng, O + board_length / 2 * tng]),
+                        rod=np.array([O, B]), wheel_r=r,
+                        spoke=np.array([B, B + r * np.array([-math.sin(th), math.cos(th)])]))

@@ -1,0 +1,253 @@
+r"""Chapter 4 (Koryukin 2014): the widget frame functions and the oval figures.
+
+Each ``*_frame`` function maps the widget's parameters to a
+:class:`~rootstab_lib.viz.frame.Frame` (pure data); the optimum and the plant are in
+:mod:`rootstab_lib.models.three_mass`.
+
+* :func:`oval_curves` — the curves of the (X, q) plane (the paper's Figs. 1–3);
+* :func:`t_widget_frame` — a t slider → the oval picture and the optimal abscissa curve;
+* :func:`plant_widget_frame` — masses and stiffnesses → the optimal controller and its poles.
+
+Examples
+--------
+>>> fr = t_widget_frame(0.24)
+>>> fr.data["case"], round(fr.data["x"], 4)
+(2, -0.1522)
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from rootstab_lib.models.three_mass import (
+    NormalisedOptimum,
+    _check_t,
+    abscissa_curve,
+    max_stability_degree,
+    optimal_normalised,
+    oval_functions,
+    threshold_t0,
+)
+from rootstab_lib.viz.frame import Frame, line, markers
+
+__all__ = ["OvalCurves", "WIDGET_LAYOUT", "oval_curves", "plant_widget_frame", "t_widget_frame"]
+
+
+@dataclass(frozen=True)
+class OvalCurves:
+    """The zero sets of the (X, q) plane for one t, each a list of polylines ((m, 2) arrays
+    of (X, q) points).
+
+    Attributes
+    ----------
+    O : list of numpy.ndarray
+        The oval O(X, q) = 0 (eq. (11) of Koryukin 2014).
+    g2 : list of numpy.ndarray
+        The hyperbola g₂ = 0 of (14)/(15) (z = x: the ninth root on the vertical).
+    g1 : list of numpy.ndarray
+        The hyperbola g₁ = 0 of (12).
+    h1 : list of numpy.ndarray
+        The line h₁ = 4X + 3q − 1 = 0 (z = ∞).
+    """
+
+    O: list[np.ndarray]
+    g2: list[np.ndarray]
+    g1: list[np.ndarray]
+    h1: list[np.ndarray]
+
+
+def oval_curves(t: float, *, X_max: float = 0.2, q_max: float = 0.6, n: int = 240
+                ) -> OvalCurves:
+    r"""Curves of the (X, q) plane for one t (the paper's Figs. 1–3), as lists of polylines.
+
+    Traced by ``contourpy`` (a matplotlib dependency: the ``book`` extra) on an n×n grid of
+    the vectorised polynomials of
+    :func:`~rootstab_lib.models.three_mass.oval_functions`; linear interpolation between
+    grid points, so a curve point is off by about the squared grid step.
+
+    Parameters
+    ----------
+    t : float
+        :math:`t = b/a^2 \\in [0, 1/3)`.
+    X_max, q_max : float, optional
+        The window :math:`[0, X_{max}] \times [0, q_{max}]` (both > 0).
+    n : int, default 240
+        Grid points per axis (>= 10).
+
+    Returns
+    -------
+    OvalCurves
+        The oval, the two hyperbolas and the line.
+
+    Raises
+    ------
+    TypeError
+        If ``t`` is not a real number.
+    ValueError
+        If ``t`` is outside [0, 1/3) or not finite, or the window or ``n`` is not positive.
+
+    Examples
+    --------
+    >>> cur = oval_curves(0.24, n=60)
+    >>> len(cur.O) >= 1, cur.O[0].shape[1]
+    (True, 2)
+    """
+    import contourpy
+
+    tv = _check_t(t)
+    if not (X_max > 0 and q_max > 0 and n >= 10):
+        raise ValueError("X_max, q_max, n: must be positive (n >= 10)")
+    fns = oval_functions()
+    Xg, qg = np.meshgrid(np.linspace(0, X_max, n), np.linspace(0, q_max, n))
+    out: dict[str, list[np.ndarray]] = {}
+    for name in ("O", "g2", "g1", "h1"):
+        Z = np.asarray(fns[name](Xg, qg, tv), dtype=float) * np.ones_like(Xg)
+        gen = contourpy.contour_generator(Xg, qg, Z)
+        out[name] = [np.asarray(seg) for seg in gen.lines(0) if len(seg) > 1]
+    return OvalCurves(**out)
+
+
+#: Layout shared by the two chapter-4 widgets: two panels side by side.
+WIDGET_LAYOUT: dict[str, Any] = {
+    "xaxis": {"domain": [0.0, 0.46], "title": {"text": "X = x²"}, "range": [0, 0.16]},
+    "yaxis": {"title": {"text": "q = x² + y²"}, "range": [0.2, 0.5]},
+    "xaxis2": {"domain": [0.56, 1.0], "anchor": "y2"},
+    "yaxis2": {"anchor": "x2"},
+    "height": 480,
+}
+
+
+def _oval_traces(tv: float, opt: NormalisedOptimum | None) -> list[dict[str, Any]]:
+    cur = oval_curves(tv, X_max=0.16, q_max=0.5, n=120)
+    traces: list[dict[str, Any]] = []
+    styles = {"O": ("oval O(X, q) = 0", "#0072B2"), "g2": ("hyperbola g₂ = 0 (z = x)", "#D55E00"),
+              "h1": ("line 4X + 3q − 1 = 0", "#009E73")}
+    for key, (nm, col) in styles.items():
+        xs: list[float] = []
+        ys: list[float] = []
+        for seg in getattr(cur, key):
+            seg = np.round(seg[:: 2 if len(seg) > 40 else 1], 5)  # keep the static twin small
+            xs += [*seg[:, 0].tolist(), math.nan]
+            ys += [*seg[:, 1].tolist(), math.nan]
+        traces.append(line(xs, ys, name=nm, line={"color": col}))
+    traces.append(line([0, 0.5], [0, 0.5], name="q = X", line={"color": "#999", "dash": "dot"}))
+    if opt is not None:
+        traces.append(markers([opt.X], [opt.q], name=f"optimum (case {opt.case})",
+                              marker={"size": 11, "color": "black", "symbol": "x"}))
+    return traces
+
+
+def t_widget_frame(t: float) -> Frame:
+    r"""Widget: a t slider → the oval picture and the optimal abscissa curve x_opt(t).
+
+    Left: the (X, q) plane (Figs. 2–3) at this t with the optimum; right: the optimal
+    normalised abscissa over (0, 1/3), the switch t0 (Theorem 2) and the current t.  The
+    optimum is :func:`~rootstab_lib.models.three_mass.optimal_normalised`.
+
+    Parameters
+    ----------
+    t : float
+        :math:`t = b/a^2 \in [0, 1/3)`.
+
+    Returns
+    -------
+    Frame
+        ``data``: ``"t"``, ``"case"`` (1: all nine roots on one vertical, 2: the ninth to the
+        left) and the optimum's ``"x"``, ``"y"``, ``"z"``, ``"X"``, ``"q"`` (normalised S
+        units).
+
+    Raises
+    ------
+    TypeError
+        If ``t`` is not a real number.
+    ValueError
+        If ``t`` is outside [0, 1/3) or not finite.
+
+    Examples
+    --------
+    >>> t_widget_frame(0.1).data["case"]
+    1
+    """
+    tv = _check_t(t)
+    opt = optimal_normalised(tv)
+    ts, xs, _ = abscissa_curve()
+    t0 = float(threshold_t0())
+    traces = _oval_traces(tv, opt)
+    traces.append(line(ts, np.round(xs, 5), name="optimal x(t)", xaxis="x2", yaxis="y2",
+                       line={"color": "#0072B2"}))
+    traces.append(line([t0, t0], [-0.35, 0.0], name=f"t0 = {t0:.6f}", xaxis="x2", yaxis="y2",
+                       line={"color": "#CC79A7", "dash": "dash"}))
+    traces.append(markers([tv], [opt.x], name="this t", xaxis="x2", yaxis="y2",
+                          marker={"size": 10, "color": "black"}))
+    where = "all 9 roots on one vertical" if opt.case == 1 else "ninth root to the left"
+    msg = (f"t = {tv:.4f}: case {opt.case} ({where}); x = {opt.x:.4f}, y = {opt.y:.4f}, "
+           f"z = {opt.z:.4f}")
+    layout = {"xaxis2": {"title": {"text": "t = b/a²"}, "range": [0, 1 / 3]},
+              "yaxis2": {"title": {"text": "optimal x (S units)"}, "range": [-0.35, 0.0]}}
+    return Frame(traces, msg, layout, data={"t": tv, "case": opt.case, "x": opt.x,
+                                            "y": opt.y, "z": opt.z, "X": opt.X, "q": opt.q})
+
+
+def plant_widget_frame(m1: float = 1.0, m2: float = 1.0, m3: float = 1.0, k1: float = 1.0,
+                       k2: float = 1.0, k3: float = 1.0) -> Frame:
+    """Widget: masses and stiffnesses → t, the oval and hyperbola, the optimal controller and
+    the closed-loop pole map (s-plane: the quadruple pair, the ninth root, the plant's
+    open-loop poles ±iω).  The design is
+    :func:`~rootstab_lib.models.three_mass.max_stability_degree`.
+
+    Parameters
+    ----------
+    m1, m2, m3 : float, default 1.0
+        Masses (> 0), mass 1 nearest the base.
+    k1, k2, k3 : float, default 1.0
+        Stiffnesses (> 0); ``k1`` ties mass 1 to the base.
+
+    Returns
+    -------
+    Frame
+        ``data``: ``"t"``, ``"case"``, ``"abscissa"`` (the optimal spectral abscissa, s units)
+        and the controller's ``"controller_num"``, ``"controller_den"`` (lists, highest power
+        first).
+
+    Raises
+    ------
+    TypeError
+        If a mass or stiffness is not a real number.
+    ValueError
+        If a mass or stiffness is not finite and positive.
+
+    Examples
+    --------
+    >>> round(plant_widget_frame().data["abscissa"], 4)
+    -0.3402
+    """
+    res = max_stability_degree([m1, m2, m3], [k1, k2, k3])
+    opt = res.normalised
+    traces = _oval_traces(res.t, opt)
+    ol = np.roots(res.plant.denominator)
+    traces.append(markers(ol.real, ol.imag, name="plant poles ±iω", xaxis="x2", yaxis="y2",
+                          marker={"symbol": "x", "size": 9, "color": "#999"}))
+    pr = res.poles
+    traces.append(markers(pr[:2].real, pr[:2].imag, name="quadruple pair", xaxis="x2",
+                          yaxis="y2", marker={"size": 13, "color": "#D55E00"}))
+    traces.append(markers([pr[8].real], [0.0], name="ninth root", xaxis="x2", yaxis="y2",
+                          marker={"size": 10, "color": "#009E73"}))
+    ymax = float(max(np.abs(ol.imag).max(), abs(pr[0].imag))) * 1.15
+    traces.append(line([res.abscissa, res.abscissa], [-ymax, ymax],
+                       name="rightmost vertical", xaxis="x2", yaxis="y2",
+                       line={"color": "#D55E00", "dash": "dot"}))
+    num = ", ".join(f"{v:.4g}" for v in res.controller_num)
+    den = ", ".join(f"{v:.4g}" for v in res.controller_den)
+    msg = (f"t = {res.t:.4f}, case {res.case}: abscissa {res.abscissa:.4f}; "
+           f"C(s) = [{num}] / [{den}]")
+    xmin = float(min(pr.real.min(), -0.1)) * 1.3
+    layout = {"xaxis2": {"title": {"text": "Re s"}, "range": [xmin, 0.2]},
+              "yaxis2": {"title": {"text": "Im s"}, "range": [-ymax, ymax]}}
+    return Frame(traces, msg, layout, data={"t": res.t, "case": res.case,
+                                            "abscissa": res.abscissa,
+                                            "controller_num": res.controller_num.tolist(),
+                                            "controller_den": res.controller_den.tolist()})

@@ -1,0 +1,107 @@
+"""rootstab_lib.chapters.ch3_balancing_robot: the chapter-3 widget frames and the drawing.
+
+The frames are tested at their slider extremes (5-fold pole, k4 = 0 scaling, γ = γ*, no
+back-EMF) with independent checks (closed-loop placement, the corrected (5.14)); the drawing
+against the geometry (1.1) of Golubev 2003.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from rootstab_lib import placement
+from rootstab_lib.chapters import ch3_balancing_robot as ch3
+from rootstab_lib.models import balancing_robot as br
+from rootstab_lib.viz import Frame, safe_compute
+
+P = br.RobotParams()
+
+
+# --- widgets ---------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("kw", [
+    {"scale": 0.3, "spacing": 0.0}, {"scale": 3.0, "spacing": 0.5}, {"scale": 1.0},
+    {"scale": 0.8, "spacing": 0.0, "k4_zero": True}, {"scale": 20.0, "spacing": 0.07,
+                                                      "k4_zero": True},
+])
+def test_gains_frame_extremes(kw):
+    fr = ch3.gains_frame(**kw)
+    assert isinstance(fr, Frame) and fr.traces
+    A, B = br.linear_model(P, "voltage")
+    r = placement.closed_loop_check(A, B, -fr.data["gains"].reshape(1, 5), fr.data["poles"])
+    assert r["poly_rel_err"] < 1e-6
+    if kw.get("k4_zero"):
+        assert abs(fr.data["gains"][3]) < 1e-8 * np.abs(fr.data["gains"]).max()
+
+
+def test_gains_frame_singular_and_bad():
+    assert safe_compute(ch3.gains_frame, scale=0.0).message.startswith("⚠ scale")
+    assert safe_compute(ch3.gains_frame, scale=1.0, spacing=-1).message.startswith("⚠ spacing")
+    fr = safe_compute(ch3.gains_frame, scale=1.0, k4_zero=True,
+                      params=P.replace(l=0.1, a=0.1))
+    assert "4.6" in fr.message
+
+
+@pytest.mark.parametrize("j, gamma", [(1e-3, -10.0), (1e4, 1e3), (300.0, -300.0), (300.0, 0.0)])
+def test_f_gamma_frame_extremes(j, gamma):
+    fr = ch3.f_gamma_frame(j, gamma)
+    assert fr.data["fmax"] > 1 and fr.traces
+    if j == -gamma:
+        assert "γ*" in fr.message and fr.data["f"] == 0
+
+
+def test_f_gamma_frame_bad():
+    assert safe_compute(ch3.f_gamma_frame, j=0.0).message.startswith("⚠ j")
+
+
+@pytest.mark.parametrize("c2", [0.0, 0.76, 2.0])
+def test_strip_frame_extremes(c2):
+    fr = ch3.strip_frame(c2)
+    assert fr.traces and fr.data["max_tilt"] > 0
+    if c2 == 0.0:
+        assert np.isclose(fr.data["max_tilt"], P.u0 / abs(fr.data["a_alpha"]))
+
+
+def test_strip_frame_bad():
+    assert safe_compute(ch3.strip_frame, c2=-1.0).message.startswith("⚠ c2")
+
+
+# --- drawing ---------------------------------------------------------------------------------
+@pytest.mark.parametrize("alpha, beta, phi", [(0.0, 0.0, 0.0), (0.3, -0.2, 1.0), (-0.5, 0.4, -2.0)])
+def test_robot_drawing_follows_the_rolling_geometry(alpha, beta, phi):
+    """Geometry (1.1): the board is tangent to the cylinder and the rod normal to the board;
+    O' sits on the board at the rolled arc Rβ from the contact point; the rim mark turns with
+    ψ = α − β about G = (−Rψ, R) (rolling on the floor)."""
+    d = ch3.robot_drawing(P, alpha, beta, phi)
+    assert isinstance(d, ch3.RobotDrawing)
+    tng = np.array([math.cos(alpha), math.sin(alpha)])
+    nrm = np.array([-math.sin(alpha), math.cos(alpha)])
+    psi = alpha - beta
+    assert np.allclose(d.G, [-P.R * psi, P.R], atol=1e-15)
+    board = d.board[1] - d.board[0]
+    assert np.isclose(np.linalg.norm(board), 0.6) and np.isclose(board @ nrm, 0.0, atol=1e-15)
+    O, B = d.rod
+    assert np.isclose(np.linalg.norm(B - O), P.l) and np.allclose((B - O) / P.l, nrm)
+    contact = d.G + P.R * nrm                 # the board's line touches the cylinder here
+    assert np.isclose((O - contact) @ tng, P.R * beta) and np.isclose((O - contact) @ nrm, 0.0,
+                                                                       atol=1e-15)
+    assert np.allclose(0.5 * (d.board[0] + d.board[1]), O)
+    assert np.isclose(np.linalg.norm(d.mark - d.G), P.R) and np.isclose(d.R, P.R)
+    assert np.isclose(d.wheel_r, math.sqrt(P.J_m / P.m))
+    spoke = d.spoke[1] - d.spoke[0]
+    assert np.allclose(d.spoke[0], B) and np.isclose(np.linalg.norm(spoke), d.wheel_r)
+    th = alpha + phi
+    assert np.allclose(spoke / d.wheel_r, [-math.sin(th), math.cos(th)])
+
+
+def test_robot_drawing_bad_input():
+    with pytest.raises(TypeError, match="params"):
+        ch3.robot_drawing({"R": 0.1}, 0.0, 0.0, 0.0)
+    with pytest.raises(ValueError, match="alpha"):
+        ch3.robot_drawing(P, math.nan, 0.0, 0.0)
+    with pytest.raises(TypeError, match="phi"):
+        ch3.robot_drawing(P, 0.0, 0.0, "0")
+    assert ch3.robot_drawing(P, 0.0, 0.0, 0.0, wheel_radius=0.2).wheel_r == 0.2
