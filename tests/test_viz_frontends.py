@@ -156,3 +156,19 @@ def test_animation_html_is_cdn_free_and_keeps_the_player() -> None:
 def test_figure_data_rounded_to_seven_significant_digits() -> None:
     tr = markers([1 / 3, 123456789.0], [2 / 3, -1e-12 / 3])
     assert tr["x"] == [0.3333333, 123456800.0] and tr["y"] == [0.6666667, -3.333333e-13]
+
+
+def test_root_locus_frame_and_locus_traces_reject_wrong_types() -> None:
+    from rootstab_lib.rootlocus import RootLocus
+
+    rl = RootLocus([1, 3, 2, 0], [1, 5])
+    with pytest.raises(TypeError, match="rl"):
+        W.root_locus_frame([1, 3, 2, 0], 1.0, rho_max=10.0)
+    with pytest.raises(TypeError, match="rl"):
+        W.locus_traces(None, 10.0)
+    with pytest.raises(TypeError, match="rho"):
+        W.root_locus_frame(rl, "1", rho_max=10.0)
+    with pytest.raises(TypeError, match="rho_max"):
+        W.locus_traces(rl, None)
+    with pytest.raises(ValueError, match="rho_max"):
+        W.locus_traces(rl, math.inf)

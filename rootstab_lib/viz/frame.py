@@ -19,12 +19,15 @@ Examples
 from __future__ import annotations
 
 import math
+import numbers
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any
 
 import numpy as np
+
+from rootstab_lib.rootlocus import RootLocus
 
 __all__ = ["FIGURE_DIGITS", "Frame", "line", "locus_traces", "markers", "root_locus_frame"]
 
@@ -68,6 +71,16 @@ def _clean(values: Any) -> list[float | None]:
     become ``None`` (a gap in a plotly line)."""
     arr = np.asarray(values, dtype=float).ravel()
     return [float(f"{v:.{FIGURE_DIGITS}g}") if math.isfinite(v) else None for v in arr]
+
+
+def _real(name: str, v: Any) -> float:
+    """``v`` as a finite float; ``TypeError``/``ValueError`` naming ``name`` otherwise."""
+    if isinstance(v, bool) or not isinstance(v, numbers.Real):
+        raise TypeError(f"{name}: must be a real number, got {type(v).__name__}")
+    f = float(v)
+    if not math.isfinite(f):
+        raise ValueError(f"{name}: must be finite, got {v!r}")
+    return f
 
 
 def line(x: Any, y: Any, *, name: str = "", **kw: Any) -> dict[str, Any]:
@@ -156,6 +169,8 @@ def locus_traces(rl: Any, rho_max: float, *, n_pts: int = 120) -> list[dict[str,
 
     Raises
     ------
+    TypeError
+        If ``rl`` is not a ``RootLocus``.
     ValueError
         If ``rho_max`` is not a positive finite number.
 
@@ -166,8 +181,10 @@ def locus_traces(rl: Any, rho_max: float, *, n_pts: int = 120) -> list[dict[str,
     >>> len(tr), tr[0]["name"], tr[3]["name"]
     (6, 'ρ > 0', 'ρ < 0')
     """
-    rho_max = float(rho_max)
-    if not (math.isfinite(rho_max) and rho_max > 0):
+    if not isinstance(rl, RootLocus):
+        raise TypeError(f"rl: expected a RootLocus, got {type(rl).__name__}")
+    rho_max = _real("rho_max", rho_max)
+    if not rho_max > 0:
         raise ValueError(f"rho_max: must be a positive finite number, got {rho_max!r}")
     traces: list[dict[str, Any]] = []
     for sign, dash, colour, name in ((1.0, "solid", "#0072B2", "ρ > 0"),
@@ -211,6 +228,8 @@ def root_locus_frame(rl: Any, rho: float, *, rho_max: float,
 
     Raises
     ------
+    TypeError
+        If ``rl`` is not a ``RootLocus`` or ``rho``, ``rho_max`` is not a real number.
     ValueError
         If ``rho`` is not finite, if the leading coefficient of F vanishes at ``rho`` (a root
         at infinity) or ``rho_max`` is not positive and finite.
@@ -228,9 +247,9 @@ def root_locus_frame(rl: Any, rho: float, *, rho_max: float,
     """
     from rootstab_lib.polynomials import count_imaginary_axis_roots, count_rhp_roots
 
-    rho_f = float(rho)
-    if not math.isfinite(rho_f):
-        raise ValueError(f"rho: must be finite, got {rho!r}")
+    if not isinstance(rl, RootLocus):
+        raise TypeError(f"rl: expected a RootLocus, got {type(rl).__name__}")
+    rho_f = _real("rho", rho)
     rho_q: Any = Fraction(rho_f).limit_denominator(10**9) if rl.exact else rho_f
     c = rl.coefficients(rho_q)
     if c[0] == 0:

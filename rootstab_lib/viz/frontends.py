@@ -133,7 +133,7 @@ def safe_compute(compute: Callable[..., Frame], /, **params: Any) -> Frame:
     except PARAMETER_ERRORS as exc:
         return Frame([], message=f"⚠ {exc}")
     if not isinstance(frame, Frame):
-        raise TypeError(f"compute must return a Frame, got {type(frame).__name__}")
+        raise TypeError(f"compute: must return a Frame, got {type(frame).__name__}")
     return frame
 
 
@@ -236,20 +236,20 @@ def static_slider(
     (['1', '2'], 'a = 2')
     """
     if not isinstance(param, str) or not param:
-        raise TypeError("param must be a non-empty string")
+        raise TypeError(f"param: must be a non-empty string, got {param!r}")
     values = list(values)
     if not values:
-        raise ValueError("values must not be empty")
+        raise ValueError("values: must not be empty")
     fixed = dict(fixed or {})
     if param in fixed:
-        raise ValueError(f"param {param!r} is also in fixed")
+        raise ValueError(f"fixed: holds the slider parameter {param!r}")
     if initial is None:
         i0 = len(values) // 2
     else:
         try:
             i0 = values.index(initial)
         except ValueError:
-            raise ValueError(f"initial={initial!r} is not one of values") from None
+            raise ValueError(f"initial: {initial!r} is not one of values") from None
     frames = [safe_compute(compute, **fixed, **{param: v}) for v in values]
     fig = figure(Frame([], frames[i0].message, frames[i0].layout), layout)
     owner: list[int] = []
@@ -330,7 +330,7 @@ def live(
         elif isinstance(spec, list):
             ctrl[name] = W.Dropdown(options=spec, description=name)
         else:
-            raise TypeError(f"controls[{name!r}] must be a widget, a (min, max, step) tuple or a "
+            raise TypeError(f"controls[{name!r}]: must be a widget, a (min, max, step) tuple or a "
                             f"list of options, got {spec!r}")
     out = W.Output()
 
@@ -404,7 +404,7 @@ def show(fig: go.Figure) -> _PlotlyDisplay:
     ['application/vnd.plotly.v1+json', 'text/html', 'text/plain']
     """
     if not isinstance(fig, go.Figure):
-        raise TypeError(f"fig must be a plotly Figure, got {type(fig).__name__}")
+        raise TypeError(f"fig: must be a plotly Figure, got {type(fig).__name__}")
     return _PlotlyDisplay(fig)
 
 
@@ -461,7 +461,7 @@ def animation_html(anim: Any, **kwargs: Any) -> Any:
     from IPython.display import HTML
 
     if not hasattr(anim, "to_jshtml"):
-        raise TypeError(f"anim must be a matplotlib Animation, got {type(anim).__name__}")
+        raise TypeError(f"anim: must be a matplotlib Animation, got {type(anim).__name__}")
     html_text = anim.to_jshtml(**kwargs)
     html_text = re.sub(r"<link[^>]*font-awesome[^>]*>", "", html_text)
     for cls, symbol in _FA_ICONS.items():
