@@ -19,12 +19,13 @@ On the imaginary axis, :math:`p = j\omega`, :math:`x = \omega^2`, write
 
 * :data:`SYSTEMS` — the paper's worked examples, built from the factored forms the paper
   gives (the expanded coefficients are *computed*, then compared with the printed ones);
-* :data:`PRINTED_ROWS` — every row of Tables 2–4 **as printed** (sympy expressions, typed
-  from the paper, misprints included), and :func:`printed_ci` — eq. (9)'s general coefficient
-  as printed (and :func:`corrected_ci`);
-* checks of the printed rows against the generic derivation in
-  :mod:`rootstab_lib.rootlocus` (:func:`check_row`, :func:`check_table1`) and the concrete
-  counter-example of each wrong row (:func:`false_crossings`);
+* the derivation the printed formulas are checked against: :func:`jomega_parts`,
+  :func:`derived_T_coeffs` (the generic eliminant of :mod:`rootstab_lib.rootlocus`),
+  :func:`corrected_ci` (eq. (9) corrected), :func:`eliminant_degree`,
+  :func:`asymptote_pairs_h`, :func:`printed_degree_f`, :func:`printed_h`, and every printed
+  number recomputed (:func:`reproduce_printed`).  What the paper prints (Tables 2–4 as
+  printed, eq. (9) as printed) is data in :mod:`rootstab_lib.papers.bendrikov1971`; the
+  comparisons are in :mod:`rootstab_lib.checks.bendrikov1971`;
 * the chapter's widget compute functions (:func:`family31_frame`, :func:`rho_slider_frame`,
   :func:`table_checker_frame`), pure and returning :class:`rootstab_lib.widgets.Frame`.
 
@@ -32,9 +33,7 @@ Examples
 --------
 >>> SYSTEMS["ex31e"].phi, SYSTEMS["ex31e"].psi
 ((1, 3, 2, 0), (1, 5))
->>> printed_ci(2, 1, 0)          # eq. (9) as printed, class [2; 1]: wrong b index
--a1*b0 + a2*b0
->>> corrected_ci(2, 1, 0)
+>>> corrected_ci(2, 1, 0)          # eq. (9) corrected, class [2; 1]
 -a1*b1 + a2*b0
 """
 
@@ -60,23 +59,13 @@ __all__ = [
     "coefficient_symbols",
     "X",
     "W",
-    "PrintedRow",
-    "PRINTED_ROWS",
-    "printed_ci",
     "corrected_ci",
     "printed_degree_f",
     "printed_h",
     "jomega_parts",
     "derived_T_coeffs",
-    "EntryCheck",
-    "RowCheck",
-    "check_row",
-    "check_table1",
     "eliminant_degree",
     "asymptote_pairs_h",
-    "evaluate_row",
-    "false_crossings",
-    "COUNTEREXAMPLES",
     "family31_frame",
     "rho_slider_frame",
     "table_checker_frame",
@@ -216,22 +205,6 @@ def _coef(seq: Sequence[sp.Expr], k: int) -> sp.Expr:
     return seq[k] if 0 <= k < len(seq) else sp.Integer(0)
 
 
-def printed_ci(n: int, m: int, i: int) -> sp.Expr:
-    r"""Eq. (9)'s general coefficient **as printed**:
-    :math:`c_i = (-1)^i\sum_{j=0}^{2i+1}(-1)^j a_{n-j}\,b_{(m+i)-(2i+1)}`.
-
-    Coefficients with an index out of range are taken as zero.  The printed b index does not
-    depend on j — a misprint (erratum ``bendrikov-eq9-ci-index``); compare
-    :func:`corrected_ci`.
-    """
-    a, b = coefficient_symbols(n, m)
-    if isinstance(i, bool) or not isinstance(i, int) or i < 0:
-        raise ValueError(f"i: must be a nonnegative integer, got {i!r}")
-    s = sum((-1) ** j * _coef(a, n - j) * _coef(b, (m + i) - (2 * i + 1))
-            for j in range(2 * i + 2))
-    return sp.expand((-1) ** i * s)
-
-
 def corrected_ci(n: int, m: int, i: int) -> sp.Expr:
     r"""Eq. (9)'s coefficient with the b index corrected:
     :math:`c_i = (-1)^i\sum_{j=0}^{2i+1}(-1)^j a_{n-j}\,b_{(m+j)-(2i+1)}`.
@@ -263,103 +236,6 @@ def printed_h(n: int, m: int) -> int:
     """
     n, m = _check_class(n, m)
     return 0 if n == m else printed_degree_f(n - m, 0)
-
-
-@dataclass(frozen=True)
-class PrintedRow:
-    """One row of Tables 2–4 as printed.
-
-    ``coeffs`` are the printed coefficients of T, highest power first (Table 3: A, B, C;
-    Table 4: D, E, F, G).  Table 2 prints the root instead: ``omega2`` is the printed
-    :math:`\\omega_k^2`.  ``rho`` are the printed expressions of :math:`-\\rho_k` (in ``w`` =
-    ω_k; the [n; 0] rows take Ψ = 1, i.e. b0 = 1).  Strings are sympy syntax, typed from the
-    paper with its misprints.
-    """
-
-    table: int
-    n: int
-    m: int
-    coeffs: tuple[str, ...] = ()
-    omega2: str = ""
-    rho: tuple[str, ...] = ()
-
-    def _sym(self, s: str) -> sp.Expr:
-        # all of a0…a8, b0…b8: a misprint may name a coefficient the class lacks ([6;1] G: b6)
-        names = {str(v): v for v in (*_A, *_B)}
-        names["w"] = W
-        return sp.sympify(s, locals=names)
-
-    def coeff_exprs(self) -> list[sp.Expr]:
-        """Printed T coefficients (highest power first) as sympy; Table 2: [den, −num]."""
-        if self.omega2:
-            num, den = sp.fraction(sp.together(self._sym(self.omega2)))
-            return [den, -num]
-        return [self._sym(s) for s in self.coeffs]
-
-    def rho_exprs(self) -> list[sp.Expr]:
-        """Printed expressions of −ρ_k (functions of w = ω_k)."""
-        return [self._sym(s) for s in self.rho]
-
-
-def _row(table: int, cls: str, coeffs: Sequence[str] = (), omega2: str = "",
-         rho: Sequence[str] = ()) -> PrintedRow:
-    n, m = (int(v) for v in cls.split(";"))
-    return PrintedRow(table, n, m, tuple(coeffs), omega2, tuple(rho))
-
-
-#: Tables 2–4, every row as printed (keys (n, m)).
-PRINTED_ROWS: dict[tuple[int, int], PrintedRow] = {(r.n, r.m): r for r in [
-    # Table 2: ω_k² and −ρ_k
-    _row(2, "2;1", omega2="(a2*b0 - a1*b1)/(a0*b0)",
-         rho=["(a2 - a0*w**2)/b1", "a1/b0"]),
-    _row(2, "2;2", omega2="(a1*b2 - a2*b1)/(a1*b0 - a0*b1)",
-         rho=["(a2 - a0*w**2)/(b2 - b0*w**2)", "a1/b1"]),
-    _row(2, "3;0", omega2="a2/a0", rho=["a3 - a1*w**2", "(a3*a0 - a1*a2)/a0"]),
-    _row(2, "3;1", omega2="(a3*b0 - a2*b1)/(a1*b0 - a0*b1)",
-         rho=["(a3 - a1*w**2)/b1", "(a2 - a0*w**2)/b0", "(a1*a2 - a0*a3)/(a1*b0 - a0*b1)"]),
-    _row(2, "4;0", omega2="a3/a1",
-         rho=["a4 - a2*w**2 + a0*w**4", "(a1**2*a4 - a1*a2*a3 + a0*a3**2)/a1**2"]),
-    # Table 3: A x² + B x + C
-    _row(3, "3;2", ["a0*b0", "-a0*b2 + a1*b1 - a2*b0", "a2*b2 - a3*b1"],
-         rho=["(a3 - a1*w**2)/(b2 - b0*w**2)", "(a2 - a0*w**2)/b1"]),
-    _row(3, "3;3", ["a1*b0 - a0*b1", "a0*b3 - a1*b2 + a2*b1 - a3*b0", "a3*b2 - a2*b3"],
-         rho=["(a3 - a1*w**2)/(b3 - b1*w**2)", "(a2 - a0*w**2)/(b2 - b0*w**2)"]),
-    _row(3, "4;1", ["a0*b0", "a1*b1 - a2*b0", "a4*b0 - a3*b1"],
-         rho=["(a4 - a2*w**2 + a0*w**4)/b1", "(a3 - a1*w**2)/b0"]),
-    _row(3, "4;2", ["a0*b1 - a1*b0", "a1*b2 - a2*b1 + a3*b0", "a4*b1 - a3*b2"],
-         rho=["(a4 - a2*w**2 + a0*w**4)/(b2 - b0*w**2)", "(a3 - a1*w**2)/b1"]),
-    _row(3, "5;0", ["a0", "-a2", "a4"], rho=["a5 - a3*w**2 + a1*w**4"]),
-    _row(3, "5;1", ["a1*b0 - a0*b1", "a2*b1 - a3*b0", "a5*b0 - a4*b1"],
-         rho=["(a5 - a3*w**2 + a1*w**4)/b1", "(a4 - a2*w**2 + a0*w**4)/b0"]),
-    _row(3, "6;0", ["a1", "-a3", "a5"], rho=["a6 - a4*w**2 + a2*w**4 - a0*w**6"]),
-    # Table 4: D x³ + E x² + F x + G
-    _row(4, "4;3", ["a0*b0", "a1*b1 - a0*b2 - a2*b0", "a2*b2 + a4*b0 - a1*b3 - a3*b1",
-                    "-a4*b2 + a3*b3"],
-         rho=["(a4 - a2*w**2 + a0*w**4)/(b3 - b1*w**2)", "(a3 - a1*w**2)/(b2 - b0*w**2)"]),
-    _row(4, "4;4", ["a1*b0 - a0*b1", "a0*b3 - a1*b2 + a2*b1 - a3*b0",
-                    "a1*b4 - a2*b3 + a3*b2 - a4*b1", "-a3*b4 + a4*b3"],
-         rho=["(a4 - a2*w**2 + a0*w**4)/(b4 - b2*w**2 + b0*w**4)",
-              "(a3 - a1*w**2)/(b3 - a1*w**2)"]),
-    _row(4, "5;2", ["a0*b0", "-a0*b2 + a1*b1 - a2*b0", "a2*b2 - a3*b1 + a4*b0",
-                    "-a4*b2 + a5*b1"],
-         rho=["(a5 - a3*w**2 + a1*w**4)/(b2 - b0*w**2)", "(a4 - a2*w**2 + a0*w**2)/b1"]),
-    _row(4, "5;3", ["a0*b1 - a1*b0", "a0*b3 + a1*b2 - a2*b1 + a3*b0",
-                    "a2*b3 - a3*b2 + a4*b1 - a5*b0", "a5*b2 - a4*b3"],
-         rho=["(a5 - a3*w**2 + a1*w**4)/(b3 - b1*w**2)",
-              "(a4 - a2*w**2 + a0*w**4)/(b2 - b0*w**2)"]),
-    _row(4, "6;1", ["a0*b0", "a1*b1 - a2*b0", "a3*b1 - a4*b0", "-a6*b6 + a5*b1"],
-         rho=["(a6 - a4*w**2 + a2*w**4 - a0*w**6)/b1", "(a5 - a3*w**2 + a1*w**4)/b0"]),
-    _row(4, "6;2", ["a1*b0 - a0*b1", "-a1*b2 + a2*b1 - a3*b0", "a3*b2 - a4*b1 + a5*b0",
-                    "a6*b1 - a5*b2"],
-         rho=["(a6 - a4*w**2 + a2*w**4 - a0*w**6)/(b2 - b0*w**2)",
-              "(a5 - a3*w**2 + a1*w**4)/b1"]),
-    _row(4, "7;0", ["a0", "-a2", "a4", "-a6"], rho=["a7 - a5*w**2 + a3*w**4 - a1*w**6"]),
-    _row(4, "7;1", ["a1*b0 - a0*b1", "a2*b1 - a3*b0", "a3*b0 - a4*b1", "a7*b0 - a6*b1"],
-         rho=["(a7 - a5*w**2 - a3*w**4 - a1*w**6)/b1",
-              "(a6 - a4*w**2 + a2*w**4 - a0*w**6)/b0"]),
-    _row(4, "8;0", ["a1", "-a3", "a5", "-a7"],
-         rho=["a8 - a6*w**2 + a4*w**4 - a2*w**6 + a0*w**8"]),
-]}
 
 
 # ------------------------------------------------------------------------------------------
@@ -410,101 +286,6 @@ def derived_T_coeffs(n: int, m: int) -> list[sp.Expr]:
     return out
 
 
-@dataclass(frozen=True)
-class EntryCheck:
-    """One printed entry against λ × the derived one."""
-
-    name: str
-    printed: sp.Expr
-    derived: sp.Expr  # already multiplied by the row factor
-    ok: bool
-
-
-@dataclass(frozen=True)
-class RowCheck:
-    """A printed row of Tables 2–4 checked entry by entry.
-
-    ``factor`` λ is the normalisation the row uses: printed = λ × derived coefficient of T.
-    """
-
-    n: int
-    m: int
-    table: int
-    factor: sp.Expr
-    entries: tuple[EntryCheck, ...]
-
-    @property
-    def ok(self) -> bool:
-        return all(e.ok for e in self.entries)
-
-    @property
-    def wrong(self) -> list[str]:
-        return [e.name for e in self.entries if not e.ok]
-
-
-def _is_zero(e: sp.Expr) -> bool:
-    return sp.cancel(sp.together(sp.expand(e))) == 0
-
-
-def check_row(n: int, m: int) -> RowCheck:
-    """Check the printed row [n; m] of Tables 2–4 entry by entry against the derivation.
-
-    Derived coefficients: :func:`derived_T_coeffs` (the generic eliminant).  The row factor λ
-    is the ratio printed/derived shared by most coefficient entries (so one misprinted entry
-    cannot change λ); an entry is right iff printed − λ·derived = 0 identically.  Table 2
-    prints the root ω_k² instead, compared with −c_0/c_1.  Each printed −ρ_k expression must
-    equal ``U_Φ/U_Ψ`` or ``V_Φ/V_Ψ`` (:func:`rootstab_lib.rootlocus.critical_parameter_ratios`)
-    identically, or — a closed form of Table 2 — at ω_k² = the root of T.  The [n; 0] rows are
-    printed for Ψ = 1 and are checked with b0 = 1.
-
-    >>> check_row(3, 2).factor
-    -1
-    >>> check_row(5, 3).wrong
-    ['E']
-    """
-    from rootstab_lib.rootlocus import critical_parameter_ratios
-
-    n, m = _check_class(n, m)
-    if (n, m) not in PRINTED_ROWS:
-        raise ValueError(f"n, m: class [{n};{m}] is not in Tables 2–4")
-    row = PRINTED_ROWS[(n, m)]
-    b0_one = {_B[0]: 1} if m == 0 else {}
-    derived = [sp.expand(c.subs(b0_one)) for c in derived_T_coeffs(n, m)]
-    entries: list[EntryCheck] = []
-    if row.table == 2:
-        x_root = sp.cancel(-derived[1] / derived[0])
-        pe = row._sym(row.omega2)
-        factor = sp.Integer(1)
-        entries.append(EntryCheck("ω_k²", pe, x_root, _is_zero(pe - x_root)))
-    else:
-        printed = row.coeff_exprs()
-        names = ("D", "E", "F", "G") if row.table == 4 else ("A", "B", "C")
-        if len(derived) != len(printed):
-            raise AssertionError(f"[{n};{m}]: derived degree {len(derived) - 1}, printed "
-                                 f"{len(printed) - 1}")
-        ratios = [sp.cancel(pe / de) for pe, de in zip(printed, derived, strict=True)
-                  if de != 0]
-        factor = max(ratios, key=lambda r: (ratios.count(r), -ratios.index(r)))
-        for nm, pe, de in zip(names, printed, derived, strict=True):
-            d = sp.expand(factor * de)
-            entries.append(EntryCheck(nm, pe, d, _is_zero(pe - d)))
-        x_root = None
-    u_ratio, v_ratio = (r.subs(b0_one) for r in critical_parameter_ratios(n, m))
-    candidates = [u_ratio] + ([v_ratio] if v_ratio.is_finite is not False and
-                              v_ratio != sp.zoo else [])
-    for k, pe in enumerate(row.rho_exprs()):
-        pe_x = sp.expand(pe.subs(W, sp.sqrt(X)))
-        target = candidates[min(k, len(candidates) - 1)]
-        ok = any(_is_zero(pe_x - c) for c in candidates)
-        if not ok and x_root is not None:
-            at = [c for c in candidates if _is_zero((pe_x - c).subs(X, x_root))]
-            ok = bool(at)
-            target = (at[0] if at else target).subs(X, x_root)
-        entries.append(EntryCheck(f"−ρ_k ({k + 1})", pe, sp.simplify(target.subs(X, W ** 2)),
-                                  ok))
-    return RowCheck(n, m, row.table, sp.simplify(factor), tuple(entries))
-
-
 @functools.lru_cache(maxsize=512)
 def eliminant_degree(n: int, m: int) -> int:
     """Degree in x of U_Φ V_Ψ − U_Ψ V_Φ for generic (symbolic) coefficients of class [n; m].
@@ -537,169 +318,6 @@ def asymptote_pairs_h(n: int, m: int) -> int:
         return 0
     asy = RootLocus([1] * (n + 1), [1] * (m + 1)).asymptotes()
     return sum(1 for sgn in (1, -1) for d in asy.degrees(sgn) if 1e-9 < d < 90 - 1e-9)
-
-
-def check_table1() -> list[dict[str, Any]]:
-    """Table 1 cell by cell: the printed f (or h for [n; 0]) against the computed degree.
-
-    Each cell: ``{"n", "m", "printed", "derived", "library", "ok"}``; ``derived`` is
-    :func:`eliminant_degree` (degree of the symbolic eliminant), ``library`` is
-    :func:`rootstab_lib.rootlocus.critical_frequency_degree` (the closed formula (11)); ``ok``
-    needs all three equal.  The last two columns are checked too: the "f" column (f = n − c on
-    the whole row) and the "h" column (h = degree of T for [n − m; 0] = the number of
-    asymptote pairs that can cross the axis, :func:`asymptote_pairs_h`).
-
-    >>> cells = check_table1()
-    >>> len(cells), all(c["ok"] for c in cells)
-    (129, True)
-    """
-    from rootstab_lib.papers.bendrikov1971 import TABLE1
-    from rootstab_lib.rootlocus import critical_frequency_degree
-
-    cells = []
-    for k, (row, f_of_n, h) in TABLE1.items():
-        for m, printed in enumerate(row):
-            n = m + k
-            if printed is None:
-                continue
-            derived = eliminant_degree(n, m)
-            library = int(critical_frequency_degree(n, m))
-            cells.append({"n": n, "m": m, "printed": printed, "derived": derived,
-                          "library": library, "ok": printed == derived == library})
-        c = int(f_of_n.split("-")[1])
-        ok_f = all(eliminant_degree(m + k, m) == m + k - c for m in range(8) if m + k >= 1)
-        h_derived = eliminant_degree(k, 0) if k >= 1 else 0
-        h_asy = asymptote_pairs_h(k + 1, 1) if k >= 1 else 0
-        cells.append({"n": f"{f_of_n}", "m": f"row n−m={k}: f column", "printed": f_of_n,
-                      "derived": f_of_n if ok_f else "≠", "library": f_of_n, "ok": ok_f})
-        cells.append({"n": k, "m": "h column", "printed": h, "derived": h_derived,
-                      "library": h_asy, "ok": h == h_derived == h_asy})
-    return cells
-
-
-def evaluate_row(n: int, m: int, phi: Sequence[Any], psi: Sequence[Any], *,
-                 printed: bool = True) -> list[sp.Expr]:
-    """The printed (or derived) T coefficients of row [n; m] evaluated on concrete Φ, Ψ.
-
-    Exact for exact input.  [n; 0] rows are evaluated with Ψ scaled to b0 = 1 as printed.
-
-    >>> evaluate_row(3, 1, [1, 3, 2, 0], [1, 5])          # case д): Table 2 gives [den, −num]
-    [-2, 10]
-    """
-    from rootstab_lib.polynomials import as_coeffs
-
-    n, m = _check_class(n, m)
-    cphi = as_coeffs(phi, name="phi")
-    cpsi = as_coeffs(psi, name="psi")
-    if (cphi.degree, cpsi.degree) != (n, m):
-        raise ValueError(f"phi, psi: degrees ({cphi.degree}, {cpsi.degree}) do not match "
-                         f"class [{n};{m}]")
-    a, b = _A, _B
-    bvals = list(cpsi.values)
-    if m == 0 and printed:
-        bvals = [1]
-    sub = {a[i]: sp.nsimplify(v) if cphi.exact else float(v) for i, v in enumerate(cphi.values)}
-    sub.update({b[i]: 0 for i in range(9)})
-    sub.update({b[i]: sp.nsimplify(v) if cpsi.exact else float(v) for i, v in enumerate(bvals)})
-    exprs = PRINTED_ROWS[(n, m)].coeff_exprs() if printed else derived_T_coeffs(n, m)
-    return [sp.nsimplify(e.subs(sub)) if cphi.exact and cpsi.exact else sp.Float(e.subs(sub))
-            for e in exprs]
-
-
-def _axis_distance(phi: Sequence[Any], psi: Sequence[Any], omega: float) -> tuple[float, float]:
-    """For a trial critical frequency ω: the least-squares ρ and the distance of F's nearest
-    root to the point jω (relative to ω) — zero iff a root really sits at jω."""
-    ph = np.polyval(np.asarray(phi, float), 1j * omega)
-    ps = np.polyval(np.asarray(psi, float), 1j * omega)
-    rho = -float(np.real(ph * np.conj(ps)) / abs(ps) ** 2)
-    f = np.polyadd(np.asarray(phi, float), rho * np.asarray(psi, float))
-    r = np.roots(f)
-    d = float(np.min(np.abs(r - 1j * omega)))
-    return rho, d / max(omega, 1e-300)
-
-
-def false_crossings(n: int, m: int, phi: Sequence[Any], psi: Sequence[Any]) -> dict[str, Any]:
-    """Evaluate printed row [n; m] on a concrete system and test its "critical frequencies".
-
-    Returns ``{"printed_x", "derived_x", "checks"}`` where ``checks`` lists, for every
-    positive root x* of the *printed* T, ``(ω*, ρ*, d)`` with ρ* the least-squares ρ at jω*
-    and d the relative distance of the nearest root of F(·, ρ*) from jω*.  A correct row gives
-    d ≈ 0 (≤ 1e-8) for every root; a misprinted row gives d clearly > 0.
-
-    Why this is a proof: a root of F sits at jω* for some real ρ iff T(ω*²) = 0; the nearest
-    root's distance from jω* at the best ρ is therefore zero exactly for genuine crossings.
-
-    >>> r = false_crossings(5, 3, *COUNTEREXAMPLES[(5, 3)])
-    >>> [round(w, 6) for w, _, _ in r["checks"]], r["checks"][0][2] > 0.1
-    ([1.0], True)
-    """
-    pc = [complex(c).real for c in evaluate_row(n, m, phi, psi, printed=True)]
-    dc = [complex(c).real for c in evaluate_row(n, m, phi, psi, printed=False)]
-
-    def pos_roots(c: list[float]) -> list[float]:
-        c = np.trim_zeros(np.asarray(c, float), "f")
-        if len(c) <= 1:
-            return []
-        r = np.roots(c)
-        return sorted(float(v.real) for v in r
-                      if abs(v.imag) <= 1e-9 * max(1.0, abs(v)) and v.real > 0)
-
-    px, dx = pos_roots(pc), pos_roots(dc)
-    checks = []
-    for xs in px:
-        w = math.sqrt(xs)
-        rho, d = _axis_distance(phi, psi, w)
-        checks.append((w, rho, d))
-    return {"printed_x": px, "derived_x": dx, "checks": checks}
-
-
-def rho_formula_check(n: int, m: int, phi: Sequence[Any],
-                      psi: Sequence[Any]) -> list[dict[str, Any]]:
-    """Evaluate each printed −ρ_k expression of row [n; m] at the true critical frequencies.
-
-    For every critical point ω_k > 0 of the concrete family (generic library), returns
-    ``{"omega", "rho", "printed_rho": [...], "distance": [...]}``: the true ρ_k, the ρ given by
-    each printed expression (−value), and for each the relative distance of the nearest root
-    of F at that ρ from jω_k (≈ 0 iff the printed expression is right there).
-
-    >>> c = rho_formula_check(4, 4, *COUNTEREXAMPLES[(4, 4)])
-    >>> [d < 1e-9 for d in c[0]["distance"]]      # the second printed fraction is wrong
-    [True, False]
-    """
-    from rootstab_lib.rootlocus import RootLocus
-
-    n, m = _check_class(n, m)
-    row = PRINTED_ROWS[(n, m)]
-    rl = RootLocus(list(phi), list(psi))
-    if rl.degrees != (n, m):
-        raise ValueError(f"phi, psi: class {rl.degrees} is not [{n};{m}]")
-    sub = {_A[i]: sp.nsimplify(v) for i, v in enumerate(phi)}
-    sub.update({_B[i]: sp.nsimplify(v) for i, v in enumerate(psi)})
-    out = []
-    for pt in rl.critical_points(exact=False):
-        if pt.omega <= 0:
-            continue
-        vals, dist = [], []
-        for e in row.rho_exprs():
-            r = -float(e.subs(sub).subs(W, pt.omega))
-            f = np.polyadd(np.asarray(phi, float), r * np.asarray(psi, float))
-            d = float(np.min(np.abs(np.roots(f) - 1j * pt.omega))) / pt.omega
-            vals.append(r)
-            dist.append(d)
-        out.append({"omega": pt.omega, "rho": pt.rho, "printed_rho": vals, "distance": dist})
-    return out
-
-
-#: Concrete systems exhibiting each misprinted row of Table 4 (chosen by hand: simple
-#: integer polynomials for which the printed row has a positive root; the tests verify that
-#: no root of F sits on the imaginary axis there, while the derived row's roots are genuine).
-COUNTEREXAMPLES: dict[tuple[int, int], tuple[tuple[int, ...], tuple[int, ...]]] = {
-    (5, 3): ((1, 2, 3, 4, 5, 6), (1, -1, 2, 1)),
-    (6, 1): ((1, 1, 2, 1, 6, 2, 6), (1, 1)),
-    (7, 1): ((1, 6, 4, 6, 5, 2, 2, 1), (1, 1)),
-    (4, 4): ((1, 2, 5, 3, 2), (1, -1, 3, -2, 1)),
-    (5, 2): ((1, 2, 4, 3, 2, 1), (1, -1, 2)),
-}
 
 
 # ------------------------------------------------------------------------------------------
@@ -853,6 +471,16 @@ def table_checker_frame(cls: str, phi: Any = None, psi: Any = None) -> Frame:
         n, m = (int(t) for t in cls.replace(" ", "").split(";"))
     except ValueError as exc:
         raise ValueError(f"cls: expected 'n;m', got {cls!r}") from exc
+    # the printed rows and their checks (this frame moves to chapters/, which may import
+    # checks; models/ otherwise never imports checks/ or papers/)
+    from rootstab_lib.checks.bendrikov1971 import (
+        COUNTEREXAMPLES,
+        axis_distance,
+        false_crossings,
+        rho_formula_check,
+    )
+    from rootstab_lib.papers.bendrikov1971 import PRINTED_ROWS
+
     if (n, m) not in PRINTED_ROWS:
         raise ValueError(f"cls: class [{n};{m}] is not in Tables 2–4")
     phi = None if isinstance(phi, str) and not phi.strip() else phi
@@ -863,13 +491,13 @@ def table_checker_frame(cls: str, phi: Any = None, psi: Any = None) -> Frame:
         psi = dpsi if psi is None else psi
     phi, psi = _parse_coeffs("phi", phi), _parse_coeffs("psi", psi)
     res = false_crossings(n, m, phi, psi)
-    derived_checks = [(math.sqrt(x), *_axis_distance(phi, psi, math.sqrt(x)))
-                      for x in res["derived_x"]]
+    derived_checks = [(math.sqrt(x), *axis_distance(phi, psi, math.sqrt(x)))
+                      for x in res.derived_x]
     tol = 1e-7
-    printed_ok = all(d <= tol for _, _, d in res["checks"])
+    printed_ok = all(d <= tol for _, _, d in res.checks)
     derived_ok = all(d <= tol for _, _, d in derived_checks)
     traces = []
-    for label, checks, color, y in (("printed row", res["checks"], "#D55E00", 1.0),
+    for label, checks, color, y in (("printed row", res.checks, "#D55E00", 1.0),
                                     ("derived T", derived_checks, "#0072B2", 0.0)):
         xs = [c[0] for c in checks]
         ds = [max(c[2], 1e-17) for c in checks]
@@ -877,7 +505,7 @@ def table_checker_frame(cls: str, phi: Any = None, psi: Any = None) -> Frame:
                                                                   "color": color,
                                                                   "symbol": "diamond"
                                                                   if y else "circle"}))
-    traces.append(line([0, max([c[0] for c in res["checks"] + derived_checks] + [1]) * 1.2],
+    traces.append(line([0, max([c[0] for c in res.checks + derived_checks] + [1]) * 1.2],
                        [tol, tol], name="on the axis below this line",
                        line={"dash": "dot", "color": "gray"}))
 
@@ -886,17 +514,17 @@ def table_checker_frame(cls: str, phi: Any = None, psi: Any = None) -> Frame:
                          for w, r, d in ch) or "none"
 
     rho_checks = rho_formula_check(n, m, phi, psi) if derived_checks else []
-    rho_ok = [all(d <= tol for d in [c["distance"][k] for c in rho_checks])
+    rho_ok = [all(d <= tol for d in [c.distance[k] for c in rho_checks])
               for k in range(len(PRINTED_ROWS[(n, m)].rho))]
     rho_txt = ", ".join(f"({k + 1}) {'right' if ok else 'WRONG'}" for k, ok in enumerate(rho_ok))
-    msg = (f"[{n};{m}] Φ={phi}, Ψ={psi}. Printed row: {lst(res['checks'])}. "
+    msg = (f"[{n};{m}] Φ={phi}, Ψ={psi}. Printed row: {lst(res.checks)}. "
            f"Derived: {lst(derived_checks)}. Printed −ρ_k formulas at the true ω_k: "
            f"{rho_txt or '—'}")
     return Frame(traces, message=msg,
                  layout={"xaxis": {"title": "critical frequency ω"},
                          "yaxis": {"type": "log", "title": "distance of nearest root from jω",
                                    "range": [-17, 1]}},
-                 data={"printed": res["checks"], "derived": derived_checks,
+                 data={"printed": res.checks, "derived": derived_checks,
                        "printed_ok": printed_ok, "derived_ok": derived_ok, "rho_ok": rho_ok})
 
 

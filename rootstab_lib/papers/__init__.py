@@ -9,6 +9,12 @@ by :func:`compare`, which decides — from the printed digits alone — whether 
   truncated instead of rounding;
 * ``"differs"``: neither — a misprint or an error, which must then have an :class:`Erratum`.
 
+Every formula a paper prints is a :class:`PrintedFormula` record (where, the printed text,
+the expression as sympy-parsable text in the paper's notation, what it should equal, and the
+verdict our check is expected to give).  This package is *data only*: it imports nothing from
+the rest of :mod:`rootstab_lib` (the checks that recompute every record live in
+:mod:`rootstab_lib.checks`).
+
 Every misprint is an :class:`Erratum` record.  The book's errata appendix is generated from
 these records (:func:`errata_markdown`), so an erratum is written exactly once; the proof of
 each one is a computation in the chapter notebook and a test named in ``Erratum.test``.
@@ -34,6 +40,7 @@ from decimal import ROUND_DOWN, ROUND_HALF_EVEN, ROUND_HALF_UP, Decimal, Invalid
 
 __all__ = [
     "Printed",
+    "PrintedFormula",
     "Erratum",
     "Comparison",
     "compare",
@@ -55,6 +62,7 @@ PAPERS: dict[str, tuple[str, int]] = {
 }
 
 _VERDICTS = ("reproduced", "truncated", "differs")
+_FORMULA_VERDICTS = ("verified", "misprint", "incomplete")
 
 
 @dataclass(frozen=True)
@@ -104,6 +112,67 @@ class Printed:
     def quantum(self) -> Decimal:
         """The unit of the last printed digit (``"0.0348"`` → ``0.0001``)."""
         return Decimal(1).scaleb(self.decimal.as_tuple().exponent)
+
+
+@dataclass(frozen=True)
+class PrintedFormula:
+    r"""One formula (or claim) as a paper prints it.
+
+    Parameters
+    ----------
+    key : str
+        Unique key within the paper (``"3.2-B"``, ``"table4.5;3.E"``).
+    where : str
+        Location in the paper (``"(3.2)"``, ``"Table 4, row [5;3]"``).
+    printed : str
+        The formula as printed, for display (MyST markdown, ``$...$`` math allowed).
+    expr : str
+        The printed expression as sympy-parsable text in the paper's notation (``""`` for a
+        claim that is not a single expression); parsed only by :mod:`rootstab_lib.checks`.
+    equals : str
+        What it should equal (in words or as sympy text), e.g. ``"the z coefficient of the
+        eliminant of (3.1)"``.
+    expected : str
+        The verdict our check is expected to give: ``"verified"`` (default; right as
+        printed), ``"misprint"`` (wrong as printed; ``erratum`` names the correction) or
+        ``"incomplete"`` (right, but the conclusion needs more cases).
+    erratum : str
+        Key of the :class:`Erratum` explaining a ``"misprint"``.
+    note : str
+        Free text.
+
+    Raises
+    ------
+    ValueError
+        If ``expected`` is not a known verdict, a misprint names no erratum, or ``key`` is
+        empty.
+
+    Examples
+    --------
+    >>> f = PrintedFormula("3.2-B", "(3.2)", "$B = a_2 + a_1b_2 - a_2b_1 - b_3$",
+    ...                    expr="a2 + a1*b2 - a2*b1 - b3", expected="misprint",
+    ...                    erratum="borovoy-eq3.2-B")
+    >>> f.expected, f.erratum
+    ('misprint', 'borovoy-eq3.2-B')
+    """
+
+    key: str
+    where: str
+    printed: str
+    expr: str = ""
+    equals: str = ""
+    expected: str = "verified"
+    erratum: str = ""
+    note: str = ""
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.key, str) or not self.key:
+            raise ValueError(f"key: must be a non-empty string, got {self.key!r}")
+        if self.expected not in _FORMULA_VERDICTS:
+            raise ValueError(f"expected must be one of {_FORMULA_VERDICTS}, "
+                             f"got {self.expected!r}")
+        if self.expected == "misprint" and not self.erratum:
+            raise ValueError(f"record {self.key}: 'misprint' needs an erratum key")
 
 
 @dataclass(frozen=True)
@@ -220,10 +289,36 @@ def errata_by_key(errata: list[Erratum]) -> dict[str, Erratum]:
     return out
 
 
-def errata_markdown(errata: list[Erratum]) -> str:
-    """Render errata records as MyST markdown for the errata appendix: one numbered block per
-    erratum (where; printed; correct; proof; effect; the test that re-does the proof) — a
-    six-column table is too wide to read next to formulas."""
+def errata_markdown(errata: list[Erratum], records: dict[str, list[str]] | None = None) -> str:
+    """Render errata records as MyST markdown for the errata appendix.
+
+    One numbered block per erratum (where; printed; correct; proof; effect; the test that
+    re-does the proof) — a six-column table is too wide to read next to formulas.
+
+    Parameters
+    ----------
+    errata : list of Erratum
+        The records, in the order to print them.
+    records : dict, optional
+        Erratum key → keys of the check-registry records that show it (a ``*records:*`` line
+        is added to the erratum's block); see :func:`rootstab_lib.checks.errata_report`.
+
+    Returns
+    -------
+    str
+        MyST markdown.
+
+    Raises
+    ------
+    ValueError
+        On a duplicate erratum key.
+
+    Examples
+    --------
+    >>> e = Erratum("k", "eq. (9)", "$a$", "$b$", "sympy", "none", test="t::x")
+    >>> print(errata_markdown([e], {"k": ["paper/9"]}).splitlines()[-1])
+    - *records:* `paper/9`
+    """
     errata_by_key(errata)  # rejects duplicate keys
     if not errata:
         return "_No errata recorded yet._"
@@ -240,6 +335,8 @@ def errata_markdown(errata: list[Erratum]) -> str:
                  f"- *effect:* {one_line(e.effect)}"]
         if e.test:
             lines.append(f"- *test:* `{e.test}`")
+        if records and records.get(e.key):
+            lines.append("- *records:* " + ", ".join(f"`{k}`" for k in records[e.key]))
         blocks.append("\n".join(lines))
     return "\n\n".join(blocks)
 

@@ -16,8 +16,10 @@ trajectories), Vestnik Moskovskogo Universiteta, Fizika, Astronomiya, 1971 (rece
   that re-does the computation.  Garbled symbols any reader corrects (α_n for a_n in (5),
   the header a_k² for ω_k² in Table 2, ω_h for ω_k) are not listed.
 
-The printed *formulas* of Tables 2–4 and of eq. (9) are sympy data in
-:mod:`rootstab_lib.models.bendrikov1971` (they are expressions, not numbers).
+* :data:`PRINTED_ROWS` — every row of Tables 2–4 as printed (sympy-readable strings, misprints
+  included) and :data:`FORMULAS` — one :class:`~rootstab_lib.papers.PrintedFormula` per entry
+  of those rows, eq. (9)'s general coefficient and each row of Table 1; all re-checked by
+  :mod:`rootstab_lib.checks.bendrikov1971`.
 
 Examples
 --------
@@ -32,11 +34,14 @@ Examples
 
 from __future__ import annotations
 
-from rootstab_lib.papers import Erratum, Printed
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from rootstab_lib.papers import Erratum, Printed, PrintedFormula
 from rootstab_lib.papers import errata_by_key as _errata_by_key
 
 __all__ = ["PAPER", "PRINTED", "TABLE1", "STABILITY_CLAIMS", "ERRATA", "errata_by_key",
-           "records"]
+           "records", "PrintedRow", "PRINTED_ROWS", "FORMULAS", "formula_key"]
 
 PAPER = "bendrikov_1971"
 _T = "tests/test_bendrikov1971_examples.py::"
@@ -167,6 +172,194 @@ STABILITY_CLAIMS: dict[str, dict[str, object]] = {
     "ex32": {"text": "stable with negative feedback only for +∞ > ρ > ρ_k2",
              "interval": ("rho_k2", None)},
 }
+
+@dataclass(frozen=True)
+class PrintedRow:
+    """One row of Tables 2–4 as printed.
+
+    ``coeffs`` are the printed coefficients of T, highest power first (Table 3: A, B, C;
+    Table 4: D, E, F, G).  Table 2 prints the root instead: ``omega2`` is the printed
+    :math:`\\omega_k^2`.  ``rho`` are the printed expressions of :math:`-\\rho_k` (in ``w`` =
+    ω_k; the [n; 0] rows take Ψ = 1, i.e. b0 = 1).  Strings are sympy syntax, typed from the
+    paper with its misprints (parsed by :mod:`rootstab_lib.checks.bendrikov1971`).
+
+    Parameters
+    ----------
+    table : int
+        2, 3 or 4.
+    n, m : int
+        The class [n; m].
+    coeffs : tuple of str
+        Printed T coefficients (Tables 3–4).
+    omega2 : str
+        Printed ω_k² (Table 2).
+    rho : tuple of str
+        Printed −ρ_k expressions.
+
+    Examples
+    --------
+    >>> PRINTED_ROWS[(5, 3)].entry_names
+    ('D', 'E', 'F', 'G', 'rho1', 'rho2')
+    """
+
+    table: int
+    n: int
+    m: int
+    coeffs: tuple[str, ...] = ()
+    omega2: str = ""
+    rho: tuple[str, ...] = ()
+
+    @property
+    def entry_names(self) -> tuple[str, ...]:
+        """Record names of the row's entries: the T coefficients (``omega_k2`` for Table 2;
+        A, B, C; D, E, F, G), then ``rho1``, ``rho2``… for the printed −ρ_k."""
+        if self.omega2:
+            head: tuple[str, ...] = ("omega_k2",)
+        else:
+            head = ("D", "E", "F", "G") if self.table == 4 else ("A", "B", "C")
+        return head + tuple(f"rho{k + 1}" for k in range(len(self.rho)))
+
+
+def _row(table: int, cls: str, coeffs: Sequence[str] = (), omega2: str = "",
+         rho: Sequence[str] = ()) -> PrintedRow:
+    n, m = (int(v) for v in cls.split(";"))
+    return PrintedRow(table, n, m, tuple(coeffs), omega2, tuple(rho))
+
+
+#: Tables 2–4, every row as printed (keys (n, m)).
+PRINTED_ROWS: dict[tuple[int, int], PrintedRow] = {(r.n, r.m): r for r in [
+    # Table 2: ω_k² and −ρ_k
+    _row(2, "2;1", omega2="(a2*b0 - a1*b1)/(a0*b0)",
+         rho=["(a2 - a0*w**2)/b1", "a1/b0"]),
+    _row(2, "2;2", omega2="(a1*b2 - a2*b1)/(a1*b0 - a0*b1)",
+         rho=["(a2 - a0*w**2)/(b2 - b0*w**2)", "a1/b1"]),
+    _row(2, "3;0", omega2="a2/a0", rho=["a3 - a1*w**2", "(a3*a0 - a1*a2)/a0"]),
+    _row(2, "3;1", omega2="(a3*b0 - a2*b1)/(a1*b0 - a0*b1)",
+         rho=["(a3 - a1*w**2)/b1", "(a2 - a0*w**2)/b0", "(a1*a2 - a0*a3)/(a1*b0 - a0*b1)"]),
+    _row(2, "4;0", omega2="a3/a1",
+         rho=["a4 - a2*w**2 + a0*w**4", "(a1**2*a4 - a1*a2*a3 + a0*a3**2)/a1**2"]),
+    # Table 3: A x² + B x + C
+    _row(3, "3;2", ["a0*b0", "-a0*b2 + a1*b1 - a2*b0", "a2*b2 - a3*b1"],
+         rho=["(a3 - a1*w**2)/(b2 - b0*w**2)", "(a2 - a0*w**2)/b1"]),
+    _row(3, "3;3", ["a1*b0 - a0*b1", "a0*b3 - a1*b2 + a2*b1 - a3*b0", "a3*b2 - a2*b3"],
+         rho=["(a3 - a1*w**2)/(b3 - b1*w**2)", "(a2 - a0*w**2)/(b2 - b0*w**2)"]),
+    _row(3, "4;1", ["a0*b0", "a1*b1 - a2*b0", "a4*b0 - a3*b1"],
+         rho=["(a4 - a2*w**2 + a0*w**4)/b1", "(a3 - a1*w**2)/b0"]),
+    _row(3, "4;2", ["a0*b1 - a1*b0", "a1*b2 - a2*b1 + a3*b0", "a4*b1 - a3*b2"],
+         rho=["(a4 - a2*w**2 + a0*w**4)/(b2 - b0*w**2)", "(a3 - a1*w**2)/b1"]),
+    _row(3, "5;0", ["a0", "-a2", "a4"], rho=["a5 - a3*w**2 + a1*w**4"]),
+    _row(3, "5;1", ["a1*b0 - a0*b1", "a2*b1 - a3*b0", "a5*b0 - a4*b1"],
+         rho=["(a5 - a3*w**2 + a1*w**4)/b1", "(a4 - a2*w**2 + a0*w**4)/b0"]),
+    _row(3, "6;0", ["a1", "-a3", "a5"], rho=["a6 - a4*w**2 + a2*w**4 - a0*w**6"]),
+    # Table 4: D x³ + E x² + F x + G
+    _row(4, "4;3", ["a0*b0", "a1*b1 - a0*b2 - a2*b0", "a2*b2 + a4*b0 - a1*b3 - a3*b1",
+                    "-a4*b2 + a3*b3"],
+         rho=["(a4 - a2*w**2 + a0*w**4)/(b3 - b1*w**2)", "(a3 - a1*w**2)/(b2 - b0*w**2)"]),
+    _row(4, "4;4", ["a1*b0 - a0*b1", "a0*b3 - a1*b2 + a2*b1 - a3*b0",
+                    "a1*b4 - a2*b3 + a3*b2 - a4*b1", "-a3*b4 + a4*b3"],
+         rho=["(a4 - a2*w**2 + a0*w**4)/(b4 - b2*w**2 + b0*w**4)",
+              "(a3 - a1*w**2)/(b3 - a1*w**2)"]),
+    _row(4, "5;2", ["a0*b0", "-a0*b2 + a1*b1 - a2*b0", "a2*b2 - a3*b1 + a4*b0",
+                    "-a4*b2 + a5*b1"],
+         rho=["(a5 - a3*w**2 + a1*w**4)/(b2 - b0*w**2)", "(a4 - a2*w**2 + a0*w**2)/b1"]),
+    _row(4, "5;3", ["a0*b1 - a1*b0", "a0*b3 + a1*b2 - a2*b1 + a3*b0",
+                    "a2*b3 - a3*b2 + a4*b1 - a5*b0", "a5*b2 - a4*b3"],
+         rho=["(a5 - a3*w**2 + a1*w**4)/(b3 - b1*w**2)",
+              "(a4 - a2*w**2 + a0*w**4)/(b2 - b0*w**2)"]),
+    _row(4, "6;1", ["a0*b0", "a1*b1 - a2*b0", "a3*b1 - a4*b0", "-a6*b6 + a5*b1"],
+         rho=["(a6 - a4*w**2 + a2*w**4 - a0*w**6)/b1", "(a5 - a3*w**2 + a1*w**4)/b0"]),
+    _row(4, "6;2", ["a1*b0 - a0*b1", "-a1*b2 + a2*b1 - a3*b0", "a3*b2 - a4*b1 + a5*b0",
+                    "a6*b1 - a5*b2"],
+         rho=["(a6 - a4*w**2 + a2*w**4 - a0*w**6)/(b2 - b0*w**2)",
+              "(a5 - a3*w**2 + a1*w**4)/b1"]),
+    _row(4, "7;0", ["a0", "-a2", "a4", "-a6"], rho=["a7 - a5*w**2 + a3*w**4 - a1*w**6"]),
+    _row(4, "7;1", ["a1*b0 - a0*b1", "a2*b1 - a3*b0", "a3*b0 - a4*b1", "a7*b0 - a6*b1"],
+         rho=["(a7 - a5*w**2 - a3*w**4 - a1*w**6)/b1",
+              "(a6 - a4*w**2 + a2*w**4 - a0*w**6)/b0"]),
+    _row(4, "8;0", ["a1", "-a3", "a5", "-a7"],
+         rho=["a8 - a6*w**2 + a4*w**4 - a2*w**6 + a0*w**8"]),
+]}
+
+
+#: The wrong entries of Tables 2–4 (row, entry) → erratum.
+_ROW_ERRATA: dict[tuple[tuple[int, int], str], str] = {
+    ((4, 4), "rho2"): "bendrikov-t4-44-rho",
+    ((5, 2), "rho2"): "bendrikov-t4-52-rho",
+    ((5, 3), "E"): "bendrikov-t4-53-E",
+    ((6, 1), "F"): "bendrikov-t4-61-F",
+    ((6, 1), "G"): "bendrikov-t4-61-G",
+    ((7, 1), "F"): "bendrikov-t4-71-F",
+    ((7, 1), "G"): "bendrikov-t4-71-G",
+    ((7, 1), "rho1"): "bendrikov-t4-71-rho",
+}
+
+
+def formula_key(n: int, m: int, entry: str) -> str:
+    """Key of the :data:`FORMULAS` record of one entry of Tables 2–4 (``"table4.5;3.E"``).
+
+    Parameters
+    ----------
+    n, m : int
+        The class of a row of :data:`PRINTED_ROWS`.
+    entry : str
+        One of the row's :attr:`PrintedRow.entry_names`.
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    ValueError
+        If the row or the entry does not exist.
+
+    Examples
+    --------
+    >>> formula_key(5, 3, "E")
+    'table4.5;3.E'
+    """
+    if (n, m) not in PRINTED_ROWS:
+        raise ValueError(f"n, m: class [{n};{m}] is not in Tables 2–4")
+    row = PRINTED_ROWS[(n, m)]
+    if entry not in row.entry_names:
+        raise ValueError(f"entry: must be one of {row.entry_names}, got {entry!r}")
+    return f"table{row.table}.{n};{m}.{entry}"
+
+
+def _row_formulas() -> dict[str, PrintedFormula]:
+    out: dict[str, PrintedFormula] = {}
+    for (n, m), row in PRINTED_ROWS.items():
+        texts = ((row.omega2,) if row.omega2 else row.coeffs) + row.rho
+        for name, text in zip(row.entry_names, texts, strict=True):
+            err = _ROW_ERRATA.get(((n, m), name), "")
+            what = ("−ρ_k" if name.startswith("rho") else
+                    "ω_k²" if name == "omega_k2" else f"coefficient {name} of T")
+            out[formula_key(n, m, name)] = PrintedFormula(
+                formula_key(n, m, name), f"Table {row.table}, row [{n};{m}], {what}",
+                printed=f"`{text}`", expr=text,
+                equals="U_Φ/U_Ψ or V_Φ/V_Ψ (eq. (6))" if name.startswith("rho") else
+                       "λ × the coefficient of the eliminant T = U_Φ V_Ψ − U_Ψ V_Φ",
+                expected="misprint" if err else "verified", erratum=err)
+    return out
+
+
+#: Every printed formula: each entry of Tables 2–4 (keys :func:`formula_key`), eq. (9)'s
+#: general coefficient (``"eq9.c_i"``; sympy text with ``a(k)``, ``b(k)`` the coefficients,
+#: zero for an index out of range) and each row of Table 1 (``"table1.row<n-m>"``).
+FORMULAS: dict[str, PrintedFormula] = {
+    **_row_formulas(),
+    "eq9.c_i": PrintedFormula(
+        "eq9.c_i", "eq. (9)", r"$c_i=(-1)^i\sum_{j=0}^{2i+1}(-1)^j a_{n-j}\,b_{(m+i)-(2i+1)}$",
+        expr="(-1)**i * Sum((-1)**j * a(n - j) * b((m + i) - (2*i + 1)), (j, 0, 2*i + 1))",
+        equals="the coefficient of x^i of T = U_Φ V_Ψ − U_Ψ V_Φ, every class n ≤ 8",
+        expected="misprint", erratum="bendrikov-eq9-ci-index"),
+    **{f"table1.row{k}": PrintedFormula(
+        f"table1.row{k}", f"Table 1, row n − m = {k}",
+        printed=", ".join("—" if v is None else str(v) for v in cells) + f"; f = {f_of_n}; h = {h}",
+        equals="degree of T for each class of the row (f), and h", expected="verified")
+       for k, (cells, f_of_n, h) in TABLE1.items()},
+}
+
 
 ERRATA: list[Erratum] = [
     Erratum(

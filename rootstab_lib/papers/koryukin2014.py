@@ -13,8 +13,9 @@ book (``notebooks/04_three_mass.ipynb``); the mechanism is
   "·10" into "1"); such records carry a note.  Numbers printed with 4 significant digits in a
   long integer (``45620``) are typed in exponent form (``4.562e4``) so that the record keeps
   the printed precision.
-* :data:`PRINTED_FORMULAS` — the printed polynomials (7)–(17) and the example's r1, e2, as
-  sympy-readable strings, compared term by term with our derivation in the notebook and tests.
+* :data:`FORMULAS` — the printed formulas (2)–(16) and the example's r1, e2, one
+  :class:`~rootstab_lib.papers.PrintedFormula` each (sympy-readable text), re-derived by
+  :mod:`rootstab_lib.checks.koryukin2014`.
 * :data:`ERRATA` — the misprints, each with the test that proves it
   (``tests/test_koryukin2014_examples.py``).
 
@@ -28,10 +29,10 @@ True
 
 from __future__ import annotations
 
-from rootstab_lib.papers import Erratum, Printed
+from rootstab_lib.papers import Erratum, Printed, PrintedFormula
 from rootstab_lib.papers import errata_by_key as _errata_by_key
 
-__all__ = ["PRINTED", "PRINTED_FORMULAS", "ERRATA", "errata_by_key", "TEST_FILE"]
+__all__ = ["PRINTED", "FORMULAS", "ERRATA", "errata_by_key", "TEST_FILE"]
 
 TEST_FILE = "tests/test_koryukin2014_examples.py"
 
@@ -147,21 +148,21 @@ if len(PRINTED) != len(_records):  # pragma: no cover - guards against a duplica
     raise RuntimeError("duplicate key in koryukin2014 PRINTED records")
 
 #: The printed formulas, as typed from the paper (sympy syntax; symbols x, q, z, t, X, a, b,
-#: K0..K8, C0..C8, p0..p4, n1).
-PRINTED_FORMULAS: dict[str, str] = {
-    "b": "p0*p1 + p0*p2 + p2*p4 + p3*p1 + p3*p4 + p2*p1",
-    "a": "p0 + p1 + p2 + p3 + p4",
-    "f": ("s**9 + c2*s**8 + (a + c1)*s**7 + (a*c2 + c0)*s**6 + (b + a*c1)*s**5"
+#: K0..K8, C0..C8, p0..p4, n1, s, T).
+_FORMULA_TEXT: dict[str, str] = {
+    "plant_b": "p0*p1 + p0*p2 + p2*p4 + p3*p1 + p3*p4 + p2*p1",
+    "plant_a": "p0 + p1 + p2 + p3 + p4",
+    "eq5_f": ("s**9 + c2*s**8 + (a + c1)*s**7 + (a*c2 + c0)*s**6 + (b + a*c1)*s**5"
           " + (b*c2 + a*c0)*s**4 + (p2*p0*n1*b3 + p0*p2*p1 + b*c1)*s**3"
           " + (p2*p0*n1*b2 + p0*p2*p1*c2 + b*c0)*s**2 + (p0*p2*p1*c1 + p2*p0*n1*b1)*s"
           " + p0*p2*p1*c0 + p2*p0*n1*b0"),
-    "b0": "(a*K8*p0*p1*p2 - K6*p0*p1*p2 + K0)/(n1*p0*p2)",
-    "b1": "(a*p0*p1*p2 - K7*p0*p1*p2 + K1)/(n1*p0*p2)",
-    "b2": "(-K8*p0*p1*p2 + a*b*K8 - b*K6 + K2)/(n1*p0*p2)",
-    "b3": "(-p0*p1*p2 + a*b - b*K7 + K3)/(n1*p0*p2)",
-    "c0": "-a*K8 + K6",
-    "c1": "-a + K7",
-    "c2": "K8",
+    "eq5_b0": "(a*K8*p0*p1*p2 - K6*p0*p1*p2 + K0)/(n1*p0*p2)",
+    "eq5_b1": "(a*p0*p1*p2 - K7*p0*p1*p2 + K1)/(n1*p0*p2)",
+    "eq5_b2": "(-K8*p0*p1*p2 + a*b*K8 - b*K6 + K2)/(n1*p0*p2)",
+    "eq5_b3": "(-p0*p1*p2 + a*b - b*K7 + K3)/(n1*p0*p2)",
+    "eq5_c0": "-a*K8 + K6",
+    "eq5_c1": "-a + K7",
+    "eq5_c2": "K8",
     "link1": "a**2 - b - a*K7 + K5",
     "link2": "(a**2 - b)*K8 - a*K6 + K4",
     # the intermediate normalised links as printed (the first has lost a minus sign)
@@ -199,6 +200,32 @@ PRINTED_FORMULAS: dict[str, str] = {
            " + (22272*t - 26368)*X**4 + (11328*t - 5056)*X**3 + (1200*t**2 + 992*t - 464)*X**2"
            " + (-162*t**2 + 156*t - 34)*X + 9*t**3 - 15*t**2 + 7*t - 1"),
 }
+
+#: Where each formula is printed.
+_WHERE: dict[str, str] = {
+    "plant_b": "(2), b", "plant_a": "(2), a", "eq5_f": "(4), f(s)",
+    **{f"eq5_{k}": f"(5), {k}" for k in ("b0", "b1", "b2", "b3", "c0", "c1", "c2")},
+    "link1": "(5), first link", "link2": "(5), second link",
+    "link1_normalised_printed": "text before (6), first normalised link",
+    "link2_normalised_printed": "text before (6), second normalised link",
+    "link1_6": "(6), first link", "link2_6": "(6), second link",
+    "eq7": "(7)", "eq8": "(8)", "eq9": "(9)", "eq10": "(10)", "eq11": "(11)",
+    "eq12_lhs": "(12), left side", "eq12_rhs": "(12), right side", "h1": "(12), h1",
+    "g1": "(12), g1", "eq14_x": "(14), in x", "eq14": "(14), in X", "eq15": "(15)",
+    "eq16": "(16)", "r1": "example, item 4.1", "e_factor": "example, item 4.2, factor",
+    "e2": "example, item 4.2, e2",
+}
+
+#: The printed formulas known to be wrong, with their errata.
+_MISPRINTS: dict[str, str] = {"link1_normalised_printed": "koryukin-links-normalised-sign"}
+
+#: Every printed formula of (2)–(17) and items 4.1–4.2, one
+#: :class:`~rootstab_lib.papers.PrintedFormula` each (``expr``: sympy text as typed).
+FORMULAS: dict[str, PrintedFormula] = {
+    k: PrintedFormula(k, _WHERE[k], printed=f"`{v}`", expr=v,
+                      expected="misprint" if k in _MISPRINTS else "verified",
+                      erratum=_MISPRINTS.get(k, ""))
+    for k, v in _FORMULA_TEXT.items()}
 
 ERRATA: list[Erratum] = [
     Erratum(
