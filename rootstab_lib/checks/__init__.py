@@ -38,6 +38,7 @@ from __future__ import annotations
 import functools
 import importlib
 import math
+import re
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -65,6 +66,9 @@ __all__ = [
 ]
 
 Record = Printed | PrintedFormula
+
+#: Function names a printed ``expr`` may use besides the given symbols.
+_SYMPY_NAMES = frozenset({"Sum", "Matrix", "exp", "log"})
 
 
 @dataclass(frozen=True)
@@ -399,12 +403,15 @@ def parse(rec: PrintedFormula, symbols: Mapping[str, Any]) -> Any:
         raise TypeError(f"rec: must be a PrintedFormula, got {type(rec).__name__}")
     if not rec.expr:
         raise ValueError(f"rec: formula {rec.key!r} has no expr text")
+    if not isinstance(symbols, Mapping):
+        raise TypeError(f"symbols: must be a mapping name -> sympy object, got "
+                        f"{type(symbols).__name__}")
     loc = {"Rational": sp.Rational, "sqrt": sp.sqrt, "sin": sp.sin, "cos": sp.cos,
-           "tan": sp.tan, "atan": sp.atan, "pi": sp.pi, **dict(symbols)}
-    # the names the text uses, before substitution (plain symbols for every name)
-    names = {str(v) for v in sp.sympify(rec.expr, locals={k: v for k, v in loc.items()
-                                                          if k not in symbols}).free_symbols}
-    unknown = names - set(loc)
+           "tan": sp.tan, "atan": sp.atan, "pi": sp.pi, "Sum": sp.Sum, "Matrix": sp.Matrix,
+           "exp": sp.exp, "log": sp.log, **dict(symbols)}
+    # every identifier of the text must be given (or be one of the functions above)
+    names = set(re.findall(r"[A-Za-z_][A-Za-z_0-9]*", rec.expr))
+    unknown = names - set(loc) - _SYMPY_NAMES
     if unknown:
         raise ValueError(f"symbols: no symbol given for {sorted(unknown)} in {rec.key!r}")
     return sp.sympify(rec.expr, locals=loc)

@@ -8,6 +8,10 @@ the mechanism is :mod:`rootstab_lib.models.balancing_robot`.
   gain sets, the claimed range of α), one :class:`~rootstab_lib.papers.Printed` record each.
   §7 does not say which g it uses; all records are computed with g = 9.8 m/s², the only one of
   9.8, 9.80665, 9.807, 9.81 that reproduces every printed digit.
+* :data:`DERIVATION_TEXT` — the printed formulas of §1 ((1.1)–(1.5), with the abbreviations
+  (1.3)), OCR damage repaired, as sympy text in the paper's notation; :data:`FORMULAS` — one
+  :class:`~rootstab_lib.papers.PrintedFormula` per printed formula and design step of §§1–6,
+  re-derived by :mod:`rootstab_lib.checks.golubev2003`.
 * :data:`ERRATA` — the misprints and errors, each with the test that proves it
   (``tests/test_golubev2003_examples.py``).  The first three are damage done by the OCR of the
   transcription (κ printed as k, lost dots, ū printed as y), recorded so the reader of the
@@ -23,11 +27,11 @@ True
 
 from __future__ import annotations
 
-from rootstab_lib.papers import Erratum, Printed
+from rootstab_lib.papers import Erratum, Printed, PrintedFormula
 from rootstab_lib.papers import errata_by_key as _errata_by_key
 
-__all__ = ["PRINTED", "ERRATA", "errata_by_key", "TEST_FILE", "G_PRINTED_DIGITS",
-           "POLES_SET1_BAR", "POLES_SET2"]
+__all__ = ["PRINTED", "FORMULAS", "DERIVATION_TEXT", "ERRATA", "errata_by_key", "TEST_FILE",
+           "G_PRINTED_DIGITS", "POLES_SET1_BAR", "POLES_SET2"]
 
 TEST_FILE = "tests/test_golubev2003_examples.py"
 
@@ -67,6 +71,115 @@ PRINTED: dict[str, Printed] = {
     "set2_k4": Printed(_S7 + " set 2", "k4 (V·s/rad)", "0.53"),
     "set2_k5": Printed(_S7 + " set 2", "k5 (V·s/rad)", "-0.95"),
 }
+
+#: §1 as printed (reconstructed: κ for the OCR's k): name → sympy text.  Names: the parameters
+#: R, m0, J_0, l, m, J_m, J_u, gamma, a, M, J, g; the coordinates alpha, beta (and varphi),
+#: their rates alpha_d, beta_d, varphi_d and accelerations alpha_dd, beta_dd, varphi_dd; the
+#: motor torque Q; and the names defined earlier in this table (zc, b, c, e, d, kappa, A_aa…).
+DERIVATION_TEXT: dict[str, str] = {
+    "zc": "(a*M + l*m)/(M + m)",
+    "b": "R*(M + m)*(R + zc)",
+    "c": "(M + m)*R**2",
+    "e": "J_0 + m0*R**2",
+    "d": "M*a**2 + m*l**2 + J + J_m + J_u + e",
+    "kappa": "R*(M + m)*(2*R + zc)",
+    "A_aa": "2*b*(1 + cos(alpha)) + c*(beta**2 + 2*beta*sin(alpha)) + d",
+    "A_bb": "2*c*(1 + cos(alpha)) + e",
+    "A_ab": "kappa*(1 + cos(alpha)) + c*beta*sin(alpha) + e",
+    "a_pp": "J_m + gamma**2*J_u",
+    "a_ap": "J_m + gamma*J_u",
+    "y0": "-R*(alpha + sin(alpha) - beta*(1 + cos(alpha)))",
+    "z0": "R*(1 + cos(alpha) + beta*sin(alpha))",
+    "y_b": "y0 - l*sin(alpha)",
+    "z_b": "z0 + l*cos(alpha)",
+    "T": ("(A_aa*alpha_d**2 + A_bb*beta_d**2 + a_pp*varphi_d**2 - 2*A_ab*alpha_d*beta_d"
+          " + 2*a_ap*alpha_d*varphi_d)/2"),
+    "U": "-(g/R)*(b*cos(alpha) + c*(1 + beta*sin(alpha)))",
+    "I": "b*sin(alpha) - c*beta*cos(alpha)",
+    "eq1.5_1": ("A_aa*alpha_dd - A_ab*beta_dd - (-a_ap*varphi_dd + I*(alpha_d**2 + g/R)"
+                " - 2*c*(beta + sin(alpha))*alpha_d*beta_d)"),
+    "eq1.5_2": ("-A_ab*alpha_dd + A_bb*beta_dd - ((c*beta - I)*alpha_d**2"
+                " + 2*c*alpha_d*beta_d*sin(alpha) - g*c/R*sin(alpha))"),
+    "eq1.5_3": "a_ap*alpha_dd + a_pp*varphi_dd - Q",
+}
+
+#: Derivation steps of §1 checked against :data:`DERIVATION_TEXT` (key → (where, what)).
+_DERIVATION_STEPS: dict[str, tuple[str, str]] = {
+    "(1.1) y0": ("(1.1)", "y0 (board point O')"),
+    "(1.1) z0": ("(1.1)", "z0 (board point O')"),
+    "(1.1) y_b, z_b": ("(1.1)", "y_b, z_b (flywheel centre B)"),
+    "rolling: board on cylinder": ("§1", "the board rolls on the cylinder without slipping"),
+    "rolling: cylinder on floor": ("§1", "the cylinder rolls on the floor without slipping"),
+    "(1.2)-(1.3) T": ("(1.2)–(1.3)", "kinetic energy T with a'_αα, a'_ββ, a'_αβ, a_φφ, a_αφ"),
+    "(1.4) U": ("(1.4)", "force function U (up to the constant −g m0 R)"),
+    "(1.5) eq. 1": ("(1.5)", "first Lagrange equation"),
+    "(1.5) eq. 2": ("(1.5)", "second Lagrange equation"),
+    "(1.5) eq. 3": ("(1.5)", "third Lagrange equation"),
+}
+
+#: The abbreviations (1.2)–(1.3): definitions, checked through T (1.2)–(1.3).
+_ABBREVIATIONS = ("zc", "b", "c", "e", "d", "kappa", "A_aa", "A_bb", "A_ab", "a_pp", "a_ap")
+
+#: The design steps of §§1–6 re-derived by :func:`rootstab_lib.checks.golubev2003.design_residuals`
+#: (each printed formula, OCR damage repaired, is the one named by the key).
+_DESIGN_STEPS: tuple[str, ...] = (
+    "(2.2) a_aa", "(2.2) a_ab", "(2.2) a_bb", "(2.2) a_ab = 2 kappa + e", "(2.1) forces, eq. 1",
+    "(2.1) forces, eq. 2", "(2.1) no linear velocity terms", "§2 Delta",
+    "§2 Delta0 = det of the kinetic matrix", "§2 Delta0 quadratic in gamma",
+    "§2 discriminant = 4 x printed D", "(2.3)", "(2.4) alpha_dd", "(2.4) beta_dd",
+    "(3.1) row 5 (phi_dd)", "(3.1) det U", "(3.1) b3 a41 - b4 a31",
+    *(f"(3.5)-(3.6) a{i}" for i in range(1, 6)),
+    *(f"(3.7)-(3.8) a{i} with kappa of (3.7)" for i in range(1, 6)),
+    *(f"(3.10) a{i}" for i in range(1, 6)),
+    "(4.2)", "§4 B - A d10", "§4 k3 = k4 = 0 combination", "(4.6) d45 ∝ z'_c - bar z'_c",
+    "(4.8) chi", "(5.1)", "§5 char. eq. of (5.1) = (2.3)/a_phi_phi", "§5 eigenvector, eq. 2",
+    "§5 eigenvector, eq. 1 ∝ (2.3)", "§5 (5.4): input of eta = v^T K2 q is mu a_bb",
+    "(6.3) exact = -tan(alpha - atan delta2)", "(6.3) first order", "(6.4)", "(1.6)", "(1.8)",
+    "(1.9) solves (1.8)", "(1.10)", "f(gamma): f' = 0 <=> gamma^2 + 2 j gamma - j = 0",
+    "f(gamma): f(gamma1) = 1/(2 gamma1)", "f(gamma): f(gamma2) = 1/(2 gamma2)",
+)
+
+
+def _where(step: str) -> str:
+    if step.startswith("("):
+        return step[:step.index(")") + 1]
+    if step.startswith("f(gamma)"):
+        return "§1, f(γ)"
+    return step.split(" ", 1)[0]
+
+
+#: Every printed formula of §§1–6: the derivation steps (1.1)–(1.5), the abbreviations
+#: (``"(1.3) b"``…), the design steps, and the printed formulas known to be wrong.
+FORMULAS: dict[str, PrintedFormula] = {
+    **{k: PrintedFormula(k, w, printed=what, equals="the sympy derivation from the rolling "
+                         "constraints (derived − printed = 0)")
+       for k, (w, what) in _DERIVATION_STEPS.items()},
+    **{f"(1.3) {n}": PrintedFormula(f"(1.3) {n}", "(1.2)–(1.3)", printed=f"`{n} = "
+                                    f"{DERIVATION_TEXT[n]}`", expr=DERIVATION_TEXT[n],
+                                    equals="a definition, checked through T (1.2)–(1.3)")
+       for n in _ABBREVIATIONS},
+    **{k: PrintedFormula(k, _where(k), printed=k, equals="re-derived with sympy "
+                         "(derived − printed = 0)") for k in _DESIGN_STEPS},
+    "1-special-1-printed": PrintedFormula(
+        "1-special-1-printed", "§1, special motion 1°",
+        printed=r"$\ddot\beta = gc\sin\alpha/(Ra'_{\beta\beta})$",
+        expr="g*c*sin(alpha)/(R*A_bb)",
+        equals="β̈ from the second equation (1.5) at constant tilt, α̇ = β̇ = 0",
+        expected="misprint", erratum="golubev-1deg-sign"),
+    "6.2-printed": PrintedFormula(
+        "6.2-printed", "(6.2)", printed=r"$y_n'' = k[y_n + \delta_3h + \delta_2z_n]$, "
+        r"$z_n'' = k[-\delta_2y_n - \delta_1h + z_n]$",
+        expr="Matrix([y + delta3*h + delta2*z, -delta2*y - delta1*h + z])",
+        equals="the image Ω(−h, y, z)ᵀ of the rotated camera, divided by k",
+        expected="misprint", erratum="golubev-6-2-rotation"),
+    "6.3-printed": PrintedFormula(
+        "6.3-printed", "(6.3)",
+        printed=r"$\approx -\operatorname{tg}\alpha + \delta_2(1-\operatorname{tg}\alpha)$",
+        expr="-tan(alpha) + delta2*(1 - tan(alpha))",
+        equals="the first-order expansion in δ2 of (−sin α + δ2 cos α)/(cos α + δ2 sin α)",
+        expected="misprint", erratum="golubev-6-3-expansion"),
+}
+
 
 _T = TEST_FILE + "::"
 
