@@ -20,6 +20,7 @@ import numpy as np
 import plotly.io as pio
 
 from rootstab_lib.models import bendrikov1971 as M
+from rootstab_lib.papers.bendrikov1971 import PRINTED_ROWS
 from rootstab_lib.widgets import figure, safe_compute
 
 TARGET_MS = 100.0
@@ -47,7 +48,7 @@ def main() -> int:
                                              [{"system": "ex41", "rho": float(r)}
                                               for r in np.linspace(-100, 3000, 41)]),
         "table_checker_frame (class menu)": (M.table_checker_frame,
-                                             [{"cls": f"{k[0]};{k[1]}"} for k in M.PRINTED_ROWS]),
+                                             [{"cls": f"{k[0]};{k[1]}"} for k in PRINTED_ROWS]),
     }
     worst = 0.0
     print(f"{'widget':36s} {'median ms':>10s} {'max ms':>8s}  (target median ≤ {TARGET_MS:g} ms)")

@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
+from rootstab_lib.checks import bendrikov1971 as C
 from rootstab_lib.models import bendrikov1971 as M
 from rootstab_lib.papers import assert_printed, compare
 from rootstab_lib.papers import bendrikov1971 as B
@@ -107,21 +108,21 @@ def test_bendrikov_eq9_ci_misprint() -> None:
             # beyond the degree f the corrected formula gives zero (coefficients out of range)
             assert M.corrected_ci(n, m, len(lib)) == 0
     wrong = {(n, m) for n in range(1, 9) for m in range(0, n + 1)
-             if any(sp.expand(M.printed_ci(n, m, i) - c) != 0
+             if any(sp.expand(C.printed_ci(n, m, i) - c) != 0
                     for i, c in enumerate(critical_frequency_coefficients(n, m)))}
     # the printed formula fails for every one of the 44 classes with n ≤ 8 (for m = 0 its b
     # index is always negative, so it gives T ≡ 0)
     assert len(wrong) == 44
-    assert all(M.printed_ci(n, 0, i) == 0 for n in range(1, 9) for i in range(4))
+    assert all(C.printed_ci(n, 0, i) == 0 for n in range(1, 9) for i in range(4))
     a, b = M.coefficient_symbols(2, 1)
-    assert M.printed_ci(2, 1, 0) == sp.expand((a[2] - a[1]) * b[0])
+    assert C.printed_ci(2, 1, 0) == sp.expand((a[2] - a[1]) * b[0])
 
 
 def test_bendrikov_table1() -> None:
     """Table 1 regenerated: every printed f (and h for [n; 0]), the f(n) and h columns; g = m."""
-    cells = M.check_table1()
+    cells = C.check_table1()
     assert len(cells) == 103 + 2 * 13
-    bad = [c for c in cells if not c["ok"]]
+    bad = [c for c in cells if not c.ok]
     assert bad == []
     for n in range(1, 20):
         for m in range(0, min(n, 7) + 1):
@@ -142,23 +143,23 @@ def test_bendrikov_table1() -> None:
     assert degs.count(4) == 11 and degs.count(5) == 13
     # "five classes with n + m = 3 or 4 have a first-degree T" (Table 2)
     assert sorted(c for c, d in zip(classes, degs, strict=True) if d == 1) == sorted(
-        k for k, r in M.PRINTED_ROWS.items() if r.table == 2)
+        k for k, r in B.PRINTED_ROWS.items() if r.table == 2)
 
 
 def test_bendrikov_table2_rows() -> None:
     """Table 2: all five rows right (ω_k² and the three kinds of −ρ_k expression)."""
-    for key, row in M.PRINTED_ROWS.items():
+    for key, row in B.PRINTED_ROWS.items():
         if row.table == 2:
-            rc = M.check_row(*key)
+            rc = C.check_row(*key)
             assert rc.ok, (key, rc.wrong)
 
 
 def test_bendrikov_table3_rows() -> None:
     """Table 3: all seven rows right; the row factors (normalisations) as stated."""
     factors = {}
-    for key, row in M.PRINTED_ROWS.items():
+    for key, row in B.PRINTED_ROWS.items():
         if row.table == 3:
-            rc = M.check_row(*key)
+            rc = C.check_row(*key)
             assert rc.ok, (key, rc.wrong)
             factors[key] = rc.factor
     # [n; 0] rows are printed for Ψ = 1 (b0 = 1): factor −1/b0 there
@@ -168,7 +169,7 @@ def test_bendrikov_table3_rows() -> None:
 
 def test_bendrikov_table4_wrong_entries() -> None:
     """Table 4: exactly the misprinted entries are flagged; the other 5 rows are right."""
-    wrong = {key: M.check_row(*key).wrong for key, r in M.PRINTED_ROWS.items() if r.table == 4}
+    wrong = {key: C.check_row(*key).wrong for key, r in B.PRINTED_ROWS.items() if r.table == 4}
     assert wrong == {(4, 3): [], (4, 4): ["−ρ_k (2)"], (5, 2): ["−ρ_k (2)"], (5, 3): ["E"],
                      (6, 1): ["F", "G"], (6, 2): [], (7, 0): [], (7, 1): ["F", "G", "−ρ_k (1)"],
                      (8, 0): []}
@@ -179,18 +180,18 @@ def test_bendrikov_table4_row_misprints_give_false_crossings() -> None:
     and G) gives a "critical frequency" at which no root of F is on the imaginary axis, while
     every root of the derived T is a genuine crossing (nearest root at jω to 1e-9)."""
     for key in [(5, 3), (6, 1), (7, 1)]:
-        phi, psi = M.COUNTEREXAMPLES[key]
-        res = M.false_crossings(*key, phi, psi)
-        assert res["checks"], key
-        assert all(d > 1e-3 for _, _, d in res["checks"]), key
-        assert res["derived_x"]
-        for x in res["derived_x"]:
+        phi, psi = C.COUNTEREXAMPLES[key]
+        res = C.false_crossings(*key, phi, psi)
+        assert res.checks, key
+        assert all(d > 1e-3 for _, _, d in res.checks), key
+        assert res.derived_x
+        for x in res.derived_x:
             w = math.sqrt(x)
-            _, d = M._axis_distance(phi, psi, w)
+            _, d = C.axis_distance(phi, psi, w)
             assert d < 1e-9, (key, x, d)
         # and no printed root coincides with a derived one
-        for xp in res["printed_x"]:
-            assert all(abs(xp - xd) > 1e-6 for xd in res["derived_x"])
+        for xp in res.printed_x:
+            assert all(abs(xp - xd) > 1e-6 for xd in res.derived_x)
 
 
 def test_bendrikov_table4_rho_misprints() -> None:
@@ -199,13 +200,13 @@ def test_bendrikov_table4_rho_misprints() -> None:
     other fraction gives the true ρ_k (root at jω_k to 1e-9)."""
     expect_wrong = {(4, 4): 1, (5, 2): 1, (7, 1): 0}
     for key, bad in expect_wrong.items():
-        phi, psi = M.COUNTEREXAMPLES[key]
-        checks = M.rho_formula_check(*key, phi, psi)
+        phi, psi = C.COUNTEREXAMPLES[key]
+        checks = C.rho_formula_check(*key, phi, psi)
         assert checks
         for c in checks:
-            assert c["distance"][bad] > 1e-3
-            assert c["distance"][1 - bad] < 1e-9
-            assert c["printed_rho"][1 - bad] == pytest.approx(c["rho"], rel=1e-9)
+            assert c.distance[bad] > 1e-3
+            assert c.distance[1 - bad] < 1e-9
+            assert c.printed_rho[1 - bad] == pytest.approx(c.rho, rel=1e-9)
 
 
 # ------------------------------------------------------------------------------ examples
@@ -314,7 +315,7 @@ def test_bendrikov_12_0_critical_points() -> None:
     assert _axis_gap("ex12_0", pts[2].rho, pts[2].omega) < 1e-9
     # the printed ω_k5 = 19.976 is not a crossing: T(19.976²) ≠ 0 by far more than round-off
     w5 = float(B.PRINTED["ex12_0.omega_k5"].decimal)
-    _, d5 = M._axis_distance(list(M.SYSTEMS["ex12_0"].phi), [1], w5)
+    _, d5 = C.axis_distance(list(M.SYSTEMS["ex12_0"].phi), [1], w5)
     assert d5 > 1e-5
     # signs alternate: ρ > 0 for the 1st, 3rd, 5th crossing (negative feedback)
     assert [pt.rho > 0 for pt in pts] == [True, False, True, False, True]
@@ -399,10 +400,10 @@ def test_bendrikov_3_2_double_crossing() -> None:
     assert t == [1, sp.Rational(-178, 25), sp.Rational(3696, 625)]
     assert sp.Rational(3696, 625) == sp.Rational(59136, 10000)
     # the printed T equals Table 3's row [3;2] evaluated on the system, times −1
-    row = M.evaluate_row(3, 2, s.phi, s.psi)
+    row = C.evaluate_row(3, 2, s.phi, s.psi)
     assert [sp.nsimplify(c) for c in row] == [-c for c in rl.critical_frequency_polynomial()]
-    assert M.PRINTED_ROWS[(3, 2)].table == 3 and (3, 2) not in {
-        k for k, r in M.PRINTED_ROWS.items() if r.table == 2}
+    assert B.PRINTED_ROWS[(3, 2)].table == 3 and (3, 2) not in {
+        k for k, r in B.PRINTED_ROWS.items() if r.table == 2}
     pts = rl.critical_points()
     assert [pt.omega_exact ** 2 for pt in pts] == [0, sp.Rational(24, 25), sp.Rational(154, 25)]
     assert [pt.rho_exact for pt in pts] == [sp.Rational(13, 85), sp.Rational(1, 10),
@@ -418,7 +419,7 @@ def test_bendrikov_3_2_double_crossing() -> None:
     bad_c = float(B.PRINTED["ex32.T_C"].decimal)
     for x_bad in np.roots([1.0, float(t[1]), bad_c]).real:
         # ≥ 1e-4 relative (the misprint moves ω_k2 by ~0.1 %); round-off would give ~1e-15
-        assert _axis_gap("ex32", M._axis_distance(s.phi, s.psi, math.sqrt(x_bad))[0],
+        assert _axis_gap("ex32", C.axis_distance(s.phi, s.psi, math.sqrt(x_bad))[0],
                          math.sqrt(x_bad)) > 1e-4
     assert count_rhp_roots(_F("ex32", Fraction(12, 100))) == 3
     _check_intervals_by_scan("ex32", [(34 / 15, math.inf)], -2, 8, n=1000)

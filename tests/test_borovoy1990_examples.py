@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
+from rootstab_lib.checks import CheckResult, check_paper, parse
 from rootstab_lib.models import manipulator as M
 from rootstab_lib.models.manipulator import (
     Plant,
@@ -36,22 +37,18 @@ PLANTS = [Plant(2, 1, 1, 1, 1), Plant.dimensionless(0.5, 1.0), Plant(1, 0.9, 0.1
 
 
 @pytest.fixture(scope="module")
-def checks() -> dict[str, B.Check]:
-    return {c.record.key: c for c in B.verify_formulas()}
+def checks() -> dict[str, CheckResult]:
+    """The registry's results for every Borovoy formula record (each asserted in
+    tests/test_checks.py), keyed by the record key."""
+    return {r.key.split("/", 1)[1]: r for r in check_paper("borovoy1990")}
 
 
 # ------------------------------------------------------------------ the formula table
-@pytest.mark.parametrize("key", list(B.FORMULAS))
-def test_borovoy_formula_verdict(checks: dict, key: str) -> None:
-    c = checks[key]
-    assert c.ok, f"{key}: expected {c.record.verdict}, computed {c.verdict} ({c.detail})"
-
-
 def test_borovoy_errata_are_referenced_and_unique() -> None:
     keys = [e.key for e in B.ERRATA]
     assert len(keys) == len(set(keys)) >= 9
     for rec in B.FORMULAS.values():
-        if rec.verdict == "misprint":
+        if rec.expected == "misprint":
             assert rec.erratum in keys
     assert B.PRINTED == {}
 
@@ -194,7 +191,9 @@ def test_borovoy_section7_threshold_L2_misprint(checks: dict) -> None:
     pl = Plant(2, 1, 1, 1, 1)
     L2 = thresholds(pl)["L2"]
     assert L2 == Fraction(1, 3)
-    assert B.L2_PRINTED(Fraction(2), Fraction(1), Fraction(1), Fraction(1)) == Fraction(1, 4)
+    J1, J2, sig, tau = sp.symbols("J1 J2 sigma tau")
+    L2_printed = parse(B.FORMULAS["7-L2"], {"J1": J1, "J2": J2, "sigma": sig, "tau": tau})
+    assert L2_printed.subs({J1: 2, J2: 1, sig: 1, tau: 1}) == sp.Rational(1, 4)
     s = slopes(pl, float(L2))
     assert float(s["l1"]) == pytest.approx(float(s["l2"]), rel=1e-14)
     s = slopes(pl, 0.25)

@@ -15,6 +15,7 @@ import pytest
 import sympy as sp
 
 from rootstab_lib import placement
+from rootstab_lib.checks import golubev2003 as gc
 from rootstab_lib.models import balancing_robot as br
 from rootstab_lib.papers import assert_printed, compare
 from rootstab_lib.papers import golubev2003 as gp
@@ -175,10 +176,10 @@ def test_golubev_eq_5_14_coefficients_corrected():
 
 
 def test_golubev_eq_1_5_derivation_residuals_zero():
-    r = br.derivation_residuals()
+    r = gc.derivation_residuals()
     assert all(v == 0 for v in r.values())
     assert P.kappa == pytest.approx(P.b + P.c, rel=1e-14)
-    d = br.design_residuals()
+    d = gc.design_residuals()
     for key in ("(1.6)", "(1.8)", "(1.9) solves (1.8)", "(1.10)", "(4.2)"):
         assert d[key] == 0
 
@@ -192,11 +193,11 @@ def test_golubev_eq_3_1_state_is_phi_dot():
     A0, _ = br.linear_model(P.replace(c2=0.0), "voltage")
     assert np.allclose(A0[:, 4], 0)
     np.testing.assert_allclose(A[:, 4] / P.c2, -B[:, 0] / P.c1, rtol=1e-12)
-    assert br.design_residuals()["(3.1) row 5 (phi_dd)"] == 0
+    assert gc.design_residuals()["(3.1) row 5 (phi_dd)"] == 0
 
 
 def test_golubev_eq_4_2_identity():
-    assert br.design_residuals()["(4.2)"] == 0
+    assert gc.design_residuals()["(4.2)"] == 0
     co = br.coefficients(P)
     rng = np.random.default_rng(1)
     Au, Bu = br.linear_model(P, "voltage")
@@ -241,7 +242,7 @@ def test_golubev_maneuver_1_10_against_full_equation():
 
 
 def test_golubev_discriminant_D():
-    assert br.design_residuals()["§2 discriminant = 4 x printed D"] == 0
+    assert gc.design_residuals()["§2 discriminant = 4 x printed D"] == 0
     # with numbers: the printed D is a quarter of the discriminant of Delta0(gamma)
     co = br.coefficients(P)
     Dq, Jm, Ju, abb = P.Delta, P.J_m, P.J_u, P.a_bb
@@ -340,7 +341,7 @@ def test_golubev_eq_6_2_camera_rotation():
 
 
 def test_golubev_eq_6_3_camera_ratio():
-    d = br.design_residuals()
+    d = gc.design_residuals()
     assert d["(6.3) exact = -tan(alpha - atan delta2)"] == 0
     assert d["(6.3) first order"] == 0
     al, dl = 0.5, 1e-3
@@ -353,7 +354,7 @@ def test_golubev_eq_6_3_camera_ratio():
 
 
 def test_golubev_eq_6_4():
-    assert br.design_residuals()["(6.4)"] == 0
+    assert gc.design_residuals()["(6.4)"] == 0
 
 
 def test_golubev_eq_6_5_flywheel_offset():

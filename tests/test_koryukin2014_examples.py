@@ -17,9 +17,10 @@ import pytest
 import sympy as sp
 
 from rootstab_lib.abscissa import abscissa
+from rootstab_lib.checks import parse
 from rootstab_lib.models import three_mass as tm
 from rootstab_lib.papers import assert_printed, compare
-from rootstab_lib.papers.koryukin2014 import ERRATA, PRINTED, PRINTED_FORMULAS, errata_by_key
+from rootstab_lib.papers.koryukin2014 import ERRATA, FORMULAS, PRINTED, errata_by_key
 
 
 @pytest.fixture(scope="module")
@@ -35,8 +36,8 @@ def der() -> dict:
 def _formula(name: str, **extra: sp.Symbol) -> sp.Expr:
     d = tm.quadruple_pair_derivation()
     _, x, q, z, t, X = d["symbols"]
-    loc = {"x": x, "q": q, "z": z, "t": t, "X": X, "Rational": sp.Rational, **extra}
-    return sp.sympify(PRINTED_FORMULAS[name], locals=loc)
+    loc = {"x": x, "q": q, "z": z, "t": t, "X": X, **extra}
+    return parse(FORMULAS[name], loc)
 
 
 # ------------------------------------------------------------------ plant and formulas (5)
@@ -47,8 +48,8 @@ def test_koryukin_plant_transfer_function_eq_1_to_3() -> None:
     s = sym["s"]
     P = sym["p"]
     sub = sym["p_of_mk"]
-    a_p = sp.sympify(PRINTED_FORMULAS["a"], locals={f"p{i}": P[i] for i in range(5)})
-    b_p = sp.sympify(PRINTED_FORMULAS["b"], locals={f"p{i}": P[i] for i in range(5)})
+    a_p = parse(FORMULAS["plant_a"], {f"p{i}": P[i] for i in range(5)})
+    b_p = parse(FORMULAS["plant_b"], {f"p{i}": P[i] for i in range(5)})
     n1 = 1 / sym["masses"][0]
     D_printed = s**6 + a_p * s**4 + b_p * s**2 + P[0] * P[2] * P[1]
     G_printed = (P[2] * P[0] * n1 / D_printed).subs(sub)
@@ -75,14 +76,13 @@ def test_koryukin_closed_loop_polynomial_and_formulas_5() -> None:
     loc = {str(v): v for v in (*sym["p"], *sym["b_coeffs"], *sym["c_coeffs"], *sym["K_sym"],
                                sym["a_sym"], sym["b_sym"], sym["n1"], sym["s"])}
     loc.update(a=sym["a_sym"], b=sym["b_sym"])
-    f_printed = sp.sympify(PRINTED_FORMULAS["f"], locals=loc)
+    f_printed = parse(FORMULAS["eq5_f"], loc)
     assert sp.expand(f_printed - sym["f"]) == 0
     for name in ("b0", "b1", "b2", "b3", "c0", "c1", "c2"):
         var = loc[name]
-        assert sp.simplify(sym["controller"][var] - sp.sympify(PRINTED_FORMULAS[name],
-                                                                locals=loc)) == 0, name
-    links = [sp.sympify(PRINTED_FORMULAS["link1"], locals=loc),
-             sp.sympify(PRINTED_FORMULAS["link2"], locals=loc)]
+        assert sp.simplify(sym["controller"][var] - parse(FORMULAS[f"eq5_{name}"], loc)) == 0, \
+            name
+    links = [parse(FORMULAS["link1"], loc), parse(FORMULAS["link2"], loc)]
     for mine, printed in zip(sym["links"], links, strict=True):
         assert sp.simplify(mine + printed) == 0 or sp.simplify(mine - printed) == 0
 
@@ -115,8 +115,8 @@ def test_koryukin_normalised_links_erratum() -> None:
     a, b = sym["a_sym"], sym["b_sym"]
     loc = {f"C{i}": sym["C_sym"][i] for i in range(9)}
     loc.update(a=a, b=b)
-    printed1 = sp.sympify(PRINTED_FORMULAS["link1_normalised_printed"], locals=loc)
-    printed2 = sp.sympify(PRINTED_FORMULAS["link2_normalised_printed"], locals=loc)
+    printed1 = parse(FORMULAS["link1_normalised_printed"], loc)
+    printed2 = parse(FORMULAS["link2_normalised_printed"], loc)
     assert sp.simplify(sym["links_C"][0] - printed1) != 0  # the printed first one is wrong
     assert sp.simplify(sym["links_C"][1] - printed2) == 0  # the second is right
 

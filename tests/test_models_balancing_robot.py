@@ -53,18 +53,6 @@ def test_params_functions_reject_non_params():
 
 # --- derivation ------------------------------------------------------------------------------
 
-def test_derivation_residuals_zero():
-    r = br.derivation_residuals()
-    assert len(r) == 10
-    assert all(v == 0 for v in r.values()), {k: v for k, v in r.items() if v != 0}
-
-
-def test_design_residuals_zero():
-    r = br.design_residuals()
-    assert len(r) >= 50
-    assert all(v == 0 for v in r.values()), [k for k, v in r.items() if v != 0]
-
-
 def test_mass_matrix_at_rest_is_linear_kinetic_matrix():
     Mq = br.mass_matrix(P, 0.0, 0.0)
     K = np.array([[P.a_aa, -P.a_ab, P.a_ap], [-P.a_ab, P.a_bb, 0], [P.a_ap, 0, P.a_pp]])

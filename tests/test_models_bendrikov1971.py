@@ -1,4 +1,5 @@
-"""rootstab_lib.models.bendrikov1971: data, row checks, counter-examples and widget callbacks.
+"""rootstab_lib.models.bendrikov1971 and rootstab_lib.checks.bendrikov1971: data, row checks,
+counter-examples and widget callbacks.
 
 Widget callbacks are tested at their slider extremes and singular settings (zero on a pole,
 the degenerate zero at −3, ρ exactly at a crossing); bad input raises ValueError/TypeError
@@ -16,7 +17,9 @@ import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from rootstab_lib.checks import bendrikov1971 as C
 from rootstab_lib.models import bendrikov1971 as M
+from rootstab_lib.papers import bendrikov1971 as B
 from rootstab_lib.polynomials import is_hurwitz
 from rootstab_lib.rootlocus import RootLocus, critical_frequency_coefficients
 from rootstab_lib.widgets import Frame, safe_compute
@@ -52,7 +55,7 @@ def test_class_validation(n, m, exc, word) -> None:
 
 def test_printed_ci_index_validation() -> None:
     with pytest.raises(ValueError, match="i"):
-        M.printed_ci(3, 1, -1)
+        C.printed_ci(3, 1, -1)
     with pytest.raises(ValueError, match="i"):
         M.corrected_ci(3, 1, 1.5)  # type: ignore[arg-type]
 
@@ -74,26 +77,26 @@ def test_check_row_detects_a_corrupted_entry(monkeypatch: pytest.MonkeyPatch) ->
     exactly that entry (so the 'all right' verdicts of Tables 1–3 are not vacuous)."""
     import dataclasses
 
-    rows = dict(M.PRINTED_ROWS)
+    rows = dict(B.PRINTED_ROWS)
     r = rows[(4, 2)]
     rows[(4, 2)] = dataclasses.replace(r, coeffs=(r.coeffs[0], r.coeffs[1].replace("+ a3*b0",
                                                                                    "- a3*b0"),
                                                   r.coeffs[2]))
     r2 = rows[(3, 1)]
     rows[(3, 1)] = dataclasses.replace(r2, rho=(r2.rho[0], "(a2 + a0*w**2)/b0", r2.rho[2]))
-    monkeypatch.setattr(M, "PRINTED_ROWS", rows)
-    assert M.check_row(4, 2).wrong == ["B"]
-    assert M.check_row(3, 1).wrong == ["−ρ_k (2)"]
+    monkeypatch.setattr(B, "PRINTED_ROWS", rows)
+    assert C.check_row(4, 2).wrong == ["B"]
+    assert C.check_row(3, 1).wrong == ["−ρ_k (2)"]
 
 
 def test_check_row_rejects_classes_not_in_tables() -> None:
     with pytest.raises(ValueError, match="Tables"):
-        M.check_row(9, 0)
+        C.check_row(9, 0)
 
 
 def test_evaluate_row_degree_mismatch() -> None:
     with pytest.raises(ValueError, match="phi, psi"):
-        M.evaluate_row(5, 3, [1, 2, 3], [1, 2])
+        C.evaluate_row(5, 3, [1, 2, 3], [1, 2])
 
 
 @settings(max_examples=25, deadline=None)
@@ -105,7 +108,7 @@ def test_corrected_ci_property(nm: tuple[int, int]) -> None:
         assert sp.expand(M.corrected_ci(n, m, i) - c) == 0
 
 
-_CORRECT_ROWS = [k for k in M.PRINTED_ROWS if k not in {(5, 3), (6, 1), (7, 1)}]
+_CORRECT_ROWS = [k for k in B.PRINTED_ROWS if k not in {(5, 3), (6, 1), (7, 1)}]
 
 
 @settings(max_examples=30, deadline=None, derandomize=True)
@@ -117,8 +120,8 @@ def test_correct_rows_give_genuine_crossings(key: tuple[int, int], seed: int) ->
     rng = np.random.default_rng(seed)
     phi = [1] + [int(v) for v in rng.integers(-5, 6, n)]
     psi = [int(rng.choice([-3, -2, -1, 1, 2, 3]))] + [int(v) for v in rng.integers(-5, 6, m)]
-    res = M.false_crossings(n, m, phi, psi)
-    for w, _rho, d in res["checks"]:
+    res = C.false_crossings(n, m, phi, psi)
+    for w, _rho, d in res.checks:
         ps = np.polyval(np.array(psi, float), 1j * w)
         if abs(ps) < 1e-6 * max(1.0, w) ** m:  # Ψ(jω) ≈ 0: no finite ρ
             continue
@@ -126,8 +129,8 @@ def test_correct_rows_give_genuine_crossings(key: tuple[int, int], seed: int) ->
     if m == 0:
         return
     # the printed roots are the derived roots (same polynomial up to the row factor)
-    assert len(res["printed_x"]) == len(res["derived_x"])
-    for a, b in zip(res["printed_x"], res["derived_x"], strict=True):
+    assert len(res.printed_x) == len(res.derived_x)
+    for a, b in zip(res.printed_x, res.derived_x, strict=True):
         assert a == pytest.approx(b, rel=1e-6, abs=1e-9)
 
 
@@ -217,7 +220,7 @@ def test_rho_slider_frame_bad_input() -> None:
 
 
 # ------------------------------------------------------------------------------ widget 3
-@pytest.mark.parametrize("key", sorted(M.PRINTED_ROWS))
+@pytest.mark.parametrize("key", sorted(B.PRINTED_ROWS))
 def test_table_checker_frame_every_class(key: tuple[int, int]) -> None:
     fr = M.table_checker_frame(f"{key[0]};{key[1]}")
     assert fr.data["derived_ok"]

@@ -7,6 +7,7 @@ from pathlib import Path
 
 import pytest
 
+from rootstab_lib.checks import errata_report
 from rootstab_lib.papers import (
     PAPERS,
     Erratum,
@@ -15,7 +16,6 @@ from rootstab_lib.papers import (
     compare,
     comparison_table,
     errata_markdown,
-    errata_report,
     load_paper,
 )
 

@@ -441,7 +441,7 @@ def errata_records(paper: str) -> dict[str, list[str]]:
     ['borovoy1990/3.2-B']
     """
     out: dict[str, list[str]] = {}
-    for k, r in records(paper).items():
+    for k, r in records(_check_paper_name(paper)).items():
         if r.erratum:
             out.setdefault(r.erratum, []).append(k)
     return out

@@ -423,7 +423,7 @@ def axis_distance(phi: Sequence[Any], psi: Sequence[Any], omega: float) -> tuple
     Returns
     -------
     tuple of float
-        ``(rho, distance)``.
+        ``(rho, distance)``; ``(inf, inf)`` if Ψ(jω) = 0 ≠ Φ(jω) (no ρ puts a root at jω).
 
     Examples
     --------
@@ -433,6 +433,8 @@ def axis_distance(phi: Sequence[Any], psi: Sequence[Any], omega: float) -> tuple
     """
     ph = np.polyval(np.asarray(phi, float), 1j * omega)
     ps = np.polyval(np.asarray(psi, float), 1j * omega)
+    if ps == 0:  # Ψ(jω) = 0: jω is a root for every ρ (Φ(jω) = 0 too) or for none
+        return (0.0, 0.0) if ph == 0 else (math.inf, math.inf)
     rho = -float(np.real(ph * np.conj(ps)) / abs(ps) ** 2)
     f = np.polyadd(np.asarray(phi, float), rho * np.asarray(psi, float))
     r = np.roots(f)

@@ -16,8 +16,9 @@ the rest of :mod:`rootstab_lib` (the checks that recompute every record live in
 :mod:`rootstab_lib.checks`).
 
 Every misprint is an :class:`Erratum` record.  The book's errata appendix is generated from
-these records (:func:`errata_markdown`), so an erratum is written exactly once; the proof of
-each one is a computation in the chapter notebook and a test named in ``Erratum.test``.
+these records (:func:`errata_markdown`, called by :func:`rootstab_lib.checks.errata_report`),
+so an erratum is written exactly once; the proof of each one is a computation in the chapter
+notebook and a test named in ``Erratum.test``.
 
 Examples
 --------
@@ -50,7 +51,6 @@ __all__ = [
     "errata_by_key",
     "PAPERS",
     "load_paper",
-    "errata_report",
 ]
 
 #: The papers of the book: module name → (short citation, chapter number).
@@ -355,13 +355,3 @@ def load_paper(paper: str):  # noqa: ANN201 - returns a module
     if importlib.util.find_spec(name) is None:
         return None
     return importlib.import_module(name)
-
-
-def errata_report(paper: str) -> str:
-    """Markdown of a paper's errata section (for the book's errata appendix)."""
-    module = load_paper(paper)
-    if module is None:
-        return "_The chapter on this paper is not in the book yet; no errata are recorded._"
-    errata = list(getattr(module, "ERRATA", []))
-    head = f"{len(errata)} errata recorded.\n\n" if errata else ""
-    return head + errata_markdown(errata)
