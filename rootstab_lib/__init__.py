@@ -8,7 +8,8 @@ Generic methods (know nothing about any paper):
 * :mod:`rootstab_lib.widgets` — pure figure-data functions, live and static (kernel-free) front ends
 
 Paper models live in :mod:`rootstab_lib.models`; what each paper *prints* lives, as data, in
-:mod:`rootstab_lib.papers`.
+:mod:`rootstab_lib.papers`; :mod:`rootstab_lib.checks` re-checks every printed record with the
+library (imports flow one way: papers ← checks → models → generic).
 
 Convention used everywhere: polynomial coefficients are given **highest power first**, as the
 papers write them: ``[a0, a1, ..., an]`` means ``a0 p^n + a1 p^(n-1) + ... + an``.

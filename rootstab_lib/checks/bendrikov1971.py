@@ -43,6 +43,8 @@ __all__ = [
     "RowCheck",
     "check_row",
     "printed_ci",
+    "Eq9Check",
+    "eq9_check",
     "Table1Cell",
     "check_table1",
     "evaluate_row",
@@ -95,7 +97,7 @@ def row_exprs(n: int, m: int) -> tuple[list[sp.Expr], list[sp.Expr]]:
     Examples
     --------
     >>> row_exprs(3, 1)[0]
-    [a1*b0 - a0*b1, -a3*b0 + a2*b1]
+    [-a0*b1 + a1*b0, a2*b1 - a3*b0]
     """
     n, m = _class(n, m)
     row = P.PRINTED_ROWS[(n, m)]
@@ -619,20 +621,65 @@ def _reproduced() -> tuple[tuple[str, float], ...]:
     return tuple(M.reproduce_printed().items())
 
 
+@dataclass(frozen=True)
+class Eq9Check:
+    """Eq. (9) against the generic eliminant on every class n ≤ 8, m ≤ n (see
+    :func:`eq9_check`).
+
+    Parameters
+    ----------
+    classes : int
+        Number of classes checked (44).
+    corrected_right : int
+        Classes on which the corrected c_i equal every coefficient of the eliminant.
+    printed_wrong : tuple of (int, int)
+        Classes on which some printed c_i differs.
+    """
+
+    classes: int
+    corrected_right: int
+    printed_wrong: tuple[tuple[int, int], ...]
+
+
 @functools.cache
-def _eq9_outcome() -> Outcome:
-    """Eq. (9) as printed against the generic eliminant, every class n ≤ 8, m ≤ n."""
-    bad = []
+def eq9_check() -> Eq9Check:
+    """Eq. (9) as printed (:func:`printed_ci`) and corrected
+    (:func:`rootstab_lib.models.bendrikov1971.corrected_ci`) against the eliminant.
+
+    The eliminant's coefficients are :func:`rootstab_lib.rootlocus.critical_frequency_coefficients`
+    (the generic library), on every class n ≤ 8, 0 ≤ m ≤ n.
+
+    Returns
+    -------
+    Eq9Check
+
+    Examples
+    --------
+    >>> e = eq9_check()
+    >>> e.classes, e.corrected_right, len(e.printed_wrong)
+    (44, 44, 44)
+    """
+    from rootstab_lib.rootlocus import critical_frequency_coefficients
+
+    good, bad, classes = 0, [], 0
     for n in range(1, 9):
         for m in range(n + 1):
-            lib = list(reversed(M.derived_T_coeffs(n, m)))
+            classes += 1
+            lib = critical_frequency_coefficients(n, m)
+            good += all(sp.expand(M.corrected_ci(n, m, i) - c) == 0 for i, c in enumerate(lib))
             if any(sp.expand(printed_ci(n, m, i) - c) != 0 for i, c in enumerate(lib)):
                 bad.append((n, m))
+    return Eq9Check(classes, good, tuple(bad))
+
+
+def _eq9_outcome() -> Outcome:
+    e = eq9_check()
     residual = sp.expand(printed_ci(2, 1, 0) - M.corrected_ci(2, 1, 0))
-    return Outcome("misprint" if bad else "verified", computed=M.corrected_ci(2, 1, 0),
-                   residual=residual,
-                   note=f"printed c_i differ from the eliminant for {len(bad)} of the 44 "
-                        f"classes n ≤ 8 (e.g. [2;1] c_0: printed − derived = {residual})")
+    return Outcome("misprint" if e.printed_wrong else "verified",
+                   computed=M.corrected_ci(2, 1, 0), residual=residual,
+                   note=f"printed c_i differ from the eliminant for {len(e.printed_wrong)} of "
+                        f"the {e.classes} classes n ≤ 8 (e.g. [2;1] c_0: printed − derived = "
+                        f"{residual})")
 
 
 @functools.cache

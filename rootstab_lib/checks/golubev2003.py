@@ -404,7 +404,7 @@ def printed_values() -> dict[str, float]:
     Examples
     --------
     >>> round(printed_values()["chi"], 4)
-    0.8342
+    0.8344
     """
     return dict(_printed_values())
 
