@@ -175,3 +175,19 @@ def test_models_do_not_import_papers_or_checks() -> None:
                         assert not sub.module.startswith(("rootstab_lib.papers",
                                                           "rootstab_lib.checks")), \
                             (f.name, node.name)
+
+
+# ----------------------------------------------------------------------- Bendrikov helpers
+def test_axis_distance_validation_and_zero_of_psi() -> None:
+    from rootstab_lib.checks import bendrikov1971 as C
+
+    with pytest.raises(ValueError, match="omega"):
+        C.axis_distance([1, 3, 2, 0], [1, 5], 0.0)
+    with pytest.raises(ValueError, match="omega"):
+        C.axis_distance([1, 3, 2, 0], [1, 5], float("nan"))
+    with pytest.raises(TypeError, match="omega"):
+        C.axis_distance([1, 3, 2, 0], [1, 5], "1")  # type: ignore[arg-type]
+    # Ψ = p² + 1 vanishes at j: no ρ puts a root of p³ + 1 + ρ(p² + 1) there ...
+    assert C.axis_distance([1, 0, 0, 1], [1, 0, 1], 1.0) == (float("inf"), float("inf"))
+    # ... but every ρ does for Φ = p³ + p (Φ(j) = 0 too)
+    assert C.axis_distance([1, 0, 1, 0], [1, 0, 1], 1.0) == (0.0, 0.0)

@@ -142,6 +142,17 @@ class RowCheck:
     ``factor`` λ is the normalisation the row uses: printed = λ × derived coefficient of T.
     ``entries`` are in the order of
     :attr:`rootstab_lib.papers.bendrikov1971.PrintedRow.entry_names`.
+
+    Parameters
+    ----------
+    n, m : int
+        The class.
+    table : int
+        The table (2, 3 or 4).
+    factor : sympy.Expr
+        The row factor λ.
+    entries : tuple of EntryCheck
+        One per printed entry.
     """
 
     n: int
@@ -427,12 +438,21 @@ def axis_distance(phi: Sequence[Any], psi: Sequence[Any], omega: float) -> tuple
     tuple of float
         ``(rho, distance)``; ``(inf, inf)`` if Ψ(jω) = 0 ≠ Φ(jω) (no ρ puts a root at jω).
 
+    Raises
+    ------
+    TypeError, ValueError
+        If ``omega`` is not a finite positive real number.
+
     Examples
     --------
     >>> rho, d = axis_distance([1, 3, 2, 0], [1, 5], 5 ** 0.5)   # case д): ω_k = √5, ρ_k = 3
     >>> round(rho, 12), d < 1e-12
     (3.0, True)
     """
+    if isinstance(omega, bool) or not isinstance(omega, (int, float, np.integer, np.floating)):
+        raise TypeError(f"omega: must be a real number, got {type(omega).__name__}")
+    if not (math.isfinite(omega) and omega > 0):
+        raise ValueError(f"omega: must be finite and > 0, got {omega!r}")
     ph = np.polyval(np.asarray(phi, float), 1j * omega)
     ps = np.polyval(np.asarray(psi, float), 1j * omega)
     if ps == 0:  # Ψ(jω) = 0: jω is a root for every ρ (Φ(jω) = 0 too) or for none
