@@ -6,7 +6,8 @@ Generic methods (know nothing about any paper):
 * :mod:`rootstab_lib.rootlocus` — families Φ(p) + ρΨ(p): class [n; m], T(x), critical points
 
 Paper models (mechanisms only) live in :mod:`rootstab_lib.models`; what each paper *prints*
-lives, as data, in :mod:`rootstab_lib.papers`.
+lives, as data, in :mod:`rootstab_lib.papers`; :mod:`rootstab_lib.checks` re-checks every
+printed record with the library (imports flow one way: papers ← checks → models → generic).
 
 For the book (the ``book`` extra: matplotlib, plotly, ipywidgets):
 

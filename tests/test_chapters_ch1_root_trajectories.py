@@ -16,7 +16,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from rootstab_lib.chapters import ch1_root_trajectories as ch1
-from rootstab_lib.models import bendrikov1971 as M
+from rootstab_lib.papers import bendrikov1971 as B
 from rootstab_lib.polynomials import is_hurwitz
 from rootstab_lib.rootlocus import RootLocus
 from rootstab_lib.viz import Frame, safe_compute
@@ -107,7 +107,7 @@ def test_rho_slider_frame_bad_input() -> None:
 
 
 # ------------------------------------------------------------------------------ widget 3
-@pytest.mark.parametrize("key", sorted(M.PRINTED_ROWS))
+@pytest.mark.parametrize("key", sorted(B.PRINTED_ROWS))
 def test_table_checker_frame_every_class(key: tuple[int, int]) -> None:
     fr = ch1.table_checker_frame(f"{key[0]};{key[1]}")
     assert fr.data["derived_ok"]

@@ -1,4 +1,5 @@
-"""rootstab_lib.models.bendrikov1971: data, row checks and counter-examples.
+"""rootstab_lib.models.bendrikov1971 and rootstab_lib.checks.bendrikov1971: data, row checks
+and counter-examples (the widget callbacks: tests/test_chapters_ch1_root_trajectories.py).
 
 The chapter's widget frames are tested in tests/test_chapters_ch1_root_trajectories.py.
 """
@@ -11,7 +12,9 @@ import sympy as sp
 from hypothesis import given
 from hypothesis import strategies as st
 
+from rootstab_lib.checks import bendrikov1971 as C
 from rootstab_lib.models import bendrikov1971 as M
+from rootstab_lib.papers import bendrikov1971 as B
 from rootstab_lib.rootlocus import critical_frequency_coefficients
 
 # ------------------------------------------------------------------------------ data
@@ -45,7 +48,7 @@ def test_class_validation(n, m, exc, word) -> None:
 
 def test_printed_ci_index_validation() -> None:
     with pytest.raises(ValueError, match="i"):
-        M.printed_ci(3, 1, -1)
+        C.printed_ci(3, 1, -1)
     with pytest.raises(ValueError, match="i"):
         M.corrected_ci(3, 1, 1.5)  # type: ignore[arg-type]
 
@@ -67,26 +70,26 @@ def test_check_row_detects_a_corrupted_entry(monkeypatch: pytest.MonkeyPatch) ->
     exactly that entry (so the 'all right' verdicts of Tables 1–3 are not vacuous)."""
     import dataclasses
 
-    rows = dict(M.PRINTED_ROWS)
+    rows = dict(B.PRINTED_ROWS)
     r = rows[(4, 2)]
     rows[(4, 2)] = dataclasses.replace(r, coeffs=(r.coeffs[0], r.coeffs[1].replace("+ a3*b0",
                                                                                    "- a3*b0"),
                                                   r.coeffs[2]))
     r2 = rows[(3, 1)]
     rows[(3, 1)] = dataclasses.replace(r2, rho=(r2.rho[0], "(a2 + a0*w**2)/b0", r2.rho[2]))
-    monkeypatch.setattr(M, "PRINTED_ROWS", rows)
-    assert M.check_row(4, 2).wrong == ["B"]
-    assert M.check_row(3, 1).wrong == ["−ρ_k (2)"]
+    monkeypatch.setattr(B, "PRINTED_ROWS", rows)
+    assert C.check_row(4, 2).wrong == ["B"]
+    assert C.check_row(3, 1).wrong == ["−ρ_k (2)"]
 
 
 def test_check_row_rejects_classes_not_in_tables() -> None:
     with pytest.raises(ValueError, match="Tables"):
-        M.check_row(9, 0)
+        C.check_row(9, 0)
 
 
 def test_evaluate_row_degree_mismatch() -> None:
     with pytest.raises(ValueError, match="phi, psi"):
-        M.evaluate_row(5, 3, [1, 2, 3], [1, 2])
+        C.evaluate_row(5, 3, [1, 2, 3], [1, 2])
 
 
 @given(st.integers(1, 8).flatmap(lambda n: st.tuples(st.just(n), st.integers(0, n))))
@@ -97,7 +100,7 @@ def test_corrected_ci_property(nm: tuple[int, int]) -> None:
         assert sp.expand(M.corrected_ci(n, m, i) - c) == 0
 
 
-_CORRECT_ROWS = [k for k in M.PRINTED_ROWS if k not in {(5, 3), (6, 1), (7, 1)}]
+_CORRECT_ROWS = [k for k in B.PRINTED_ROWS if k not in {(5, 3), (6, 1), (7, 1)}]
 
 
 @given(st.sampled_from(_CORRECT_ROWS), st.integers(0, 10**6))
@@ -108,8 +111,8 @@ def test_correct_rows_give_genuine_crossings(key: tuple[int, int], seed: int) ->
     rng = np.random.default_rng(seed)
     phi = [1] + [int(v) for v in rng.integers(-5, 6, n)]
     psi = [int(rng.choice([-3, -2, -1, 1, 2, 3]))] + [int(v) for v in rng.integers(-5, 6, m)]
-    res = M.false_crossings(n, m, phi, psi)
-    for w, _rho, d in res["checks"]:
+    res = C.false_crossings(n, m, phi, psi)
+    for w, _rho, d in res.checks:
         ps = np.polyval(np.array(psi, float), 1j * w)
         if abs(ps) < 1e-6 * max(1.0, w) ** m:  # Ψ(jω) ≈ 0: no finite ρ
             continue
@@ -117,6 +120,6 @@ def test_correct_rows_give_genuine_crossings(key: tuple[int, int], seed: int) ->
     if m == 0:
         return
     # the printed roots are the derived roots (same polynomial up to the row factor)
-    assert len(res["printed_x"]) == len(res["derived_x"])
-    for a, b in zip(res["printed_x"], res["derived_x"], strict=True):
+    assert len(res.printed_x) == len(res.derived_x)
+    for a, b in zip(res.printed_x, res.derived_x, strict=True):
         assert a == pytest.approx(b, rel=1e-6, abs=1e-9)

@@ -27,15 +27,14 @@ from typing import Any
 import numpy as np
 
 from rootstab_lib.chapters._common import finite_real, fmt, intervals_text
-from rootstab_lib.models.bendrikov1971 import (
+from rootstab_lib.checks.bendrikov1971 import (
     COUNTEREXAMPLES,
-    PRINTED_ROWS,
-    SYSTEMS,
-    _axis_distance,
+    axis_distance,
     false_crossings,
     rho_formula_check,
-    root_locus,
 )
+from rootstab_lib.models.bendrikov1971 import SYSTEMS, root_locus
+from rootstab_lib.papers.bendrikov1971 import PRINTED_ROWS
 from rootstab_lib.rootlocus import RootLocus
 from rootstab_lib.viz.frame import Frame, line, locus_traces, markers, root_locus_frame
 
@@ -194,9 +193,9 @@ def table_checker_frame(cls: str, phi: Any = None, psi: Any = None) -> Frame:
     fixed example.  Shows
     the critical frequencies from the printed row next to the derived ones, and for each
     printed one whether a root of F really sits on the imaginary axis there (the test of
-    :func:`rootstab_lib.models.bendrikov1971.false_crossings`), and whether each printed
+    :func:`rootstab_lib.checks.bendrikov1971.false_crossings`), and whether each printed
     −ρ_k formula is right at the true ω_k
-    (:func:`rootstab_lib.models.bendrikov1971.rho_formula_check`).
+    (:func:`rootstab_lib.checks.bendrikov1971.rho_formula_check`).
 
     Parameters
     ----------
@@ -244,13 +243,13 @@ def table_checker_frame(cls: str, phi: Any = None, psi: Any = None) -> Frame:
         psi = dpsi if psi is None else psi
     phi, psi = _parse_coeffs("phi", phi), _parse_coeffs("psi", psi)
     res = false_crossings(n, m, phi, psi)
-    derived_checks = [(math.sqrt(x), *_axis_distance(phi, psi, math.sqrt(x)))
-                      for x in res["derived_x"]]
+    derived_checks = [(math.sqrt(x), *axis_distance(phi, psi, math.sqrt(x)))
+                      for x in res.derived_x]
     tol = 1e-7
-    printed_ok = all(d <= tol for _, _, d in res["checks"])
+    printed_ok = all(d <= tol for _, _, d in res.checks)
     derived_ok = all(d <= tol for _, _, d in derived_checks)
     traces = []
-    for label, checks, color, y in (("printed row", res["checks"], "#D55E00", 1.0),
+    for label, checks, color, y in (("printed row", res.checks, "#D55E00", 1.0),
                                     ("derived T", derived_checks, "#0072B2", 0.0)):
         xs = [c[0] for c in checks]
         ds = [max(c[2], 1e-17) for c in checks]
@@ -258,7 +257,7 @@ def table_checker_frame(cls: str, phi: Any = None, psi: Any = None) -> Frame:
                                                                   "color": color,
                                                                   "symbol": "diamond"
                                                                   if y else "circle"}))
-    traces.append(line([0, max([c[0] for c in res["checks"] + derived_checks] + [1]) * 1.2],
+    traces.append(line([0, max([c[0] for c in res.checks + derived_checks] + [1]) * 1.2],
                        [tol, tol], name="on the axis below this line",
                        line={"dash": "dot", "color": "gray"}))
 
@@ -267,17 +266,17 @@ def table_checker_frame(cls: str, phi: Any = None, psi: Any = None) -> Frame:
                          for w, r, d in ch) or "none"
 
     rho_checks = rho_formula_check(n, m, phi, psi) if derived_checks else []
-    rho_ok = [all(d <= tol for d in [c["distance"][k] for c in rho_checks])
+    rho_ok = [all(d <= tol for d in [c.distance[k] for c in rho_checks])
               for k in range(len(PRINTED_ROWS[(n, m)].rho))]
     rho_txt = ", ".join(f"({k + 1}) {'right' if ok else 'WRONG'}" for k, ok in enumerate(rho_ok))
-    msg = (f"[{n};{m}] Φ={phi}, Ψ={psi}. Printed row: {lst(res['checks'])}. "
+    msg = (f"[{n};{m}] Φ={phi}, Ψ={psi}. Printed row: {lst(res.checks)}. "
            f"Derived: {lst(derived_checks)}. Printed −ρ_k formulas at the true ω_k: "
            f"{rho_txt or '—'}")
     return Frame(traces, message=msg,
                  layout={"xaxis": {"title": "critical frequency ω"},
                          "yaxis": {"type": "log", "title": "distance of nearest root from jω",
                                    "range": [-17, 1]}},
-                 data={"printed": res["checks"], "derived": derived_checks,
+                 data={"printed": res.checks, "derived": derived_checks,
                        "printed_ok": printed_ok, "derived_ok": derived_ok, "rho_ok": rho_ok})
 
 
