@@ -3,7 +3,7 @@
 Analytic route (rootstab_lib.models.manipulator.classify: the crossing equation (3.2), the
 crossing values K(z) of (3.1) and the directions (4.2) — closed formulas, vectorised) versus the
 brute-force route (a vectorised Routh–Hurwitz test of (1.7) on a grid of K values at every point;
-rootstab_lib.regions.hurwitz_batch), and, on a random subset, versus the generic root-locus
+rootstab_lib.poly.is_hurwitz_batch), and, on a random subset, versus the generic root-locus
 route (RootLocus.stability_intervals per point).
 
 Classification compared:
@@ -30,7 +30,7 @@ from rootstab_lib.models.manipulator import (
     classify,
     slopes,
 )
-from rootstab_lib.regions import hurwitz_batch
+from rootstab_lib.poly import is_hurwitz_batch
 
 
 def grid(n: int, pl: Plant) -> tuple[np.ndarray, np.ndarray]:
@@ -78,7 +78,7 @@ def brute_force(pl: Plant, G3: np.ndarray, R: np.ndarray, Ks: np.ndarray,
         C[..., 3] = a3[sl, None] + Ks * b1
         C[..., 4] = Ks * b2[sl, None]
         C[..., 5] = Ks * b3[sl, None]
-        mask[sl] = hurwitz_batch(C.reshape(-1, 6)).reshape(n, Ks.size)
+        mask[sl] = is_hurwitz_batch(C.reshape(-1, 6)).reshape(n, Ks.size)
     return mask
 
 

@@ -2,7 +2,7 @@
 
 Generic methods (know nothing about any paper):
 
-* :mod:`rootstab_lib.polynomials` — coefficients, Routh table, Hurwitz test, spectral abscissa
+* :mod:`rootstab_lib.poly` — coefficients, Routh table, Hurwitz test, spectral abscissa
 * :mod:`rootstab_lib.rootlocus` — families Φ(p) + ρΨ(p): class [n; m], T(x), critical points
 * :mod:`rootstab_lib.plotting` — one figure style for the whole book
 * :mod:`rootstab_lib.widgets` — pure figure-data functions, live and static (kernel-free) front ends

@@ -8,13 +8,12 @@ the *degree of stability* (степень устойчивости) of Koryukin 
 This module is generic:
 
 * :func:`abscissa` — one polynomial, in double precision (through
-  :func:`rootstab_lib.polynomials.spectral_abscissa`) or to any precision with mpmath (needed
+  :func:`rootstab_lib.poly.spectral_abscissa`) or to any precision with mpmath (needed
   at multiple roots: a root of multiplicity m of a double-precision polynomial is only
   determined to about :math:`\varepsilon^{1/m}`);
-* :func:`abscissa_batch` — many polynomials of one degree at once (stacked companion
-  matrices, one vectorised eigenvalue call);
-* :func:`taylor_shift` — the coefficients of :math:`p(s + h)`; :math:`\alpha(p) < h` iff
-  :math:`p(s+h)` is Hurwitz, which turns an abscissa bound into a Hurwitz test;
+* many polynomials at once: :func:`rootstab_lib.poly.spectral_abscissa_batch`; the shift
+  :math:`p(s + h)` (:math:`\alpha(p) < h` iff it is Hurwitz):
+  :func:`rootstab_lib.poly.taylor_shift`;
 * :class:`AffinePolynomialFamily` — polynomials whose coefficients are affine in parameters
   :math:`\theta` (a closed loop with the controller parameters as :math:`\theta`), or monic
   polynomials with affine constraints :math:`A c = r` on the coefficients (the links (6) of
@@ -34,10 +33,6 @@ Examples
 >>> x = abscissa([1, 4, 6, 4, 1], dps=40)   # (s+1)^4: 40/4 = 10 correct digits
 >>> abs(float(x) + 1) < 1e-9
 True
->>> abscissa_batch([[1, 3, 2], [1, 0, 1]]).round(12).tolist()
-[-1.0, 0.0]
->>> taylor_shift([1, 3, 2], -1.0).tolist()     # p(s-1) = s^2 + s + 0
-[1.0, 1.0, 0.0]
 """
 
 from __future__ import annotations
@@ -49,12 +44,10 @@ from typing import Any
 
 import numpy as np
 
-from rootstab_lib import polynomials as _poly
+from rootstab_lib import poly as _poly
 
 __all__ = [
     "abscissa",
-    "abscissa_batch",
-    "taylor_shift",
     "AffinePolynomialFamily",
     "MinimizationResult",
     "abscissa_and_gradient",
@@ -104,7 +97,7 @@ def abscissa(coeffs: Sequence[Any], *, dps: int | None = None) -> Any:
 
     Notes
     -----
-    The double-precision route is :func:`rootstab_lib.polynomials.spectral_abscissa`
+    The double-precision route is :func:`rootstab_lib.poly.spectral_abscissa`
     (eigenvalues of the companion matrix: backward stable, so the computed roots are exact
     for a polynomial within a few ulps of the given one; at an m-fold root this moves the
     root by :math:`O(\varepsilon^{1/m})`).
@@ -121,94 +114,17 @@ def abscissa(coeffs: Sequence[Any], *, dps: int | None = None) -> Any:
 
     if not isinstance(dps, int) or isinstance(dps, bool) or dps < 15:
         raise ValueError("dps: must be an integer >= 15")
-    if isinstance(coeffs, (str, bytes)):
-        raise TypeError("coeffs: must be a sequence of numbers, got str")
+    if isinstance(coeffs, (str, bytes)) or coeffs is None:
+        raise TypeError("coeffs: must be a sequence of numbers")
     vals = list(coeffs)
     if not vals:
         raise ValueError("coeffs: must not be empty")
     with mp.workdps(dps + 20):
-        c = []
-        for v in vals:
-            if hasattr(v, "numerator") and hasattr(v, "denominator") and not isinstance(
-                    v, float):
-                c.append(mp.mpf(v.numerator) / v.denominator)
-            else:
-                c.append(mp.mpf(v))
-        if any(not mp.isfinite(v) for v in c):
-            raise ValueError("coeffs: coefficients must be finite (no NaN/inf)")
-        if c[0] == 0:
-            raise ValueError("coeffs: leading coefficient must be nonzero")
-        if len(c) < 2:
-            raise ValueError("coeffs: a constant has no roots (degree must be >= 1)")
-        try:
-            roots = mp.polyroots(c, maxsteps=100 + 30 * len(c), extraprec=2 * (dps + 20))
-        except mp.libmp.NoConvergence:
-            # Durand-Kerner stalls at (near-)multiple roots: use the companion matrix's
-            # eigenvalues in the same precision instead (QR, backward stable).
-            n = len(c) - 1
-            A = mp.zeros(n)
-            for j in range(n):
-                A[0, j] = -c[j + 1] / c[0]
-            for i in range(1, n):
-                A[i, i - 1] = 1
-            roots = mp.eig(A, left=False, right=False)
+        vals = [mp.mpf(v) if isinstance(v, str) else v for v in vals]
+        roots = _poly.mp_roots(vals, dps=dps + 20)
         res = max(mp.re(r) for r in roots)
     with mp.workdps(dps):
         return +res
-
-
-def abscissa_batch(coeff_rows: Any) -> np.ndarray:
-    """Spectral abscissae of many polynomials of the same degree (one per row).
-
-    Builds the stack of companion matrices and calls ``numpy.linalg.eigvals`` once —
-    vectorised, for grids and for the minimiser.  Rows must have a nonzero first entry.
-
-    Examples
-    --------
-    >>> abscissa_batch(np.array([[2.0, 6.0, 4.0], [1.0, -1.0, 0.0]])).round(12).tolist()
-    [-1.0, 1.0]
-    """
-    C = np.asarray(coeff_rows, dtype=float)
-    if C.ndim != 2:
-        raise ValueError(f"coeff_rows: must be a 2-D array (one polynomial per row), "
-                         f"got shape {C.shape}")
-    if C.shape[0] == 0 or C.shape[1] < 2:
-        raise ValueError("coeff_rows: need at least one row of degree >= 1")
-    if not np.all(np.isfinite(C)):
-        raise ValueError("coeff_rows: coefficients must be finite (no NaN/inf)")
-    if np.any(C[:, 0] == 0):
-        raise ValueError("coeff_rows: leading coefficients must be nonzero")
-    n = C.shape[1] - 1
-    monic = C[:, 1:] / C[:, :1]
-    comp = np.zeros((C.shape[0], n, n))
-    comp[:, 0, :] = -monic
-    if n > 1:
-        idx = np.arange(n - 1)
-        comp[:, idx + 1, idx] = 1.0
-    return np.linalg.eigvals(comp).real.max(axis=1)
-
-
-def taylor_shift(coeffs: Sequence[float], h: float) -> np.ndarray:
-    """Coefficients (highest first) of :math:`p(s + h)`, by repeated synthetic division.
-
-    The roots of :math:`p(s+h)` are those of p minus h, so :math:`\\alpha(p) < h` exactly when
-    ``taylor_shift(p, h)`` is Hurwitz (:func:`rootstab_lib.polynomials.is_hurwitz`).  Horner's
-    scheme applied n times (O(n²)) gives the Taylor coefficients at h.
-
-    Examples
-    --------
-    >>> taylor_shift([1, 0, 0], 2.0).tolist()   # (s+2)^2
-    [1.0, 4.0, 4.0]
-    """
-    a = _float_coeffs(coeffs, "coeffs").copy()
-    hv = float(h)
-    if not math.isfinite(hv):
-        raise ValueError("h: must be finite")
-    n = a.size - 1
-    for i in range(n):
-        for j in range(1, n - i + 1):
-            a[j] += hv * a[j - 1]
-    return a
 
 
 @dataclass(frozen=True)
@@ -276,8 +192,8 @@ class AffinePolynomialFamily:
         """Spectral abscissa of :math:`c(\\theta)` (vectorised over a stack of θ)."""
         c = self.coeffs(theta)
         if c.ndim == 1:
-            return float(abscissa_batch(c[None, :])[0])
-        return abscissa_batch(c.reshape(-1, c.shape[-1])).reshape(c.shape[:-1])
+            return float(_poly.spectral_abscissa_batch(c[None, :])[0])
+        return _poly.spectral_abscissa_batch(c.reshape(-1, c.shape[-1])).reshape(c.shape[:-1])
 
     @classmethod
     def from_constraints(cls, degree: int, A: Any, rhs: Any) -> AffinePolynomialFamily:
@@ -514,7 +430,7 @@ def minimize_abscissa(
         c = family.offset + family.basis @ (th_c + sc * u)
         if not np.all(np.isfinite(c)):
             return math.inf
-        return float(abscissa_batch(c[None, :])[0])
+        return float(_poly.spectral_abscissa_batch(c[None, :])[0])
 
     def fg(u: np.ndarray) -> tuple[float, np.ndarray]:
         th = th_c + sc * u

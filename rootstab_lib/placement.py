@@ -55,7 +55,8 @@ import numpy as np
 import sympy
 from scipy.optimize import linear_sum_assignment
 
-from rootstab_lib.polynomials import poly_from_roots
+from rootstab_lib.poly import poly_from_roots
+from rootstab_lib.validation import complex_array, real_array
 
 __all__ = [
     "PlacementConditioningWarning",
@@ -74,7 +75,7 @@ class PlacementConditioningWarning(UserWarning):
     """The controllability matrix is ill conditioned: the computed gains are inaccurate."""
 
 
-def _as_matrices(A: Any, B: Any) -> tuple[Any, Any, bool]:
+def _as_matrices(A: Any, B: Any, *, allow_complex: bool = False) -> tuple[Any, Any, bool]:
     """Validate ``A`` (n×n) and ``B`` (n×1); return them (numpy float or sympy) and exactness."""
     exact = isinstance(A, sympy.MatrixBase) or isinstance(B, sympy.MatrixBase)
     if exact:
@@ -96,11 +97,11 @@ def _as_matrices(A: Any, B: Any) -> tuple[Any, Any, bool]:
     for name, X in (("A", A), ("B", B)):
         if isinstance(X, (str, bytes)) or X is None:
             raise TypeError(f"{name}: expected an array of numbers, got {type(X).__name__}")
-    try:
-        A = np.array(A, dtype=float)
-        B = np.array(B, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise TypeError(f"A, B: expected arrays of real numbers ({exc})") from None
+    conv = complex_array if allow_complex else real_array
+    A = conv(A, "A", finite=False)
+    B = conv(B, "B", finite=False)
+    if allow_complex and not (np.any(A.imag) or np.any(B.imag)):
+        A, B = A.real.copy(), B.real.copy()
     if A.ndim != 2 or A.shape[0] != A.shape[1] or A.shape[0] == 0:
         raise ValueError(f"A: must be a non-empty square matrix, got shape {A.shape}")
     n = A.shape[0]
@@ -147,7 +148,9 @@ def is_controllable(A: Any, B: Any, *, rtol: float | None = None) -> bool:
 
     Exact (sympy) input: the exact rank.  Float input: the smallest singular value of
     :math:`\mathcal U` (columns scaled to unit norm, so that badly scaled but controllable
-    systems are not declared uncontrollable) must exceed ``rtol`` times the largest; the default
+    systems are not declared uncontrollable, and the verdict is the same for ``(cA, dB)``,
+    any ``c, d != 0``) must exceed ``rtol`` times the largest; complex ``A``, ``B`` are
+    kept complex; the default
     ``rtol = n · eps`` is the usual numerical-rank rule (``numpy.linalg.matrix_rank``).
 
     Examples
@@ -157,14 +160,19 @@ def is_controllable(A: Any, B: Any, *, rtol: float | None = None) -> bool:
     >>> is_controllable([[0, 1], [-2, -3]], [0, 1])
     True
     """
-    A, B, exact = _as_matrices(A, B)
-    U = controllability_matrix(A, B)
+    A, B, exact = _as_matrices(A, B, allow_complex=True)
     n = A.shape[0]
     if exact:
+        U = controllability_matrix(A, B)
         return U.rank(simplify=True) == n
     if rtol is not None and (isinstance(rtol, bool) or not isinstance(rtol, numbers.Real)
                              or not 0 < rtol < 1):
         raise ValueError(f"rtol: must be a real number in (0, 1), got {rtol!r}")
+    U = np.empty((n, n), dtype=A.dtype)  # complex entries are kept (no silent .real)
+    col = B[:, 0]
+    for k in range(n):
+        U[:, k] = col
+        col = A @ col
     norms = np.linalg.norm(U, axis=0)
     if np.any(norms == 0):
         return False

@@ -62,15 +62,14 @@ from typing import Any
 
 import numpy as np
 
-from rootstab_lib.polynomials import batch_companion_roots
+from rootstab_lib.poly import count_rhp_roots_batch, is_hurwitz_batch
+from rootstab_lib.validation import real_array
 
 __all__ = [
     "DDecomposition",
     "Line",
     "stable_parameter_set",
-    "hurwitz_batch",
     "hurwitz_scan",
-    "rhp_count_batch",
 ]
 
 
@@ -273,11 +272,12 @@ class DDecomposition:
     def rhp_count(self, x: Any, y: Any) -> np.ndarray:
         """Number of roots with Re s > 0 at the points (x, y), vectorised (batched eigenvalues).
 
-        Points where the degree drops (leading coefficient ~ 0) get -1.
+        The float rule of :mod:`rootstab_lib.poly.counts` (certified, exact escalation);
+        points where the degree drops (leading coefficient exactly 0) get -1.
         """
         C = self.coefficients(x, y)
         shape = C.shape[:-1]
-        return rhp_count_batch(C.reshape(-1, C.shape[-1])).reshape(shape)
+        return count_rhp_roots_batch(C.reshape(-1, C.shape[-1])).reshape(shape)
 
     def regions(self, xs: Any, ys: Any) -> dict[str, Any]:
         r"""The regions of the D-decomposition on the grid ``xs × ys``.
@@ -316,63 +316,6 @@ def _omega(omega: Any) -> np.ndarray:
     return w
 
 
-# --------------------------------------------------------------------------------------------
-# batched root counts and Hurwitz tests
-# --------------------------------------------------------------------------------------------
-def rhp_count_batch(C: Any) -> np.ndarray:
-    """RHP root counts of many polynomials (rows of C, highest power first), by eigenvalues.
-
-    Rows whose leading coefficient is below ``1e-13`` of the row's scale get -1 (degree drop).
-
-    >>> rhp_count_batch([[1, -1, 0.25 + 1], [1, 3, 2]]).tolist()
-    [2, 0]
-    """
-    C = np.asarray(C, dtype=float)
-    if C.ndim != 2 or C.shape[1] < 2:
-        raise ValueError("C: must be a 2-D array with at least two columns")
-    if not np.all(np.isfinite(C)):
-        raise ValueError("C: coefficients must be finite")
-    N = C.shape[0]
-    out = np.full(N, -1, dtype=int)
-    scale = np.max(np.abs(C), axis=1)
-    ok = np.abs(C[:, 0]) > 1e-13 * scale
-    if np.any(ok):
-        out[ok] = np.sum(batch_companion_roots(C[ok]).real > 0, axis=1)
-    return out
-
-
-def hurwitz_batch(C: Any) -> np.ndarray:
-    r"""Float Hurwitz test of many polynomials at once (rows of C, highest power first).
-
-    Routh's first column :math:`r_0 = a_0, r_1 = a_1, \dots` must have one sign (Routh
-    criterion); the table is computed for all rows at once with numpy.  A zero pivot means
-    "not Hurwitz" (it occurs only for non-Hurwitz polynomials).  Float decision, no tolerance:
-    for points not within rounding distance of a boundary this is the exact answer.
-
-    >>> hurwitz_batch([[1, 6, 11, 6], [1, 1, 1, 1], [1, 1, 2, 24]]).tolist()
-    [True, False, False]
-    """
-    C = np.asarray(C, dtype=float)
-    if C.ndim != 2 or C.shape[1] < 2:
-        raise ValueError("C: must be a 2-D array with at least two columns")
-    N, L = C.shape
-    w = (L + 1) // 2
-    r0 = np.zeros((N, w + 1))
-    r1 = np.zeros((N, w + 1))
-    r0[:, : len(range(0, L, 2))] = C[:, 0::2]
-    r1[:, : len(range(1, L, 2))] = C[:, 1::2]
-    sgn = np.sign(C[:, 0])
-    ok = sgn != 0
-    with np.errstate(divide="ignore", invalid="ignore"):
-        for _ in range(L - 1):
-            ok &= np.sign(r1[:, 0]) == sgn
-            piv = np.where(r1[:, 0] == 0, 1.0, r1[:, 0])
-            r2 = np.zeros_like(r0)
-            r2[:, :-1] = r0[:, 1:] - (r0[:, :1] / piv[:, None]) * r1[:, 1:]
-            r0, r1 = r1, r2
-    return ok
-
-
 def hurwitz_scan(phi: Any, psi: Any, K: Any) -> np.ndarray:
     r"""Brute force: is :math:`\Phi + K\Psi` Hurwitz at each K of a grid (vectorised)?
 
@@ -382,16 +325,18 @@ def hurwitz_scan(phi: Any, psi: Any, K: Any) -> np.ndarray:
     >>> hurwitz_scan([1, 3, 2, 0], [1, 5], [1.0, 2.9, 3.1]).tolist()
     [[True, True, False]]
     """
-    phi = np.atleast_2d(np.asarray(phi, dtype=float))
-    psi = np.atleast_2d(np.asarray(psi, dtype=float))
-    K = np.asarray(K, dtype=float).ravel()
+    phi = np.atleast_2d(real_array(phi, "phi"))
+    psi = np.atleast_2d(real_array(psi, "psi"))
+    K = real_array(K, "K").ravel()
+    if phi.ndim != 2 or psi.ndim != 2:
+        raise ValueError("phi: must be a coefficient vector or a 2-D stack of them")
     if phi.shape[1] < psi.shape[1]:
         raise ValueError("psi: degree exceeds that of phi")
     psi = np.concatenate([np.zeros((psi.shape[0], phi.shape[1] - psi.shape[1])), psi], axis=1)
     C = phi[:, None, :] + K[None, :, None] * psi[:, None, :]
     P = C.shape[0] if C.shape[0] > 1 else max(phi.shape[0], psi.shape[0])
     C = np.broadcast_to(C, (P, K.size, phi.shape[1]))
-    return hurwitz_batch(C.reshape(-1, C.shape[-1])).reshape(P, K.size)
+    return is_hurwitz_batch(C.reshape(-1, C.shape[-1]), name="K").reshape(P, K.size)
 
 
 def stable_parameter_set(phi: Any, psi: Any, *, lower: float = 0,

@@ -100,12 +100,14 @@ import numpy as np
 import sympy as sp
 from scipy.optimize import linear_sum_assignment
 
-from rootstab_lib.polynomials import (
+from rootstab_lib.poly import (
     as_coeffs,
     batch_companion_roots,
     count_rhp_roots,
     is_hurwitz,
-    root_scale,
+    is_hurwitz_batch,
+    polymul,
+    polysub,
 )
 
 __all__ = [
@@ -168,7 +170,7 @@ def _scalar(v: Any, name: str) -> tuple[Any, bool]:
 def _coeff_list(c: Any, name: str) -> tuple[list[Any], bool]:
     """Validated coefficients (highest power first) and whether they are exact.
 
-    Validation is :func:`rootstab_lib.polynomials.as_coeffs` (NaN/inf, empty, zero leading
+    Validation is :func:`rootstab_lib.poly.as_coeffs` (NaN/inf, empty, zero leading
     coefficient, wrong types); exact irrational or symbolic coefficients are refused here,
     because the critical points need numbers.
     """
@@ -207,28 +209,23 @@ def _even_odd(c: Sequence[Any]) -> tuple[list[Any], list[Any]]:
     return U, V
 
 
-def _conv(u: Sequence[Any], v: Sequence[Any]) -> list[Any]:
+def _mul_asc(u: Sequence[Any], v: Sequence[Any]) -> list[Any]:
+    """Product of two ascending coefficient lists (via :func:`rootstab_lib.poly.polymul`)."""
     if not u or not v:
         return []
-    out = [0] * (len(u) + len(v) - 1)
-    for i, ui in enumerate(u):
-        for j, vj in enumerate(v):
-            out[i + j] = out[i + j] + ui * vj
-    return out
-
-
-def _sub(u: Sequence[Any], v: Sequence[Any]) -> list[Any]:
-    L = max(len(u), len(v))
-    u = list(u) + [0] * (L - len(u))
-    v = list(v) + [0] * (L - len(v))
-    return [a - b for a, b in zip(u, v, strict=True)]
+    return list(polymul(list(u)[::-1], list(v)[::-1]))[::-1]
 
 
 def _t_ascending(a: Sequence[Any], b: Sequence[Any]) -> list[Any]:
     """Ascending coefficients of T = U_a V_b - U_b V_a, trailing zeros trimmed."""
     Ua, Va = _even_odd(a)
     Ub, Vb = _even_odd(b)
-    t = _sub(_conv(Ua, Vb), _conv(Ub, Va))
+    x, y = _mul_asc(Ua, Vb), _mul_asc(Ub, Va)
+    L = max(len(x), len(y))
+    if L == 0:
+        return []
+    x, y = x + [0] * (L - len(x)), y + [0] * (L - len(y))
+    t = list(polysub(x[::-1], y[::-1], trim=False))[::-1]
     while t and t[-1] == 0:
         t.pop()
     return t
@@ -1026,10 +1023,8 @@ class RootLocus:
         ----------
         exact : bool, optional
             Default: the family's mode.  ``False`` gives the fast float path (float
-            endpoints; pieces decided by Stodola's sign condition and a float Routh test with
-            an eigenvalue fallback when a pivot is lost to cancellation, i.e. below ``1e-9``
-            of the terms it is computed from; the fallback applies the float rule of
-            :func:`rootstab_lib.polynomials.is_hurwitz`, Re z < −1e-10 R).
+            endpoints; pieces decided by :func:`rootstab_lib.poly.is_hurwitz_batch`, the
+            float rule of :mod:`rootstab_lib.poly.counts`).
 
         Returns
         -------
@@ -1103,27 +1098,14 @@ class RootLocus:
         return self._af[None, :] + rho[:, None] * bb[None, :]
 
     def _hurwitz_float(self, rho: np.ndarray) -> np.ndarray:
-        """Float Routh test at many ρ (:func:`_routh_float`); eigenvalue fallback if unsure."""
-        C = self._coeff_matrix(rho)
-        ok = np.zeros(len(rho), dtype=bool)
-        # Stodola's necessary condition: a Hurwitz polynomial has all coefficients nonzero and
-        # of one sign, so only those rows need the Routh test
-        same_sign = np.all(C * np.sign(C[:, :1]) > 0, axis=1)
-        for i in np.nonzero(same_sign)[0].tolist():
-            c = C[i].tolist()
-            v = _routh_float(c)
-            if v < 0:
-                # the float rule of polynomials.is_hurwitz (Re z < -1e-10 R), by eigenvalues
-                r = np.roots(C[i])
-                v = int(r.size == 0 or np.max(r.real) < -1e-10 * root_scale(C[i]))
-            ok[i] = v == 1
-        return ok
+        """Hurwitz test at many ρ: the batch kernel of :mod:`rootstab_lib.poly.counts`."""
+        return is_hurwitz_batch(self._coeff_matrix(rho), name="rho")
 
     # ---------------------------------------------------------------- pointwise queries
     def rhp_count(self, rho: Any) -> int:
         r"""Number of roots of :math:`F(p;\rho)` with :math:`\mathrm{Re}\,p > 0`.
 
-        Exact (Routh–Hurwitz, via :func:`rootstab_lib.polynomials.count_rhp_roots`) for an
+        Exact (Routh–Hurwitz, via :func:`rootstab_lib.poly.count_rhp_roots`) for an
         exact family and exact ρ; float arithmetic otherwise.  At ρ = −a0/b0 (class [n; n])
         the degree drops and the count refers to the lower-degree polynomial.
         """
@@ -1138,8 +1120,8 @@ class RootLocus:
         r"""Whether :math:`F(p;\rho)` is Hurwitz (all roots in Re p < 0) as a degree-n polynomial.
 
         Exact for an exact family and exact ρ (Routh in rational arithmetic); otherwise the
-        float rule of :func:`rootstab_lib.polynomials.is_hurwitz` (every root must satisfy
-        :math:`\mathrm{Re}\,z < -10^{-10}R`, R a bound on the root moduli).  False at
+        float rule of :mod:`rootstab_lib.poly.counts` (exact on the binary values of the
+        coefficients, certified float fast path).  False at
         ρ = −a0/b0 of class [n; n] (the system changes order there).
 
         Examples
@@ -1232,35 +1214,6 @@ def _batch_roots(C: np.ndarray, n: int, lead_scale: np.ndarray) -> np.ndarray:
         r = np.roots(c) if c.size > 1 else np.array([])
         out[i, : r.size] = r
     return out
-
-
-def _routh_float(c: list[float]) -> int:
-    """Float Routh test of one polynomial (highest first): 1 Hurwitz, 0 not Hurwitz, -1 unsure.
-
-    Hurwitz iff every first-column entry has the sign of the leading coefficient.  The test
-    stops at the first entry of the wrong sign (certainly not Hurwitz), or returns "unsure"
-    at an entry lost to cancellation (below 1e-9 of the terms whose difference produced it;
-    after that the float entries carry no information) — the caller then uses eigenvalues.
-    A scalar loop with early exit is faster here than a numpy batch (tiny arrays).
-    """
-    L = len(c)
-    r0 = c[0::2]
-    W = len(r0)
-    r1 = c[1::2] + [0.0] * (W - len(c[1::2]))
-    m1 = abs(r1[0])  # size of the terms the pivot was computed from
-    positive = c[0] > 0
-    for _ in range(L - 1):
-        piv = r1[0]
-        if abs(piv) <= 1e-9 * m1:
-            return -1
-        if (piv > 0) != positive:
-            return 0
-        f = r0[0] / piv
-        new = [r0[j + 1] - f * r1[j + 1] for j in range(W - 1)]
-        new.append(0.0)
-        m1 = abs(r0[1]) + abs(f * r1[1]) if W > 1 else 0.0
-        r0, r1 = r1, new
-    return 1
 
 
 def _tf_coeffs(G: Any) -> tuple[np.ndarray, np.ndarray]:

@@ -430,7 +430,7 @@ def root_locus_frame(rl: Any, rho: float, *, rho_max: float,
     """
     from fractions import Fraction
 
-    from rootstab_lib.polynomials import count_imaginary_axis_roots, count_rhp_roots
+    from rootstab_lib.poly import count_imaginary_axis_roots, count_rhp_roots
 
     rho_f = float(rho)
     if not math.isfinite(rho_f):

@@ -19,7 +19,7 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from rootstab_lib import abscissa as A
-from rootstab_lib.polynomials import is_hurwitz
+from rootstab_lib.poly import is_hurwitz, spectral_abscissa_batch, taylor_shift
 
 roots_st = st.lists(
     st.tuples(st.floats(-3, 3), st.floats(0, 3)), min_size=1, max_size=4)
@@ -77,7 +77,7 @@ def test_abscissa_matches_constructed_roots(pairs: list[tuple[float, float]]) ->
 def test_abscissa_batch_matches_numpy_roots(rows: list[list[float]]) -> None:
     C = np.array([[1.0, *r] for r in rows])
     want = np.array([np.roots(r).real.max() for r in C])
-    got = A.abscissa_batch(C)
+    got = spectral_abscissa_batch(C)
     assert np.allclose(got, want, atol=1e-6 * (1 + np.abs(C).max()))
 
 
@@ -88,14 +88,14 @@ def test_taylor_shift_against_sympy(c: list[int], h: int) -> None:
     s = sp.Symbol("s")
     p = sum(ci * s ** (len(c) - 1 - i) for i, ci in enumerate(c))
     want = [float(v) for v in sp.Poly(sp.expand(p.subs(s, s + h)), s).all_coeffs()]
-    got = A.taylor_shift(c, float(h))
+    got = taylor_shift(c, float(h))
     assert np.allclose(got, want, atol=1e-9)
 
 
 def test_taylor_shift_turns_an_abscissa_bound_into_hurwitz() -> None:
     c = [1, 6, 11, 6]  # roots -1, -2, -3
-    assert is_hurwitz(A.taylor_shift(c, -0.9).tolist())  # all roots < -0.9
-    assert not is_hurwitz(A.taylor_shift(c, -1.1).tolist())
+    assert is_hurwitz(taylor_shift(c, -0.9).tolist())  # all roots < -0.9
+    assert not is_hurwitz(taylor_shift(c, -1.1).tolist())
 
 
 def test_affine_family_coeffs_and_abscissa() -> None:
@@ -211,13 +211,13 @@ def test_abscissa_high_precision_rejects_bad_input(bad: list, word: str) -> None
 
 def test_batch_shift_family_minimiser_reject_bad_input() -> None:
     with pytest.raises(ValueError, match="coeff_rows"):
-        A.abscissa_batch([1, 2, 3])
+        spectral_abscissa_batch([1, 2, 3])
     with pytest.raises(ValueError, match="coeff_rows"):
-        A.abscissa_batch([[0, 1, 2]])
+        spectral_abscissa_batch([[0, 1, 2]])
     with pytest.raises(ValueError, match="coeff_rows"):
-        A.abscissa_batch([[1, math.nan]])
+        spectral_abscissa_batch([[1, math.nan]])
     with pytest.raises(ValueError, match="h"):
-        A.taylor_shift([1, 2], math.inf)
+        taylor_shift([1, 2], math.inf)
     with pytest.raises(ValueError, match="basis"):
         A.AffinePolynomialFamily([1, 0], [[1.0], [0.0]])
     with pytest.raises(ValueError, match="basis"):

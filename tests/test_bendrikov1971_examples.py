@@ -19,7 +19,7 @@ import sympy as sp
 from rootstab_lib.models import bendrikov1971 as M
 from rootstab_lib.papers import assert_printed, compare
 from rootstab_lib.papers import bendrikov1971 as B
-from rootstab_lib.polynomials import count_rhp_roots, is_hurwitz
+from rootstab_lib.poly import count_rhp_roots, is_hurwitz
 from rootstab_lib.rootlocus import RootLocus, critical_frequency_coefficients
 
 COMPUTED = M.reproduce_printed()

@@ -28,7 +28,7 @@ from rootstab_lib.models.manipulator import (
     thresholds,
 )
 from rootstab_lib.papers import borovoy1990 as B
-from rootstab_lib.polynomials import count_rhp_roots, is_hurwitz
+from rootstab_lib.poly import count_rhp_roots, is_hurwitz
 from rootstab_lib.rootlocus import RootLocus
 
 PLANTS = [Plant(2, 1, 1, 1, 1), Plant.dimensionless(0.5, 1.0), Plant(1, 0.9, 0.1, 1, 1),

@@ -17,7 +17,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from rootstab_lib.models import bendrikov1971 as M
-from rootstab_lib.polynomials import is_hurwitz
+from rootstab_lib.poly import is_hurwitz
 from rootstab_lib.rootlocus import RootLocus, critical_frequency_coefficients
 from rootstab_lib.widgets import Frame, safe_compute
 

@@ -1,7 +1,7 @@
 """rootstab_lib.models.manipulator: parameters, the model, slopes, stable K sets, widgets.
 
 The analytic classification (Borovoy 1990 §§3–9, completed) is checked against independent
-routes: exact rational Hurwitz tests in K (``rootstab_lib.polynomials.is_hurwitz``), the exact
+routes: exact rational Hurwitz tests in K (``rootstab_lib.poly.is_hurwitz``), the exact
 root-trajectory intervals of ``RootLocus``, the state matrix written from (1.1)–(1.2) and
 brute-force eigenvalue scans.
 """
@@ -30,7 +30,7 @@ from rootstab_lib.models.manipulator import (
     stable_K_intervals,
     thresholds,
 )
-from rootstab_lib.polynomials import is_hurwitz
+from rootstab_lib.poly import is_hurwitz
 from rootstab_lib.rootlocus import RootLocus
 from rootstab_lib.widgets import Frame, safe_compute
 
@@ -355,8 +355,8 @@ def test_classification_matches_brute_force_eigenvalue_scan() -> None:
     C[..., 3] = a3[:, None] + Ks * b1
     C[..., 4] = Ks * b2[:, None]
     C[..., 5] = Ks * b3[:, None]
-    from rootstab_lib.regions import rhp_count_batch
-    stable = (rhp_count_batch(C.reshape(-1, 6)) == 0).reshape(R.size, Ks.size)
+    from rootstab_lib.poly import count_rhp_roots_batch
+    stable = (count_rhp_roots_batch(C.reshape(-1, 6)) == 0).reshape(R.size, Ks.size)
     code = c["code"].ravel()
     Km, Kp = c["K_minus"].ravel(), c["K_plus"].ravel()
     bad = 0

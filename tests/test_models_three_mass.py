@@ -19,8 +19,9 @@ import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from rootstab_lib.abscissa import abscissa, abscissa_batch
+from rootstab_lib.abscissa import abscissa
 from rootstab_lib.models import three_mass as tm
+from rootstab_lib.poly import spectral_abscissa_batch
 from rootstab_lib.widgets import safe_compute
 
 pos = st.floats(0.05, 20.0, allow_nan=False, allow_infinity=False)
@@ -192,7 +193,7 @@ def test_local_perturbations_of_the_optimal_controller_do_not_improve_it() -> No
     rng = np.random.default_rng(0)
     D = rng.normal(size=(300, 7))
     D /= np.linalg.norm(D, axis=1, keepdims=True)
-    vals = abscissa_batch(fam.coeffs(th + 1e-3 * np.abs(th).max() * D))
+    vals = spectral_abscissa_batch(fam.coeffs(th + 1e-3 * np.abs(th).max() * D))
     assert np.all(vals > r.abscissa - 1e-6)
 
 

@@ -1,6 +1,6 @@
 """rootstab_lib.regions: D-decomposition boundaries, region counts, batched tests, K sets.
 
-Independent routes: exact Routh counts (``rootstab_lib.polynomials.count_rhp_roots``) at
+Independent routes: exact Routh counts (``rootstab_lib.poly.count_rhp_roots``) at
 rational points, ``numpy.roots``, and RootLocus's exact stability intervals.
 """
 
@@ -14,13 +14,13 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from rootstab_lib.polynomials import count_rhp_roots, is_hurwitz
+from rootstab_lib.poly import count_rhp_roots, is_hurwitz
+from rootstab_lib.poly import count_rhp_roots_batch as rhp_count_batch
+from rootstab_lib.poly import is_hurwitz_batch as hurwitz_batch
 from rootstab_lib.regions import (
     DDecomposition,
     Line,
-    hurwitz_batch,
     hurwitz_scan,
-    rhp_count_batch,
     stable_parameter_set,
 )
 from rootstab_lib.rootlocus import RootLocus

@@ -21,7 +21,7 @@ import sympy as sp
 from hypothesis import HealthCheck, assume, event, given, settings
 from hypothesis import strategies as st
 
-from rootstab_lib.polynomials import is_hurwitz
+from rootstab_lib.poly import is_hurwitz
 from rootstab_lib.rootlocus import (
     Asymptotes,
     CriticalPoint,
@@ -102,7 +102,7 @@ def split_values(rl: RootLocus, exact: bool) -> list[float]:
 
 def check_intervals_by_exact_routh(phi, psi, intervals, rel_outside: float) -> None:
     """Rational points inside each interval are Hurwitz; points just outside (and in no other
-    interval) are not — decided by the exact Routh test of rootstab_lib.polynomials."""
+    interval) are not — decided by the exact Routh test of rootstab_lib.poly."""
     for iv in intervals:
         lo, hi = iv.lower_float, iv.upper_float
         assert lo < hi

@@ -59,7 +59,8 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from rootstab_lib.polynomials import poly_from_roots
+from rootstab_lib.poly import poly_from_roots
+from rootstab_lib.validation import positive
 
 __all__ = [
     "RobotParams",
@@ -639,7 +640,7 @@ def linear_model(params: RobotParams, input: str = "voltage") -> tuple[np.ndarra
 def char_poly_coeffs(poles: Any) -> np.ndarray:
     r"""(a1, …, a5) of (3.10): :math:`\prod(\lambda-\lambda_i) = \lambda^5 + a_1\lambda^4 + \dots`.
 
-    Uses :func:`rootstab_lib.polynomials.poly_from_roots` (Vieta; the paper calls it "Newton's
+    Uses :func:`rootstab_lib.poly.poly_from_roots` (Vieta; the paper calls it "Newton's
     binomial rule").  Complex poles must come in conjugate pairs.
 
     Examples
@@ -1120,6 +1121,8 @@ def max_recoverable_tilt(params: RobotParams, gains: Any, hi: float = 0.6, t_fin
     >>> round(max_recoverable_tilt(p, k, hi=0.05, rel_tol=1e-2), 4)     # §7 set 2: 0.17°
     0.003
     """
+    rel_tol = positive(rel_tol, "rel_tol")
+    hi = positive(hi, "hi")
     lo = 0.0
     if not recovers(params, gains, 1e-6, t_final):
         return 0.0

@@ -586,7 +586,7 @@ def evaluate_row(n: int, m: int, phi: Sequence[Any], psi: Sequence[Any], *,
     >>> evaluate_row(3, 1, [1, 3, 2, 0], [1, 5])          # case д): Table 2 gives [den, −num]
     [-2, 10]
     """
-    from rootstab_lib.polynomials import as_coeffs
+    from rootstab_lib.poly import as_coeffs
 
     n, m = _check_class(n, m)
     cphi = as_coeffs(phi, name="phi")

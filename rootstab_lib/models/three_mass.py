@@ -47,6 +47,8 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
+from rootstab_lib.validation import real_scalar
+
 __all__ = [
     "ThreeMassPlant",
     "MaxStabilityResult",
@@ -665,7 +667,11 @@ def refine_optimum(t: Any, dps: int = 50) -> dict[str, Any]:
 
     if not isinstance(dps, int) or dps < 15:
         raise ValueError("dps: must be an integer >= 15")
+    if isinstance(t, (float, np.floating)):
+        real_scalar(t, "t")
     tr = sp.Rational(t)
+    if not tr.is_finite:
+        raise ValueError(f"t: must be finite (got {t!r})")
     opt = optimal_normalised(float(tr))
     f = _mp_functions()
     G = f["Oq"] if opt.case == 2 else f["g2"]

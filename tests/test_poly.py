@@ -1,4 +1,4 @@
-"""Tests of rootstab_lib.polynomials.
+"""Tests of rootstab_lib.poly (moved from tests/test_polynomials.py).
 
 Independent routes used as references:
 
@@ -24,8 +24,8 @@ from hypothesis import assume, given
 from hypothesis import strategies as st
 from scipy.optimize import linear_sum_assignment
 
-from rootstab_lib import polynomials as P
-from rootstab_lib.polynomials import (
+from rootstab_lib import poly as P
+from rootstab_lib.poly import (
     EPS,
     Coeffs,
     as_coeffs,
@@ -388,8 +388,10 @@ def test_is_hurwitz_float_tolerance_rule_near_the_boundary():
 
     Declared Hurwitz iff d/2 > 2e-10, i.e. d > 4e-10."""
     assert root_scale([1.0, 1e-9, 1.0]) == 2.0
-    assert is_hurwitz([1.0, 4.2e-10, 1.0])
-    assert not is_hurwitz([1.0, 3.8e-10, 1.0])
+    # the margin is opt-in since issue 10 (the old default tol = 1e-10 passed explicitly)
+    assert is_hurwitz([1.0, 4.2e-10, 1.0], tol=1e-10)
+    assert not is_hurwitz([1.0, 3.8e-10, 1.0], tol=1e-10)
+    assert is_hurwitz([1.0, 3.8e-10, 1.0])  # default: the binary values decide
     assert is_hurwitz([1.0, 3.8e-10, 1.0], tol=0)  # exact on the binary values
     assert not is_hurwitz([1.0, -1e-300, 1.0], tol=0)
     assert not is_hurwitz([1.0, 0.0, 1.0], tol=0)
@@ -402,10 +404,13 @@ def test_is_hurwitz_float_tolerance_rule_near_the_boundary():
 def test_float_coefficients_with_rounded_imaginary_roots_are_marginal():
     """(p+1)(p^2+1) built from float roots: rounding may put +-j on either side; tol says axis."""
     c = poly_from_roots(np.array([-1.0, 1j * 0.3, -1j * 0.3]) * 7.1)
-    assert not is_hurwitz(c)
-    rc = root_counts(c)
+    tol = 1e-10  # the old default margin, opt-in since issue 10
+    assert not is_hurwitz(c, tol=tol)
+    rc = root_counts(c, tol=tol)
     assert rc.axis == 2 and rc.left == 1 and rc.right == 0 and rc.delta > 0
-    assert count_imaginary_axis_roots(c) == 2 and count_rhp_roots(c) == 0
+    assert count_imaginary_axis_roots(c, tol=tol) == 2 and count_rhp_roots(c, tol=tol) == 0
+    # without a margin the binary values decide, consistently with the exact test
+    assert root_counts(c) == root_counts([Fraction(x) for x in c])
 
 
 def test_root_counts_strip_with_tol():
@@ -704,7 +709,7 @@ def test_property_helpers_exact_identities(a, b, x):
 @given(int_polys, st.fractions(-3, 3, max_denominator=5))
 def test_property_taylor_shift_moves_roots(a, h):
     """f(p + h) has the roots z - h (exact check through the counts of a shifted root set)."""
-    shifted = P._taylor_shift([Fraction(x) for x in a], h)
+    shifted = P.coeffs._taylor_shift_fractions([Fraction(x) for x in a], h)
     ps = sympy.Poly(a, p).as_expr().subs(p, p + sympy.Rational(h.numerator, h.denominator))
     assert [sympy.Rational(s.numerator, s.denominator) for s in shifted] == coeffs_of(ps)
 
@@ -735,8 +740,12 @@ def test_module_doctests_pass():
     """The docstring examples are part of the documentation; run them here too."""
     import doctest
 
-    res = doctest.testmod(P, optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
-    assert res.attempted > 30 and res.failed == 0
+    attempted = 0
+    for mod in (P, P.coeffs, P.routh, P.counts, P.roots):
+        res = doctest.testmod(mod, optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
+        assert res.failed == 0
+        attempted += res.attempted
+    assert attempted > 30
 
 
 @given(int_polys, st.fractions(Fraction(1, 5), 5, max_denominator=6), st.sampled_from([1, -2, 3]))
