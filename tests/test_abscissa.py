@@ -211,11 +211,11 @@ def test_abscissa_high_precision_rejects_bad_input(bad: list, word: str) -> None
 
 def test_batch_shift_family_minimiser_reject_bad_input() -> None:
     with pytest.raises(ValueError, match="coeff_rows"):
-        spectral_abscissa_batch([1, 2, 3])
+        spectral_abscissa_batch([1, 2, 3], name="coeff_rows")
     with pytest.raises(ValueError, match="coeff_rows"):
-        spectral_abscissa_batch([[0, 1, 2]])
+        spectral_abscissa_batch([[0, 1, 2]], name="coeff_rows")
     with pytest.raises(ValueError, match="coeff_rows"):
-        spectral_abscissa_batch([[1, math.nan]])
+        spectral_abscissa_batch([[1, math.nan]], name="coeff_rows")
     with pytest.raises(ValueError, match="h"):
         taylor_shift([1, 2], math.inf)
     with pytest.raises(ValueError, match="basis"):

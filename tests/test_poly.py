@@ -409,8 +409,10 @@ def test_float_coefficients_with_rounded_imaginary_roots_are_marginal():
     rc = root_counts(c, tol=tol)
     assert rc.axis == 2 and rc.left == 1 and rc.right == 0 and rc.delta > 0
     assert count_imaginary_axis_roots(c, tol=tol) == 2 and count_rhp_roots(c, tol=tol) == 0
-    # without a margin the binary values decide, consistently with the exact test
-    assert root_counts(c) == root_counts([Fraction(x) for x in c])
+    # the float rule without a margin: +-j cannot be separated from the axis either
+    rc0 = root_counts(c)
+    assert (rc0.left, rc0.axis, rc0.right, rc0.certified) == (1, 2, 0, False)
+    assert not is_hurwitz(c)
 
 
 def test_root_counts_strip_with_tol():

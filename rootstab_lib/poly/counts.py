@@ -5,41 +5,44 @@ The float rule
 This docstring is the one place where the float rule is stated; every verdict function of the
 library (:func:`root_counts`, :func:`count_rhp_roots`, :func:`count_imaginary_axis_roots`,
 :func:`is_hurwitz`, :func:`root_counts_batch`, :func:`count_rhp_roots_batch`,
-:func:`is_hurwitz_batch`, the sign of :func:`rootstab_lib.poly.spectral_abscissa`, and through
-them ``regions``, ``rootlocus`` and ``abscissa``) follows it.
+:func:`is_hurwitz_batch`, and through them ``regions``, ``rootlocus`` and ``abscissa``)
+follows it.
 
-* **What is decided.**  A float coefficient is an exact dyadic rational; the verdict is the
-  *exact* verdict for the polynomial whose coefficients are these binary values.  So a float
-  verdict is never a guess: it is the same as the exact verdict on
-  ``[Fraction(a) for a in coeffs]``.
-* **Scale invariance.**  Multiplying the polynomial by a constant ``c`` or substituting
-  ``s -> alpha s`` does not change the exact verdict; with ``c``, ``alpha`` powers of two the
-  float coefficients are scaled without rounding and the verdict is identical; otherwise it can
-  change only through the rounding of the scaled coefficients (relative ``2^-53``), i.e. only
-  for a polynomial with a root that this rounding moves across the axis.
-* **How (fast path).**  Each row is normalised without round-off: multiplied by ``2^-e0``
-  (``e0`` the binary exponent of the leading coefficient) and ``s`` rescaled by ``2^k``, ``2^k``
-  a power of two within a factor 2 of Fujiwara's root bound, so the roots have modulus
-  ``<= 4``.  Hurwitz: a float Routh table with a running error bound on every entry
-  (first-order error analysis of each operation plus the propagated bounds); every pivot whose
-  sign is certain decides.  Counts: companion-matrix eigenvalues ``z_k`` and the inclusion
-  discs of Braess & Hadeler (Numer. Math. 21, 1973; Smith, J. ACM 17, 1970)
-  ``|z - z_k| <= n |f(z_k)| / |a_0 prod_{j != k}(z_k - z_j)|`` with the rounding error of the
-  evaluation of ``f(z_k)`` added: their union contains every root and a connected component of
-  ``m`` discs holds exactly ``m`` roots, so when no disc meets the imaginary axis the counts are
-  proved.  The degree is the number of coefficients after the leading one: only an exactly zero
-  leading coefficient is a degree drop (relative to nothing — a tiny leading coefficient is a
-  large root, not a lost one).
-* **Escalation.**  When a pivot or a disc is within its error bound of zero / of the axis, the
-  decision is taken in exact rational arithmetic on the binary values (Routh in Fractions;
-  in its singular cases ``gcd``/Sturm over QQ, :func:`rootstab_lib.poly.routh.exact_counts`).
-  This never fails for finite floats, at any exponent (``[1e-10, 1e300]`` works), so no
-  "undecided" is needed; roots exactly on the axis of the binary polynomial are counted as
-  ``axis``.
-* **A margin, if wanted.**  ``tol > 0`` asks for a safety strip: roots with
+* **What is decided.**  Float coefficients are data known to a relative precision: a float
+  verdict is one that holds for *every* polynomial whose coefficients differ from the given
+  ones by at most the relative amount :data:`FLOAT_RTOL` (``2^-50``, eight units in the last
+  place) each.  ``left`` and ``right`` count roots proved to stay in the open left / right
+  half-plane for all of them; ``axis`` counts the roots that cannot be separated from the
+  imaginary axis at that precision (roots on the axis, and roots within their error bound of
+  it) and :attr:`RootCounts.certified` is then ``False``: an explicit "undecided", never a
+  confident wrong answer.  :func:`is_hurwitz` is ``True`` only when all ``n`` roots are proved
+  to lie left.  An exactly zero coefficient stays zero (a trailing zero is a root exactly at 0).
+* **Scale invariance.**  Multiplying the polynomial by a constant or substituting
+  ``s -> alpha s`` maps this set of polynomials onto the set belonging to the scaled
+  coefficients (up to one rounding of the scaled coefficients, ``2^-53``, well inside
+  :data:`FLOAT_RTOL`), so a proved verdict of one is never contradicted by the other, and for
+  powers of two the verdicts are identical (the scaling is exact, see below).
+* **How.**  Each row is normalised without round-off: multiplied by ``2^-e0`` (``e0`` the binary
+  exponent of the leading coefficient) and ``s`` rescaled by ``2^k``, ``2^k`` within a factor
+  two of Fujiwara's root bound, so the roots have modulus ``<= 4``.  Hurwitz (fast path): a
+  float Routh table with a running error bound on every entry (the data's ``FLOAT_RTOL``
+  plus a first-order bound of each operation's rounding); pivots whose sign is proved decide.
+  Counts (and undecided Routh rows): companion-matrix eigenvalues ``z_k`` and the inclusion
+  discs of Braess & Hadeler (Numer. Math. 21, 1973; after Smith, J. ACM 17, 1970)
+  ``|z - z_k| <= n |g(z_k)| / |g_0 prod_{j != k}(z_k - z_j)|``: for every polynomial ``g`` of
+  degree ``n`` their union contains all roots of ``g`` and a connected component of ``m``
+  discs holds exactly ``m`` of them.  Bounding ``|g(z_k)|`` over the whole set (value of
+  ``f``, its evaluation error and ``FLOAT_RTOL * sum |a_i| |z_k|^(n-i)``) gives discs valid
+  for all of its polynomials at once; a component that does not meet the axis is decided.
+  Rows that cannot be normalised within the float range (coefficients spanning more than
+  ~600 decades) are handled the same way in multiprecision (mpmath), so extreme but finite
+  coefficients (``[1e-10, 1e300]``) work.  The degree is the number of coefficients after the
+  leading one: only an exactly zero leading coefficient is a degree drop.
+* **Exact decisions on floats, if wanted.**  ``tol=0`` decides exactly on the binary values of
+  the floats (each float is a dyadic rational; Routh in Fractions, gcd/Sturm over QQ in the
+  singular cases), with no precision set; ``tol > 0`` asks for a safety strip: roots with
   ``|Re z| <= tol * R`` (``R`` = :func:`rootstab_lib.poly.root_scale`) count as ``axis``
-  (``delta`` in :class:`RootCounts`), decided exactly from ``f(p -+ delta)``.  ``tol=None``
-  and ``tol=0`` are the rule above.
+  (``delta`` in :class:`RootCounts`), decided exactly from ``f(p -+ delta)``.
 
 Exact input (ints, Fractions, sympy Rationals) is decided exactly by the same kernels.
 
@@ -51,12 +54,15 @@ True
 1
 >>> is_hurwitz([1e-10, 1e300])
 True
+>>> rc = root_counts(np.poly([1j, -1j, -1.0]) * 3.1)   # +-j: undecided at float precision
+>>> (rc.left, rc.axis, rc.right, rc.certified)
+(1, 2, 0, False)
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any
 
@@ -72,6 +78,7 @@ from rootstab_lib.poly.routh import _hurwitz_exact, _routh_regular_fractions, ex
 from rootstab_lib.validation import nonnegative, real_array
 
 __all__ = [
+    "FLOAT_RTOL",
     "RootCounts",
     "RootCountsBatch",
     "root_counts",
@@ -84,6 +91,9 @@ __all__ = [
 ]
 
 _U = 2.0 ** -53
+
+#: Relative precision of float coefficients assumed by the float rule (8 ulps).
+FLOAT_RTOL = 2.0 ** -50
 _TINY = np.finfo(float).tiny
 
 
@@ -99,12 +109,16 @@ class RootCounts:
     left, axis, right : int
     delta : float
         The half-width of the strip counted as "axis" (0 without a margin).
+    certified : bool
+        ``False`` if ``axis`` contains float roots that could not be separated from the axis
+        at the float precision (see the float rule); not part of the comparison ``==``.
     """
 
     left: int
     axis: int
     right: int
     delta: float = 0.0
+    certified: bool = field(default=True, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -115,14 +129,14 @@ class RootCountsBatch:
     ----------
     left, axis, right : numpy.ndarray of int
         ``-1`` in every field for a row whose leading coefficient is zero (degree drop).
-    escalated : numpy.ndarray of bool
-        Rows decided in exact arithmetic (a root within its float error bound of the axis).
+    certified : numpy.ndarray of bool
+        ``False`` for rows whose ``axis`` count holds undecided roots (see the float rule).
     """
 
     left: np.ndarray
     axis: np.ndarray
     right: np.ndarray
-    escalated: np.ndarray
+    certified: np.ndarray
 
 
 # --------------------------------------------------------------------------------------------
@@ -183,8 +197,8 @@ def _routh_certified(B: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     r1 = np.zeros((N, w))
     r0[:, : len(range(0, L, 2))] = B[:, 0::2]
     r1[:, : len(range(1, L, 2))] = B[:, 1::2]
-    e0 = np.zeros((N, w))
-    e1 = np.zeros((N, w))
+    e0 = FLOAT_RTOL * np.abs(r0)
+    e1 = FLOAT_RTOL * np.abs(r1)
     sgn = np.sign(B[:, 0])
     decided = np.zeros(N, dtype=bool)
     result = np.zeros(N, dtype=bool)
@@ -215,27 +229,102 @@ def _routh_certified(B: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _certified_roots(B: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Companion roots ``Z`` of the rows of ``B`` and their inclusion radii (Braess–Hadeler)."""
-    from rootstab_lib.poly.roots import batch_companion_roots
+    """Companion roots ``Z`` of the rows of ``B`` and inclusion radii valid for every
+    polynomial within :data:`FLOAT_RTOL` of the row (Braess–Hadeler discs)."""
+    from rootstab_lib.poly.roots import _companion_eigvals
 
     N, L = B.shape
     n = L - 1
-    Z = batch_companion_roots(B)
+    Z = _companion_eigvals(B)
     az = np.abs(Z)
     v = np.zeros_like(Z) + B[:, :1]
     s = np.abs(B[:, :1]) * np.ones_like(az)
     for j in range(1, L):
         v = v * Z + B[:, j:j + 1]
         s = s * az + np.abs(B[:, j:j + 1])
-    num = np.abs(v) + 8 * (n + 1) * _U * s
+    num = np.abs(v) + (FLOAT_RTOL + 8 * (n + 1) * _U) * s
     D = np.abs(Z[:, :, None] - Z[:, None, :])
     idx = np.arange(n)
     D[:, idx, idx] = 1.0
     with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
         logden = np.sum(np.log(D), axis=2)
-        R = n * num / np.abs(B[:, :1]) * np.exp(-logden) * (1 + 1e-9)
+        R = (n * num / ((1 - FLOAT_RTOL) * np.abs(B[:, :1])) * np.exp(-logden)
+             * (1 + 1e-9))
     R = np.where(np.isfinite(R), R, np.inf)
     return Z, R
+
+
+def _components(z: Any, r: Any) -> tuple[int, int, int]:
+    """(left, axis, right) from inclusion discs: a connected component of m discs holds m
+    roots; it is left/right if it does not meet the axis, else its roots are undecided."""
+    n = len(z)
+    parent = list(range(n))
+
+    def find(i: int) -> int:
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    for i in range(n):
+        for j in range(i + 1, n):
+            if abs(z[i] - z[j]) <= r[i] + r[j]:
+                parent[find(i)] = find(j)
+    groups: dict[int, list[int]] = {}
+    for i in range(n):
+        groups.setdefault(find(i), []).append(i)
+    left = axis = right = 0
+    for members in groups.values():
+        lo = min(z[i].real - r[i] for i in members)
+        hi = max(z[i].real + r[i] for i in members)
+        if hi < 0:
+            left += len(members)
+        elif lo > 0:
+            right += len(members)
+        else:
+            axis += len(members)
+    return left, axis, right
+
+
+def _counts_mp(a: list[float]) -> tuple[int, int, int]:
+    """The float rule in multiprecision, for rows outside the float range (any exponent)."""
+    import mpmath
+
+    from rootstab_lib.poly.roots import mp_roots
+
+    with mpmath.workdps(30):
+        c = [mpmath.mpf(x) for x in a]
+        n = len(c) - 1
+        zs = mp_roots(c, dps=30)
+        rs = []
+        for k, zk in enumerate(zs):
+            v = mpmath.polyval(c, zk)
+            sabs = mpmath.polyval([abs(x) for x in c], abs(zk))
+            den = abs(c[0]) * (1 - FLOAT_RTOL)
+            for j, zj in enumerate(zs):
+                if j != k:
+                    den *= abs(zk - zj)
+            rs.append(n * (abs(v) + (FLOAT_RTOL + mpmath.mpf(10) ** -25) * sabs) / den
+                      if den else mpmath.inf)
+        return _components(zs, rs)
+
+
+def _counts_row(a: list[float]) -> tuple[int, int, int, bool]:
+    """The float rule for one row (nonzero leading coefficient): (left, axis, right, certified)."""
+    z = 0
+    while len(a) - z > 1 and a[len(a) - 1 - z] == 0.0:
+        z += 1
+    b = a[: len(a) - z]
+    if len(b) == 1:
+        return (0, z, 0, True)
+    A = np.array([b])
+    B, _, ok = _prescale(A)
+    if ok[0]:
+        Z, R = _certified_roots(B)
+        left, axis, right = _components(Z[0].tolist(), R[0].tolist())
+    else:
+        left, axis, right = _counts_mp(b)
+    return (left, axis + z, right, axis == 0)
 
 
 def _rows(C: Any, name: str) -> np.ndarray:
@@ -258,7 +347,8 @@ def root_counts_batch(C: Any, *, name: str = "C") -> RootCountsBatch:
     Returns
     -------
     RootCountsBatch
-        Counts per row; ``-1`` for rows whose leading coefficient is exactly zero.
+        Counts per row (``certified`` marks undecided rows); ``-1`` for rows whose leading
+        coefficient is exactly zero.
 
     Raises
     ------
@@ -279,10 +369,10 @@ def root_counts_batch(C: Any, *, name: str = "C") -> RootCountsBatch:
     left = np.full(N, -1, dtype=int)
     axis = np.full(N, -1, dtype=int)
     right = np.full(N, -1, dtype=int)
-    esc = np.zeros(N, dtype=bool)
+    cert = np.ones(N, dtype=bool)
     lead = A[:, 0] != 0
     if not np.any(lead):
-        return RootCountsBatch(left, axis, right, esc)
+        return RootCountsBatch(left, axis, right, cert)
     B, _, ok = _prescale(A)
     ok &= lead & (A[:, -1] != 0)
     fast = np.nonzero(ok)[0]
@@ -296,9 +386,8 @@ def root_counts_batch(C: Any, *, name: str = "C") -> RootCountsBatch:
         left[good] = n - rr[sure]
         ok[fast[~sure]] = False
     for i in np.nonzero(lead & ~ok)[0].tolist():
-        esc[i] = True
-        left[i], axis[i], right[i] = _counts_fractions([Fraction(x) for x in A[i].tolist()])
-    return RootCountsBatch(left, axis, right, esc)
+        left[i], axis[i], right[i], cert[i] = _counts_row(A[i].tolist())
+    return RootCountsBatch(left, axis, right, cert)
 
 
 def count_rhp_roots_batch(C: Any, *, name: str = "C") -> np.ndarray:
@@ -335,8 +424,9 @@ def is_hurwitz_batch(C: Any, *, name: str = "C") -> np.ndarray:
     """Hurwitz test of many polynomials of one degree (rows of ``C``), by the float rule.
 
     A float Routh table with running error bounds for all rows at once; rows with a pivot
-    within its error bound of zero are decided exactly (Routh in Fractions on the binary
-    values).  A zero leading coefficient gives ``False`` (degree drop).
+    within its error bound of zero go to the inclusion discs of the float rule (module
+    docstring).  ``True`` only if every root is proved to lie in the left half-plane; a zero
+    leading coefficient gives ``False`` (degree drop).
 
     Parameters
     ----------
@@ -371,7 +461,8 @@ def is_hurwitz_batch(C: Any, *, name: str = "C") -> np.ndarray:
         out[idx[sure]] = res[sure]
         ok[idx[~sure]] = False
     for i in np.nonzero(lead & ~ok)[0].tolist():
-        out[i] = _hurwitz_exact([Fraction(x) for x in A[i].tolist()])
+        lft = _counts_row(A[i].tolist())[0]
+        out[i] = lft == A.shape[1] - 1
     return out
 
 
@@ -393,8 +484,9 @@ def _margin(c: Any, tol: Any) -> Fraction:
 def root_counts(coeffs: Any, *, tol: float | None = None) -> RootCounts:
     """Count the roots in the open left half-plane, on the imaginary axis, in the open RHP.
 
-    Exact for rational input; float input follows the float rule of this module (exact on the
-    binary values, certified float fast path); ``tol > 0`` counts the strip
+    Exact for rational input; float input follows the float rule of this module (proved
+    counts, undecided roots counted as ``axis`` with ``certified=False``); ``tol=0`` decides
+    exactly on the binary values of floats; ``tol > 0`` counts the strip
     ``|Re z| <= tol * R`` as "axis" (see the module docstring).
 
     Method (exact, over the rationals): a regular Routh table gives the RHP count as its sign
@@ -408,7 +500,8 @@ def root_counts(coeffs: Any, *, tol: float | None = None) -> RootCounts:
     coeffs : coefficient sequence
         Numeric coefficients, highest power first (see :func:`rootstab_lib.poly.as_coeffs`).
     tol : float, optional
-        Relative half-width of a safety strip (``>= 0``).
+        ``None``: the float rule; ``0``: exact on the binary values; ``> 0``: relative
+        half-width of a safety strip.
 
     Returns
     -------
@@ -432,10 +525,11 @@ def root_counts(coeffs: Any, *, tol: float | None = None) -> RootCounts:
     _require_numeric(c, "root_counts")
     delta = _margin(c, tol)
     n = c.degree
+    if tol is None and c.kind == "float" and n >= 1:
+        r = root_counts_batch(c.to_float()[None, :], name=c.name)
+        return RootCounts(int(r.left[0]), int(r.axis[0]), int(r.right[0]), 0.0,
+                          bool(r.certified[0]))
     if delta == 0:
-        if c.kind == "float" and n >= 1:
-            r = root_counts_batch(c.to_float()[None, :], name=c.name)
-            return RootCounts(int(r.left[0]), int(r.axis[0]), int(r.right[0]), 0.0)
         left, axis, right = _counts_fractions(c.to_fractions())
         return RootCounts(left, axis, right, 0.0)
     a = c.to_fractions()
@@ -507,8 +601,9 @@ def is_hurwitz(coeffs: Any, *, tol: float | None = None) -> bool:
 
     Rational input: the Routh test in rational arithmetic (a Hurwitz polynomial has a regular
     Routh table whose first column has one sign, so a zero pivot or zero row means "not
-    Hurwitz").  Float input: the float rule of this module (exact on the binary values, a
-    certified float Routh table as fast path).  ``tol > 0``: every root must satisfy
+    Hurwitz").  Float input: the float rule of this module (``True`` only if every root is
+    proved to lie left at the float precision).  ``tol=0``: exact on the binary values of
+    the floats.  ``tol > 0``: every root must satisfy
     ``Re z < -tol * R`` (decided exactly on ``f(p - delta)``).
 
     Parameters
@@ -536,7 +631,7 @@ def is_hurwitz(coeffs: Any, *, tol: float | None = None) -> bool:
     True
     >>> is_hurwitz([1, 1, 1, 1])              # roots on the imaginary axis: not Hurwitz
     False
-    >>> is_hurwitz([1.0, 1e-13, 1.0])         # Re z = -5e-14: Hurwitz on the binary values
+    >>> is_hurwitz([1.0, 1e-13, 1.0])         # Re z = -5e-14, far beyond the float error
     True
     >>> is_hurwitz([1.0, 1e-13, 1.0], tol=1e-10)  # with a margin of 2e-10: marginal
     False
@@ -544,7 +639,7 @@ def is_hurwitz(coeffs: Any, *, tol: float | None = None) -> bool:
     c = as_coeffs(coeffs)
     _require_numeric(c, "is_hurwitz")
     delta = _margin(c, tol)
-    if delta == 0 and c.kind == "float" and c.degree >= 1:
+    if tol is None and c.kind == "float" and c.degree >= 1:
         return bool(is_hurwitz_batch(c.to_float()[None, :], name=c.name)[0])
     a = c.to_fractions()
     if delta:

@@ -81,13 +81,7 @@ def batch_companion_roots(C: Any, *, name: str = "C") -> np.ndarray:
     B, k, ok = _prescale(A)
     B = np.where(ok[:, None], B, A)
     k = np.where(ok, k, 0)
-    n = L - 1
-    comp = np.zeros((N, n, n))
-    comp[:, 0, :] = -B[:, 1:] / B[:, :1]
-    if n > 1:
-        idx = np.arange(n - 1)
-        comp[:, idx + 1, idx] = 1.0
-    Z = np.linalg.eigvals(comp)
+    Z = _companion_eigvals(B)
     if np.any(k):
         kk = k[:, None]
         with np.errstate(over="ignore"):
@@ -95,11 +89,23 @@ def batch_companion_roots(C: Any, *, name: str = "C") -> np.ndarray:
     return Z
 
 
+def _companion_eigvals(B: np.ndarray) -> np.ndarray:
+    """Eigenvalues of the companion matrices of the rows of ``B`` (one batched LAPACK call)."""
+    N, L = B.shape
+    n = L - 1
+    comp = np.zeros((N, n, n))
+    comp[:, 0, :] = -B[:, 1:] / B[:, :1]
+    if n > 1:
+        idx = np.arange(n - 1)
+        comp[:, idx + 1, idx] = 1.0
+    return np.linalg.eigvals(comp)
+
+
 def mp_roots(coeffs: Any, *, dps: int = 30) -> list[Any]:
     """All roots of a polynomial in multiprecision (``mpmath.mpc``), at ``dps`` digits.
 
-    ``mpmath.polyroots`` (Durand–Kerner) with growing step counts and extra precision; if it
-    does not converge (it stalls at multiple roots) the eigenvalues of the companion matrix in
+    ``mpmath.polyroots`` (Durand–Kerner) with extra precision; if it does not converge (it stalls at multiple
+    roots) the eigenvalues of the companion matrix in
     the same precision (QR, backward stable).  Coefficients are taken exactly: floats as their
     binary values, Fractions/ints exactly, ``mpmath.mpf`` as is.
 
@@ -151,12 +157,10 @@ def mp_roots(coeffs: Any, *, dps: int = 30) -> list[Any]:
             raise ValueError("coeffs: leading coefficient must be nonzero")
         if len(c) < 2:
             raise ValueError("coeffs: a constant has no roots (degree must be >= 1)")
-        steps, extra = 50 + 30 * len(c), 2 * dps
-        for _ in range(3):
-            try:
-                return list(mpmath.polyroots(c, maxsteps=steps, extraprec=extra))
-            except mpmath.libmp.NoConvergence:
-                steps, extra = 4 * steps, 2 * extra
+        try:
+            return list(mpmath.polyroots(c, maxsteps=100 + 30 * len(c), extraprec=2 * dps))
+        except mpmath.libmp.NoConvergence:
+            pass
         n = len(c) - 1
         A = mpmath.zeros(n)
         for j in range(n):
@@ -200,9 +204,11 @@ def spectral_abscissa(coeffs: Any, *, mp_dps: int | None = None) -> float:
 
     Float input: eigenvalues of the (exactly normalised) companion matrix in double precision;
     for a root of multiplicity ``m`` the error is about ``eps^(1/m) |z|`` (``eps = 2.2e-16``).
-    The *sign* follows the float rule of :mod:`rootstab_lib.poly.counts`: if a root's inclusion
-    disc meets the imaginary axis, the value is recomputed from the exact binary values as for
-    exact input.  Exact input (and ``mp_dps``): the square-free factors are found exactly, their
+    If a root's inclusion disc (float rule of :mod:`rootstab_lib.poly.counts`) meets the
+    imaginary axis, the value is recomputed from the exact binary values as for exact input,
+    so its sign is that of the given binary polynomial (whether that sign is robust at the
+    float precision is what :func:`rootstab_lib.poly.root_counts` reports).
+    Exact input (and ``mp_dps``): the square-free factors are found exactly, their
     (simple) roots by :func:`mp_roots` with ``mp_dps`` digits (default 30), and the sign is
     checked against the exact root counts — more digits until they agree, so the sign is
     certified (0.0 exactly when the rightmost roots are on the axis).
