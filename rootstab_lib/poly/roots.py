@@ -105,8 +105,9 @@ def mp_roots(coeffs: Any, *, dps: int = 30) -> list[Any]:
     """All roots of a polynomial in multiprecision (``mpmath.mpc``), at ``dps`` digits.
 
     ``mpmath.polyroots`` (Durand–Kerner) with extra precision; if it does not converge (it
-    stalls at multiple roots) the eigenvalues of the companion matrix in the same precision (QR, backward stable).  Coefficients are taken exactly: floats as their
-    binary values, Fractions/ints exactly, ``mpmath.mpf`` as is.
+    stalls at multiple roots) the eigenvalues of the companion matrix in the same precision
+    (QR, backward stable).  Coefficients are taken exactly: floats as their binary values,
+    Fractions/ints exactly, ``mpmath.mpf`` as is.
 
     Parameters
     ----------
