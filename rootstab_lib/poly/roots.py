@@ -253,7 +253,12 @@ def spectral_abscissa(coeffs: Any, *, mp_dps: int | None = None) -> float:
         if ok[0] and A[0, -1] != 0:
             Z, R = _certified_roots(B)
             if np.all(np.abs(Z.real) > R):
-                return float(np.ldexp(np.max(Z.real), int(k[0])))
+                with np.errstate(over="ignore"):
+                    val = float(np.ldexp(np.max(Z.real), int(k[0])))
+                if not np.isfinite(val):
+                    raise ValueError(f"{c.name}: the spectral abscissa is out of the supported "
+                                     "float range")
+                return val
     val = _abscissa_exact(c.to_fractions(), int(mp_dps or 30))
     if not np.isfinite(val):
         raise ValueError(f"{c.name}: the spectral abscissa is out of the supported float range")
