@@ -45,6 +45,7 @@ from typing import Any
 import numpy as np
 
 from rootstab_lib import poly as _poly
+from rootstab_lib.validation import real_array
 
 __all__ = [
     "abscissa",
@@ -153,7 +154,7 @@ class AffinePolynomialFamily:
 
     def __init__(self, offset: Any, basis: Any, names: Sequence[str] = ()) -> None:
         off = _float_coeffs(offset, "offset")
-        B = np.asarray(basis, dtype=float)
+        B = real_array(basis, "basis", finite=False)
         if B.ndim != 2 or B.shape[0] != off.size:
             raise ValueError(f"basis: must have shape ({off.size}, k), got {B.shape}")
         if not np.all(np.isfinite(B)):
@@ -176,7 +177,7 @@ class AffinePolynomialFamily:
         return self.offset.size - 1
 
     def _theta(self, theta: Any) -> np.ndarray:
-        th = np.asarray(theta, dtype=float)
+        th = real_array(theta, "theta", finite=False)
         if th.shape[-1:] != (self.n_params,):
             raise ValueError(f"theta: last dimension must be {self.n_params}, got {th.shape}")
         if not np.all(np.isfinite(th)):
@@ -266,6 +267,8 @@ def abscissa_and_gradient(family: AffinePolynomialFamily, theta: Any
     >>> round(f, 12), round(float(g[0]), 12)
     (-0.5, -0.5)
     """
+    if not isinstance(family, AffinePolynomialFamily):
+        raise TypeError(f"family: must be an AffinePolynomialFamily, got {type(family).__name__}")
     th = family._theta(theta)
     c = family.offset + family.basis @ th
     roots = np.roots(c)

@@ -252,7 +252,7 @@ def place(A: Any, B: Any, poles: Any, *, cond_warn: float = COND_WARN) -> Any:
     if not is_controllable(A, B):
         raise ValueError("A, B: the pair is not controllable (rank of the controllability "
                          "matrix < n)")
-    arr = np.array([complex(p) for p in poles_list])
+    arr = complex_array(poles_list, "poles", ndim=1, finite=False)
     if not np.all(np.isfinite(arr)):
         raise ValueError("poles: must be finite")
     coeffs = np.real_if_close(np.asarray(poly_from_roots(arr), dtype=complex), tol=1e6)
@@ -282,7 +282,7 @@ def closed_loop_eigenvalues(A: Any, B: Any, K: Any) -> np.ndarray:
     """
     A, B, _ = _as_matrices(np.array(A, dtype=float) if isinstance(A, sympy.MatrixBase) else A,
                            np.array(B, dtype=float) if isinstance(B, sympy.MatrixBase) else B)
-    K = np.array(K, dtype=float).reshape(1, -1)
+    K = real_array(K, "K").reshape(1, -1)
     if K.shape[1] != A.shape[0]:
         raise ValueError(f"K: must have {A.shape[0]} entries, got {K.shape[1]}")
     if not np.all(np.isfinite(K)):

@@ -63,7 +63,7 @@ from typing import Any
 import numpy as np
 
 from rootstab_lib.poly import count_rhp_roots_batch, is_hurwitz_batch
-from rootstab_lib.validation import real_array
+from rootstab_lib.validation import real_array, real_scalar
 
 __all__ = [
     "DDecomposition",
@@ -354,6 +354,9 @@ def stable_parameter_set(phi: Any, psi: Any, *, lower: float = 0,
     """
     from rootstab_lib.rootlocus import RootLocus
 
+    for name, v in (("lower", lower), ("upper", upper)):
+        if math.isnan(real_scalar(v, name, finite=False)):
+            raise ValueError(f"{name}: must not be NaN")
     if not lower < upper:
         raise ValueError(f"lower: must be < upper, got {lower!r} >= {upper!r}")
     out = []

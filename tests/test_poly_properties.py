@@ -91,7 +91,7 @@ def test_property_float_verdicts_are_scale_invariant_and_never_wrong(factors, j,
     for exact in (c, cs, [x * TEN ** k for x in cs]):
         with np.errstate(over="ignore"):
             f = [float(x) for x in exact]
-        assume(all(np.isfinite(f)) and all(x != 0 for x, y in zip(f, exact) if y != 0))
+        assume(all(np.isfinite(f)) and all(x != 0 for x, y in zip(f, exact, strict=True) if y != 0))
         rc = root_counts(f)
         assert _consistent(rc, truth), (rc, truth)
         assert is_hurwitz(f) <= (truth[2] == 0)  # never a confident "Hurwitz" that is wrong

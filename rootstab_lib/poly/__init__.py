@@ -57,7 +57,6 @@ from rootstab_lib.poly.roots import (
 from rootstab_lib.poly.routh import (
     EPS,
     RouthTable,
-    exact_counts,
     hurwitz_determinants,
     hurwitz_matrix,
     routh_table,
@@ -67,7 +66,7 @@ __all__ = [
     "P", "EPS", "Coeffs", "RootCounts", "RootCountsBatch", "RouthTable",
     "as_coeffs", "pad", "polyadd", "polysub", "polymul", "polyval", "to_sympy_poly",
     "root_scale", "taylor_shift",
-    "routh_table", "hurwitz_matrix", "hurwitz_determinants", "exact_counts",
+    "routh_table", "hurwitz_matrix", "hurwitz_determinants",
     "root_counts", "count_rhp_roots", "count_imaginary_axis_roots", "is_hurwitz",
     "root_counts_batch", "count_rhp_roots_batch", "is_hurwitz_batch",
     "batch_companion_roots", "mp_roots", "spectral_abscissa", "spectral_abscissa_batch",

@@ -134,7 +134,7 @@ def mp_roots(coeffs: Any, *, dps: int = 30) -> list[Any]:
     """
     dps = integer(dps, "dps", minimum=15)
     vals = coeffs.values if hasattr(coeffs, "values") and hasattr(coeffs, "kind") else coeffs
-    if isinstance(vals, (str, bytes)) or vals is None:
+    if isinstance(vals, (str, bytes)) or not isinstance(vals, Iterable):
         raise TypeError(f"coeffs: must be a sequence of numbers (got {type(vals).__name__})")
     with mpmath.workdps(dps + 10):
         c = []
