@@ -24,11 +24,13 @@ follows it.
   powers of two the verdicts are identical (the scaling is exact, see below).
 * **How.**  Each row is normalised without round-off: multiplied by ``2^-e0`` (``e0`` the binary
   exponent of the leading coefficient) and ``s`` rescaled by ``2^k``, ``2^k`` within a factor
-  two of Fujiwara's root bound, so the roots have modulus ``<= 4``.  Hurwitz (fast path): a
-  float Routh table with a running error bound on every entry (the data's ``FLOAT_RTOL``
-  plus a first-order bound of each operation's rounding); pivots whose sign is proved decide.
-  Counts (and undecided Routh rows): companion-matrix eigenvalues ``z_k`` and the inclusion
-  discs of Braess & Hadeler (Numer. Math. 21, 1973; after Smith, J. ACM 17, 1970)
+  two of Fujiwara's root bound, so the roots have modulus ``<= 4``.  First a float Routh
+  table with a rigorous running bound on every entry (interval-style: the data's
+  ``FLOAT_RTOL`` plus the rounding of each operation): if every pivot is proved nonzero the
+  table is regular for every polynomial of the set, so none has an imaginary-axis root and the
+  sign changes are the RHP count (Routh's theorem).  Rows with an unproved pivot:
+  companion-matrix eigenvalues ``z_k`` and the inclusion discs of Braess & Hadeler
+  (Numer. Math. 21, 1973; after Smith, J. ACM 17, 1970)
   ``|z - z_k| <= n |g(z_k)| / |g_0 prod_{j != k}(z_k - z_j)|``: for every polynomial ``g`` of
   degree ``n`` their union contains all roots of ``g`` and a connected component of ``m``
   discs holds exactly ``m`` of them.  Bounding ``|g(z_k)|`` over the whole set (value of
@@ -91,6 +93,7 @@ __all__ = [
 ]
 
 _U = 2.0 ** -53
+_ETA = 2.0 ** -1060  # absolute rounding error of an underflow
 
 #: Relative precision of float coefficients assumed by the float rule (8 ulps).
 FLOAT_RTOL = 2.0 ** -50
@@ -189,43 +192,59 @@ def _prescale(C: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return B, k, ok
 
 
-def _routh_certified(B: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Float Routh test with running error bounds.  Returns (hurwitz, certain) per row."""
+def _routh_certified(B: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Float Routh table with a rigorous running bound on every entry (interval-style: the
+    data's :data:`FLOAT_RTOL`, the rounding of each operation and an absolute ``2^-1060`` for
+    underflow; an overflow makes a pivot unproved).
+
+    Returns per row ``(changes, regular, not_hurwitz)``: the sign changes of the first column,
+    whether every pivot is proved nonzero (then, for every polynomial of the float rule's set,
+    the table is regular: no root on the axis and ``changes`` roots in the RHP — Routh's
+    theorem), and whether a pivot of the wrong sign is proved before any unproved one (then
+    no polynomial of the set is Hurwitz).  The table is homogeneous in the coefficients and
+    in ``s -> alpha s``, so no normalisation is needed; columns are contiguous 1-D arrays.
+    """
     N, L = B.shape
-    w = (L + 1) // 2 + 1
-    r0 = np.zeros((N, w))
-    r1 = np.zeros((N, w))
-    r0[:, : len(range(0, L, 2))] = B[:, 0::2]
-    r1[:, : len(range(1, L, 2))] = B[:, 1::2]
-    e0 = FLOAT_RTOL * np.abs(r0)
-    e1 = FLOAT_RTOL * np.abs(r1)
-    sgn = np.sign(B[:, 0])
-    decided = np.zeros(N, dtype=bool)
-    result = np.zeros(N, dtype=bool)
-    unsure = np.zeros(N, dtype=bool)
+    r0 = [np.ascontiguousarray(B[:, k]) for k in range(0, L, 2)]
+    r1 = [np.ascontiguousarray(B[:, k]) for k in range(1, L, 2)]
+    e0 = [FLOAT_RTOL * np.abs(x) for x in r0]
+    e1 = [FLOAT_RTOL * np.abs(x) for x in r1]
+    prev = np.sign(B[:, 0])
+    sgn = prev.copy()
+    changes = np.zeros(N, dtype=int)
+    regular = np.ones(N, dtype=bool)
+    not_hurwitz = np.zeros(N, dtype=bool)
+    grow = 1 + 16 * _U
     with np.errstate(all="ignore"):
         for _ in range(L - 1):
-            piv, ep = r1[:, 0], e1[:, 0]
-            bad = ~(np.abs(piv) > ep) | ~np.isfinite(piv)
-            live = ~decided
-            unsure |= live & bad
-            wrong = live & ~bad & (np.sign(piv) != sgn)
-            result[wrong] = False
-            decided |= wrong | (live & bad)
+            piv, ep = r1[0], e1[0]
+            apiv = np.abs(piv)
+            bad = ~(apiv > ep) | ~np.isfinite(apiv)
+            cur = np.sign(piv)
+            not_hurwitz |= regular & ~bad & (cur != sgn)
+            regular &= ~bad
+            changes += (cur != prev) & regular
+            prev = cur
             safe = np.where(bad, 1.0, piv)
-            f = r0[:, 0] / safe
+            f = r0[0] / safe
             af = np.abs(f)
-            ef = (e0[:, 0] + af * ep) / np.where(bad, 1.0, np.abs(piv) - ep) + _U * af
-            r2 = np.zeros_like(r0)
-            e2 = np.zeros_like(r0)
-            prod = f[:, None] * r1[:, 1:]
-            r2[:, :-1] = r0[:, 1:] - prod
-            e2[:, :-1] = (e0[:, 1:] + af[:, None] * e1[:, 1:]
-                          + ef[:, None] * (np.abs(r1[:, 1:]) + e1[:, 1:])
-                          + 2 * _U * (np.abs(r0[:, 1:]) + np.abs(prod))) * (1 + 16 * _U)
-            r0, r1, e0, e1 = r1, r2, e1, e2
-    result[~decided] = True
-    return result, ~unsure
+            ef = (e0[0] + af * ep) / np.where(bad, 1.0, apiv - ep) + _U * af
+            new, enew = [], []
+            for k in range(len(r0) - 1):
+                if k + 1 < len(r1):
+                    x1, ex1 = r1[k + 1], e1[k + 1]
+                    prod = f * x1
+                    new.append(r0[k + 1] - prod)
+                    enew.append((e0[k + 1] + af * ex1 + ef * (np.abs(x1) + ex1)
+                                 + 2 * _U * (np.abs(r0[k + 1]) + np.abs(prod))) * grow
+                                + _ETA)
+                else:
+                    new.append(r0[k + 1])
+                    enew.append(e0[k + 1])
+            if not new:
+                break
+            r0, r1, e0, e1 = r1, new, e1, enew
+    return changes, regular, not_hurwitz
 
 
 def _certified_roots(B: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -320,6 +339,9 @@ def _counts_row(a: list[float]) -> tuple[int, int, int, bool]:
     A = np.array([b])
     B, _, ok = _prescale(A)
     if ok[0]:
+        ch, reg, _ = _routh_certified(B)
+        if reg[0]:
+            return (len(b) - 1 - int(ch[0]), z, int(ch[0]), True)
         Z, R = _certified_roots(B)
         left, axis, right = _components(Z[0].tolist(), R[0].tolist())
     else:
@@ -373,19 +395,31 @@ def root_counts_batch(C: Any, *, name: str = "C") -> RootCountsBatch:
     lead = A[:, 0] != 0
     if not np.any(lead):
         return RootCountsBatch(left, axis, right, cert)
-    B, _, ok = _prescale(A)
-    ok &= lead & (A[:, -1] != 0)
+    ok = lead & (A[:, -1] != 0)
+    done = np.zeros(N, dtype=bool)
+    idx = np.nonzero(ok)[0]
+    if idx.size:
+        ch, reg, _ = _routh_certified(A[idx])
+        good = idx[reg]
+        right[good] = ch[reg]
+        axis[good] = 0
+        left[good] = n - ch[reg]
+        done[good] = True
+        ok[good] = False
     fast = np.nonzero(ok)[0]
     if fast.size:
-        Z, R = _certified_roots(B[fast])
+        B, _, sc = _prescale(A[fast])
+        fast, B = fast[sc], B[sc]
+    if fast.size:
+        Z, R = _certified_roots(B)
         sure = np.all(np.abs(Z.real) > R, axis=1)
         rr = np.sum(Z.real > 0, axis=1)
         good = fast[sure]
         right[good] = rr[sure]
         axis[good] = 0
         left[good] = n - rr[sure]
-        ok[fast[~sure]] = False
-    for i in np.nonzero(lead & ~ok)[0].tolist():
+        done[fast[sure]] = True
+    for i in np.nonzero(lead & ~done)[0].tolist():
         left[i], axis[i], right[i], cert[i] = _counts_row(A[i].tolist())
     return RootCountsBatch(left, axis, right, cert)
 
@@ -453,12 +487,12 @@ def is_hurwitz_batch(C: Any, *, name: str = "C") -> np.ndarray:
     N = A.shape[0]
     out = np.zeros(N, dtype=bool)
     lead = A[:, 0] != 0
-    B, _, ok = _prescale(A)
-    ok &= lead
+    ok = lead.copy()
     idx = np.nonzero(ok)[0]
     if idx.size:
-        res, sure = _routh_certified(B[idx])
-        out[idx[sure]] = res[sure]
+        ch, reg, nh = _routh_certified(A[idx] if idx.size < N else A)
+        sure = reg | nh
+        out[idx[sure]] = reg[sure] & (ch[sure] == 0)
         ok[idx[~sure]] = False
     for i in np.nonzero(lead & ~ok)[0].tolist():
         lft = _counts_row(A[i].tolist())[0]
