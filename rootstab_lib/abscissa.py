@@ -57,18 +57,7 @@ __all__ = [
 
 
 def _float_coeffs(coeffs: Any, name: str) -> np.ndarray:
-    if isinstance(coeffs, (str, bytes)):
-        raise TypeError(f"{name}: must be a sequence of numbers, got str")
-    try:
-        arr = np.asarray(coeffs, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise TypeError(f"{name}: must be a sequence of real numbers ({exc})") from None
-    if arr.ndim != 1:
-        raise ValueError(f"{name}: must be one-dimensional, got shape {arr.shape}")
-    if arr.size == 0:
-        raise ValueError(f"{name}: must not be empty")
-    if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name}: coefficients must be finite (no NaN/inf)")
+    arr = real_array(coeffs, name, ndim=1)
     if arr[0] == 0:
         raise ValueError(f"{name}: leading coefficient must be nonzero")
     if arr.size < 2:

@@ -55,7 +55,6 @@ Vyshnegradsky's diagram: :math:`s^3 + x s^2 + y s + 1` is stable iff :math:`x, y
 from __future__ import annotations
 
 import math
-import numbers
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -74,23 +73,7 @@ __all__ = [
 
 
 def _vec(c: Any, name: str) -> np.ndarray:
-    if isinstance(c, (str, bytes)) or c is None:
-        raise TypeError(f"{name}: must be a sequence of real numbers, got {type(c).__name__}")
-    try:
-        items = list(c)
-    except TypeError as exc:
-        raise TypeError(f"{name}: must be a sequence of real numbers") from exc
-    if not items:
-        raise ValueError(f"{name}: empty")
-    for v in items:
-        if isinstance(v, bool) or not isinstance(v, (numbers.Real, np.floating, np.integer)):
-            raise TypeError(f"{name}: coefficients must be real numbers, got {v!r}")
-    a = np.asarray(items, dtype=float)
-    if a.ndim != 1:
-        raise ValueError(f"{name}: must be one-dimensional")
-    if not np.all(np.isfinite(a)):
-        raise ValueError(f"{name}: coefficients must be finite (no NaN/inf)")
-    return a
+    return real_array(c, name, ndim=1)
 
 
 @dataclass(frozen=True)
@@ -308,10 +291,10 @@ class DDecomposition:
 
 
 def _omega(omega: Any) -> np.ndarray:
-    w = np.atleast_1d(np.asarray(omega, dtype=float))
+    w = np.atleast_1d(real_array(omega, "omega", nonempty=False))
     if w.ndim != 1 or w.size == 0:
         raise ValueError("omega: must be a non-empty 1-D array")
-    if not np.all(np.isfinite(w)) or np.any(w <= 0):
+    if np.any(w <= 0):
         raise ValueError("omega: frequencies must be finite and > 0")
     return w
 

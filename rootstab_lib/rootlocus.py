@@ -109,6 +109,7 @@ from rootstab_lib.poly import (
     polymul,
     polysub,
 )
+from rootstab_lib.validation import real_array
 
 __all__ = [
     "RootLocus",
@@ -1160,18 +1161,13 @@ class RootLocus:
         >>> bool(np.isclose(np.abs(br[1].real).min(), 0, atol=1e-9))
         True
         """
-        try:
-            rho = np.asarray(rho_values, dtype=float)
-        except (TypeError, ValueError) as exc:
-            raise TypeError("rho_values: must be an array of real numbers") from exc
+        rho = real_array(rho_values, "rho_values", nonempty=False)
         if rho.ndim == 0:
             rho = rho[None]
         if rho.ndim != 1:
             raise ValueError(f"rho_values: must be one-dimensional, got shape {rho.shape}")
         if rho.size == 0:
             raise ValueError("rho_values: empty")
-        if not np.all(np.isfinite(rho)):
-            raise ValueError("rho_values: must be finite")
         n, m = self.degrees
         # size of the terms of the leading coefficient a0 + ρ b0 (ρ b0 only for class [n; n])
         lead_scale = abs(self._af[0]) + (np.abs(rho) * abs(self._bf[0]) if m == n else 0.0)

@@ -182,6 +182,10 @@ def integer(x: Any, name: str, *, minimum: int | None = None) -> int:
     return v
 
 
+def _has_bool(x: Any) -> bool:
+    return any(_has_bool(v) if isinstance(v, (list, tuple)) else _is_bool(v) for v in x)
+
+
 def _array(x: Any, name: str, kinds: str) -> np.ndarray:
     if x is None or isinstance(x, (str, bytes)) or _is_bool(x):
         raise TypeError(f"{name}: must be an array of numbers (got {type(x).__name__})")
@@ -189,6 +193,8 @@ def _array(x: Any, name: str, kinds: str) -> np.ndarray:
         a = np.asarray(x)
     except (TypeError, ValueError) as exc:  # ragged nested lists
         raise ValueError(f"{name}: must be a regular array of numbers ({exc})") from None
+    if a.dtype.kind in "iu" and isinstance(x, (list, tuple)) and _has_bool(x):
+        raise TypeError(f"{name}: bool is not a number")
     if a.dtype.kind == "O":
         try:
             a = a.astype(complex if "c" in kinds else float)
@@ -277,7 +283,8 @@ def complex_array(x: Any, name: str, *, ndim: int | None = None, nonempty: bool 
 def _check_shape(a: np.ndarray, name: str, ndim: int | None, nonempty: bool,
                  finite: bool) -> np.ndarray:
     if ndim is not None and a.ndim != ndim:
-        raise ValueError(f"{name}: must be {ndim}-dimensional (got shape {a.shape})")
+        dims = {1: "one", 2: "two", 3: "three"}.get(ndim, str(ndim))
+        raise ValueError(f"{name}: must be {dims}-dimensional (got shape {a.shape})")
     if nonempty and a.size == 0:
         raise ValueError(f"{name}: must not be empty")
     if finite and not np.all(np.isfinite(a)):
