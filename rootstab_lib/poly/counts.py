@@ -205,6 +205,10 @@ def _routh_certified(B: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]
     in ``s -> alpha s``, so no normalisation is needed; columns are contiguous 1-D arrays.
     """
     N, L = B.shape
+    if N <= 16:  # a few rows: the same operations on Python floats (no numpy call overhead)
+        out = [_routh_certified_row(row) for row in B.tolist()]
+        return (np.array([o[0] for o in out], dtype=int), np.array([o[1] for o in out]),
+                np.array([o[2] for o in out]))
     r0 = [np.ascontiguousarray(B[:, k]) for k in range(0, L, 2)]
     r1 = [np.ascontiguousarray(B[:, k]) for k in range(1, L, 2)]
     e0 = [FLOAT_RTOL * np.abs(x) for x in r0]
@@ -244,6 +248,45 @@ def _routh_certified(B: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]
             if not new:
                 break
             r0, r1, e0, e1 = r1, new, e1, enew
+    return changes, regular, not_hurwitz
+
+
+def _routh_certified_row(c: list[float]) -> tuple[int, bool, bool]:
+    """:func:`_routh_certified` for one row, with the same IEEE operations on Python floats."""
+    r0, r1 = c[0::2], c[1::2]
+    e0 = [FLOAT_RTOL * abs(x) for x in r0]
+    e1 = [FLOAT_RTOL * abs(x) for x in r1]
+    sgn = prev = math.copysign(1.0, c[0])
+    changes, regular, not_hurwitz = 0, True, False
+    grow = 1 + 16 * _U
+    for _ in range(len(c) - 1):
+        piv, ep = r1[0], e1[0]
+        apiv = abs(piv)
+        if not (apiv > ep) or not math.isfinite(apiv):
+            return changes, False, not_hurwitz
+        cur = 1.0 if piv > 0 else -1.0
+        if cur != sgn:
+            not_hurwitz = True
+        if cur != prev:
+            changes += 1
+        prev = cur
+        f = r0[0] / piv
+        af = abs(f)
+        ef = (e0[0] + af * ep) / (apiv - ep) + _U * af
+        new, enew = [], []
+        for k in range(len(r0) - 1):
+            if k + 1 < len(r1):
+                x1, ex1 = r1[k + 1], e1[k + 1]
+                prod = f * x1
+                new.append(r0[k + 1] - prod)
+                enew.append((e0[k + 1] + af * ex1 + ef * (abs(x1) + ex1)
+                             + 2 * _U * (abs(r0[k + 1]) + abs(prod))) * grow + _ETA)
+            else:
+                new.append(r0[k + 1])
+                enew.append(e0[k + 1])
+        if not new:
+            break
+        r0, r1, e0, e1 = r1, new, e1, enew
     return changes, regular, not_hurwitz
 
 
@@ -487,7 +530,10 @@ def is_hurwitz_batch(C: Any, *, name: str = "C") -> np.ndarray:
     N = A.shape[0]
     out = np.zeros(N, dtype=bool)
     lead = A[:, 0] != 0
-    ok = lead.copy()
+    # Stodola: a Hurwitz polynomial has all coefficients nonzero and of one sign; an exact zero
+    # or an opposite sign stays so for every polynomial of the float rule's set
+    ok = lead & np.all(A * np.sign(A[:, :1]) > 0, axis=1)
+    lead = ok.copy()
     idx = np.nonzero(ok)[0]
     if idx.size:
         ch, reg, nh = _routh_certified(A[idx] if idx.size < N else A)
