@@ -192,7 +192,8 @@ def _prescale(C: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return B, k, ok
 
 
-def _routh_certified(B: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _routh_certified(B: np.ndarray, hurwitz_only: bool = False
+                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Float Routh table with a rigorous running bound on every entry (interval-style: the
     data's :data:`FLOAT_RTOL`, the rounding of each operation and an absolute ``2^-1060`` for
     underflow; an overflow makes a pivot unproved).
@@ -201,12 +202,13 @@ def _routh_certified(B: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]
     whether every pivot is proved nonzero (then, for every polynomial of the float rule's set,
     the table is regular: no root on the axis and ``changes`` roots in the RHP — Routh's
     theorem), and whether a pivot of the wrong sign is proved before any unproved one (then
-    no polynomial of the set is Hurwitz).  The table is homogeneous in the coefficients and
+    no polynomial of the set is Hurwitz; with ``hurwitz_only`` a few-row table stops there).
+    The table is homogeneous in the coefficients and
     in ``s -> alpha s``, so no normalisation is needed; columns are contiguous 1-D arrays.
     """
     N, L = B.shape
     if N <= 16:  # a few rows: the same operations on Python floats (no numpy call overhead)
-        out = [_routh_certified_row(row) for row in B.tolist()]
+        out = [_routh_certified_row(row, hurwitz_only) for row in B.tolist()]
         return (np.array([o[0] for o in out], dtype=int), np.array([o[1] for o in out]),
                 np.array([o[2] for o in out]))
     r0 = [np.ascontiguousarray(B[:, k]) for k in range(0, L, 2)]
@@ -251,43 +253,50 @@ def _routh_certified(B: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]
     return changes, regular, not_hurwitz
 
 
-def _routh_certified_row(c: list[float]) -> tuple[int, bool, bool]:
+def _routh_certified_row(c: list[float], hurwitz_only: bool = False) -> tuple[int, bool, bool]:
     """:func:`_routh_certified` for one row, with the same IEEE operations on Python floats."""
     r0, r1 = c[0::2], c[1::2]
-    e0 = [FLOAT_RTOL * abs(x) for x in r0]
-    e1 = [FLOAT_RTOL * abs(x) for x in r1]
-    sgn = prev = math.copysign(1.0, c[0])
-    changes, regular, not_hurwitz = 0, True, False
-    grow = 1 + 16 * _U
+    rt = FLOAT_RTOL
+    e0 = [rt * abs(x) for x in r0]
+    e1 = [rt * abs(x) for x in r1]
+    sgn = prev = 1.0 if c[0] > 0 else -1.0
+    changes, not_hurwitz = 0, False
+    grow, u, u2, eta, isfinite = 1 + 16 * _U, _U, 2 * _U, _ETA, math.isfinite
     for _ in range(len(c) - 1):
         piv, ep = r1[0], e1[0]
         apiv = abs(piv)
-        if not (apiv > ep) or not math.isfinite(apiv):
+        if not (apiv > ep) or not isfinite(apiv):
             return changes, False, not_hurwitz
         cur = 1.0 if piv > 0 else -1.0
-        if cur != sgn:
-            not_hurwitz = True
         if cur != prev:
             changes += 1
+        if cur != sgn:
+            not_hurwitz = True
+            if hurwitz_only:
+                return changes, False, True
         prev = cur
         f = r0[0] / piv
         af = abs(f)
-        ef = (e0[0] + af * ep) / (apiv - ep) + _U * af
-        new, enew = [], []
-        for k in range(len(r0) - 1):
-            if k + 1 < len(r1):
-                x1, ex1 = r1[k + 1], e1[k + 1]
+        ef = (e0[0] + af * ep) / (apiv - ep) + u * af
+        n1 = len(r1)
+        new = []
+        enew = []
+        for k in range(1, len(r0)):
+            if k < n1:
+                x1 = r1[k]
+                ex1 = e1[k]
                 prod = f * x1
-                new.append(r0[k + 1] - prod)
-                enew.append((e0[k + 1] + af * ex1 + ef * (abs(x1) + ex1)
-                             + 2 * _U * (abs(r0[k + 1]) + abs(prod))) * grow + _ETA)
+                y = r0[k]
+                new.append(y - prod)
+                enew.append((e0[k] + af * ex1 + ef * (abs(x1) + ex1)
+                             + u2 * (abs(y) + abs(prod))) * grow + eta)
             else:
-                new.append(r0[k + 1])
-                enew.append(e0[k + 1])
+                new.append(r0[k])
+                enew.append(e0[k])
         if not new:
             break
         r0, r1, e0, e1 = r1, new, e1, enew
-    return changes, regular, not_hurwitz
+    return changes, True, not_hurwitz
 
 
 def _certified_roots(B: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -536,7 +545,7 @@ def is_hurwitz_batch(C: Any, *, name: str = "C") -> np.ndarray:
     lead = ok.copy()
     idx = np.nonzero(ok)[0]
     if idx.size:
-        ch, reg, nh = _routh_certified(A[idx] if idx.size < N else A)
+        ch, reg, nh = _routh_certified(A[idx] if idx.size < N else A, hurwitz_only=True)
         sure = reg | nh
         out[idx[sure]] = reg[sure] & (ch[sure] == 0)
         ok[idx[~sure]] = False
