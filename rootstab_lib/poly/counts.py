@@ -401,7 +401,27 @@ def _counts_row(a: list[float]) -> tuple[int, int, int, bool]:
     return (left, axis + z, right, axis == 0)
 
 
+def _hurwitz_row(c: list[float]) -> bool:
+    """:func:`is_hurwitz_batch` for one row (Stodola, certified Routh, inclusion discs)."""
+    if c[0] > 0:
+        if not all(x > 0 for x in c):
+            return False
+    elif c[0] < 0:
+        if not all(x < 0 for x in c):
+            return False
+    else:
+        return False
+    ch, reg, nh = _routh_certified_row(c, True)
+    if reg or nh:
+        return reg and ch == 0
+    return _counts_row(c)[0] == len(c) - 1
+
+
 def _rows(C: Any, name: str) -> np.ndarray:
+    if (isinstance(C, np.ndarray) and C.dtype == np.float64 and C.ndim == 2 and C.size
+            and C.shape[1] >= 2 and np.isfinite(C).all()):
+        return C
+
     A = real_array(C, name, ndim=2)
     if A.shape[1] < 2:
         raise ValueError(f"{name}: need at least two columns (degree >= 1), got shape {A.shape}")
@@ -537,6 +557,8 @@ def is_hurwitz_batch(C: Any, *, name: str = "C") -> np.ndarray:
     """
     A = _rows(C, name)
     N = A.shape[0]
+    if N <= 16:  # a few rows: the same decisions without numpy call overhead
+        return np.array([_hurwitz_row(row) for row in A.tolist()], dtype=bool)
     out = np.zeros(N, dtype=bool)
     lead = A[:, 0] != 0
     # Stodola: a Hurwitz polynomial has all coefficients nonzero and of one sign; an exact zero
