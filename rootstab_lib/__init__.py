@@ -2,7 +2,7 @@
 
 Generic methods (know nothing about any paper):
 
-* :mod:`rootstab_lib.polynomials` — coefficients, Routh table, Hurwitz test, spectral abscissa
+* :mod:`rootstab_lib.poly` — coefficients, Routh table, Hurwitz test, spectral abscissa
 * :mod:`rootstab_lib.rootlocus` — families Φ(p) + ρΨ(p): class [n; m], T(x), critical points
 
 Paper models (mechanisms only) live in :mod:`rootstab_lib.models`; what each paper *prints*

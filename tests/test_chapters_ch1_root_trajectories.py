@@ -17,7 +17,7 @@ from hypothesis import strategies as st
 
 from rootstab_lib.chapters import ch1_root_trajectories as ch1
 from rootstab_lib.papers import bendrikov1971 as B
-from rootstab_lib.polynomials import is_hurwitz
+from rootstab_lib.poly import is_hurwitz
 from rootstab_lib.rootlocus import RootLocus
 from rootstab_lib.viz import Frame, safe_compute
 

@@ -20,8 +20,9 @@ import sympy as sp
 from hypothesis import given
 from hypothesis import strategies as st
 
-from rootstab_lib.abscissa import abscissa, abscissa_batch
+from rootstab_lib.abscissa import abscissa
 from rootstab_lib.models import three_mass as tm
+from rootstab_lib.poly import spectral_abscissa_batch
 
 pos = st.floats(0.05, 20.0, allow_nan=False, allow_infinity=False)
 triple = st.tuples(pos, pos, pos)
@@ -188,7 +189,7 @@ def test_local_perturbations_of_the_optimal_controller_do_not_improve_it() -> No
     rng = np.random.default_rng(0)
     D = rng.normal(size=(300, 7))
     D /= np.linalg.norm(D, axis=1, keepdims=True)
-    vals = abscissa_batch(fam.coeffs(th + 1e-3 * np.abs(th).max() * D))
+    vals = spectral_abscissa_batch(fam.coeffs(th + 1e-3 * np.abs(th).max() * D))
     assert np.all(vals > r.abscissa - 1e-6)
 
 

@@ -21,7 +21,7 @@ import sympy as sp
 from hypothesis import assume, event, given
 from hypothesis import strategies as st
 
-from rootstab_lib.polynomials import is_hurwitz
+from rootstab_lib.poly import is_hurwitz
 from rootstab_lib.rootlocus import (
     Asymptotes,
     CriticalPoint,
@@ -102,7 +102,7 @@ def split_values(rl: RootLocus, exact: bool) -> list[float]:
 
 def check_intervals_by_exact_routh(phi, psi, intervals, rel_outside: float) -> None:
     """Rational points inside each interval are Hurwitz; points just outside (and in no other
-    interval) are not — decided by the exact Routh test of rootstab_lib.polynomials."""
+    interval) are not — decided by the exact Routh test of rootstab_lib.poly."""
     for iv in intervals:
         lo, hi = iv.lower_float, iv.upper_float
         assert lo < hi
@@ -748,3 +748,11 @@ def test_bad_input_class_functions(func) -> None:
         func(2, True)
     with pytest.raises(TypeError, match="n"):
         func("3", 1)
+
+
+def test_exact_critical_point_with_rho_exactly_zero_has_float_zero() -> None:
+    """Found by the property test above with a random seed: at a crossing where Φ(jω) = 0 the
+    exact ρ is 0 and its float must be 0.0, not the 60-digit residue 8.6e-62."""
+    rl = RootLocus([1, 1, -1, -1, -1, -1], [-9])
+    zero = [pt for pt in rl.critical_points() if pt.rho_exact == 0]
+    assert len(zero) == 1 and zero[0].rho == 0.0 and zero[0].omega > 0

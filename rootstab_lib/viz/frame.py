@@ -245,7 +245,7 @@ def root_locus_frame(rl: Any, rho: float, *, rho_max: float,
     >>> root_locus_frame(rl, 3.0, rho_max=20).data["verdict"]
     'on the stability boundary (2 roots on the jω axis)'
     """
-    from rootstab_lib.polynomials import count_imaginary_axis_roots, count_rhp_roots
+    from rootstab_lib.poly import count_imaginary_axis_roots, count_rhp_roots
 
     if not isinstance(rl, RootLocus):
         raise TypeError(f"rl: expected a RootLocus, got {type(rl).__name__}")
