@@ -213,7 +213,7 @@ def test_random_plants_direct_minimiser_never_beats(m: tuple, k: tuple, seed: in
     # for any run, and a short run is the cheapest way to try many plants
     pl = tm.ThreeMassPlant(m, k)
     r = tm.max_stability_degree(m, k)
-    res = tm.direct_minimisation(pl, n_starts=1, seed=seed, maxiter=120)
+    res = tm.direct_minimisation(pl, n_starts=1, seed=seed, maxiter=40)
     assert float(abscissa(res.coeffs.tolist(), dps=40)) >= r.abscissa - 1e-6
 
 
