@@ -51,15 +51,15 @@ def test_golubev_section7_mu_roots():
     assert_printed(REC["mu2"], mu2)
     # cross-check: roots of (2.3) by numpy
     co = br.coefficients(P)
-    q = [P.Delta0, P.g * P.a_pp / P.R * (2 * co["c"] * P.a_ab - co["b"] * P.a_bb),
-         -(P.g * co["c"]) ** 2 * P.a_pp / P.R ** 2]
+    q = [P.Delta0, P.g * P.a_pp / P.R * (2 * co.c * P.a_ab - co.b * P.a_bb),
+         -(P.g * co.c) ** 2 * P.a_pp / P.R ** 2]
     np.testing.assert_allclose(np.sort(np.roots(q)), [mu1, mu2], rtol=1e-12)
 
 
 def test_golubev_section7_criterion_4_6():
     assert P.zc == pytest.approx(0.82, rel=1e-12)
     assert P.zc > P.zc_bar
-    assert br.coefficients(P)["d45"] > 0
+    assert br.coefficients(P).d45 > 0
 
 
 def test_golubev_section7_chi():
@@ -207,7 +207,7 @@ def test_golubev_eq_4_2_identity():
         u = rng.normal()
         xd = Au @ x + Bu[:, 0] * u
         ubar = P.a_ap * xd[4] - P.g * P.b / P.R * x[0] + P.g * P.c / P.R * x[1]  # (2.5)
-        lhs = co["A"] * ubar + co["B"] * x[0] - co["C"] * x[1]
+        lhs = co.A * ubar + co.B * x[0] - co.C * x[1]
         assert lhs == pytest.approx(P.c1 * u - P.c2 * x[4], rel=1e-9, abs=1e-9)
         np.testing.assert_allclose(Ab @ x + Bb[:, 0] * ubar, xd, rtol=1e-9, atol=1e-9)
 
@@ -248,7 +248,7 @@ def test_golubev_discriminant_D():
     Dq, Jm, Ju, abb = P.Delta, P.J_m, P.J_u, P.a_bb
     disc = (2 * Jm * Ju * abb) ** 2 - 4 * Ju * (Dq - Ju * abb) * Jm * (Dq - Jm * abb)
     rest = 4 * P.R ** 2 * (P.M * P.m * (P.l - P.a) ** 2 + (P.M + P.m) * P.J) + \
-        (P.M * P.a ** 2 + P.m * P.l ** 2 + P.J) * co["e"]
+        (P.M * P.a ** 2 + P.m * P.l ** 2 + P.J) * co.e
     printed = -Jm * Ju * Dq * rest
     assert disc == pytest.approx(4 * printed, rel=1e-10) and printed < 0
 
@@ -256,9 +256,9 @@ def test_golubev_discriminant_D():
 def test_golubev_A_sign_for_gamma_below_gamma_star():
     q = P.replace(gamma=-2 * P.j)
     co = br.coefficients(q)
-    assert q.Delta0 > 0 and q.a_ap < 0 and co["A"] < 0
-    assert co["B"] - co["A"] * co["d10"] < 0           # '> 0' of §4 fails too
-    assert br.coefficients(P)["A"] > 0                  # fine in §7 (gamma = -10 > -300)
+    assert q.Delta0 > 0 and q.a_ap < 0 and co.A < 0
+    assert co.B - co.A * co.d10 < 0           # '> 0' of §4 fails too
+    assert br.coefficients(P).A > 0                  # fine in §7 (gamma = -10 > -300)
 
 
 def test_golubev_k4_zero_removes_beta_dot():

@@ -27,7 +27,7 @@ import numpy as np
 from rootstab_lib.chapters._common import finite_real
 from rootstab_lib.models.balancing_robot import (
     RobotParams,
-    _design_poles,
+    design_poles,
     f_gamma,
     f_gamma_extrema,
     gains_k4_zero,
@@ -97,7 +97,7 @@ def gains_frame(scale: float = 1.0, spacing: float = 0.01, k4_zero: bool = False
     (True, array([-64.02,   4.5 , -14.37,   0.53,  -0.95]))
     """
     p = RobotParams() if params is None else _params(params)
-    poles = _design_poles(scale, spacing)
+    poles = design_poles(scale, spacing)
     if not isinstance(k4_zero, (bool, np.bool_)):
         raise TypeError("k4_zero: must be a bool")
     x = None
@@ -175,12 +175,12 @@ def f_gamma_frame(j: float = 300.0, gamma: float = -10.0) -> Frame:
     if not j > 0:
         raise ValueError(f"j: J_m/J_u must be > 0, got {j}")
     ex = f_gamma_extrema(j)
-    span = max(10 * abs(ex["gamma1"]), 10.0)
+    span = max(10 * abs(ex.gamma1), 10.0)
     xs = np.linspace(-math.asinh(span), math.asinh(span), 301)
     gs = np.sinh(xs)
     fs = f_gamma(gs, j)
-    pts = [("γ*", ex["gamma_star"], 0.0), ("γ1 (min)", ex["gamma1"], ex["fmin"]),
-           ("γ2 (max)", ex["gamma2"], ex["fmax"])]
+    pts = [("γ*", ex.gamma_star, 0.0), ("γ1 (min)", ex.gamma1, ex.fmin),
+           ("γ2 (max)", ex.gamma2, ex.fmax)]
     traces = [line(xs, fs, name="f(γ)")]
     for name, gv, fv in pts:
         traces.append(markers([math.asinh(gv)], [fv], name=f"{name} = {gv:.4g}"))
@@ -188,15 +188,15 @@ def f_gamma_frame(j: float = 300.0, gamma: float = -10.0) -> Frame:
     traces.append(markers([math.asinh(gamma)], [fg], name=f"γ = {gamma:g}",
                           marker={"size": 12, "symbol": "x"}))
     ticks = [v for v in (-1e4, -1e3, -100, -10, -1, 0, 1, 10, 100, 1e3, 1e4) if abs(v) <= span]
-    msg = (f"j = {j:.4g}: f(γ) = {fg:.4g}; min f = {ex['fmin']:.4g} at γ1 = {ex['gamma1']:.4g}, "
-           f"max f = {ex['fmax']:.4g} at γ2 = {ex['gamma2']:.4g}")
+    msg = (f"j = {j:.4g}: f(γ) = {fg:.4g}; min f = {ex.fmin:.4g} at γ1 = {ex.gamma1:.4g}, "
+           f"max f = {ex.fmax:.4g} at γ2 = {ex.gamma2:.4g}")
     if abs(j + gamma) < 1e-12 * max(1.0, j):
         msg += " — γ = γ*: the flywheel has no effect on α, β"
     layout = {"xaxis": {"tickvals": [math.asinh(v) for v in ticks],
                         "ticktext": [f"{v:g}" for v in ticks],
                         "title": {"text": "γ (asinh scale)"}},
               "yaxis": {"title": {"text": "f(γ)"}}}
-    return Frame(traces=traces, message=msg, layout=layout, data={**ex, "f": fg})
+    return Frame(traces=traces, message=msg, layout=layout, data={**ex._asdict(), "f": fg})
 
 
 def strip_frame(c2: float = 0.76, params: RobotParams | None = None) -> Frame:

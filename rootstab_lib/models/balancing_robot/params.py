@@ -1,0 +1,272 @@
+r"""Parameters of the robot-equilibrist on a cylinder: §7 and the abbreviations of §1–§4.
+
+:class:`RobotParams` holds the fifteen parameters of Golubev 2003 with their units (defaults
+= the numerical example of §7) and computes, as properties, the abbreviations the paper
+introduces: :math:`z'_c, \kappa` of (1.3), :math:`b, c, d, e, a_{\alpha\alpha}, \dots,
+\Delta, \Delta_0` of (2.2), :math:`\bar z'_c` of criterion (4.6) and :math:`j = J_m/J_u` of
+:math:`f(\gamma)` (§1).
+
+The validators :func:`_num` and :func:`_check_params` are shared by every module of the
+package, so that every function rejects bad input with the same wording (the argument's name
+first).
+
+Examples
+--------
+>>> p = RobotParams()
+>>> round(p.zc, 6), round(p.zc_bar, 6)        # criterion (4.6): z'_c > bar z'_c
+(0.82, 0.272222)
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from dataclasses import dataclass, fields, replace
+from typing import Any
+
+import numpy as np
+
+__all__ = ["RobotParams"]
+
+
+def _num(name: str, v: Any) -> float:
+    """``v`` as a finite float; ``TypeError``/``ValueError`` naming ``name`` otherwise."""
+    if isinstance(v, bool) or not isinstance(v, numbers.Real):
+        raise TypeError(f"{name}: must be a real number, got {type(v).__name__}")
+    v = float(v)
+    if not math.isfinite(v):
+        raise ValueError(f"{name}: must be finite, got {v}")
+    return v
+
+
+def _finite_array(name: str, v: Any) -> np.ndarray:
+    """``v`` as a float array of finite values; ``TypeError``/``ValueError`` naming ``name``."""
+    if isinstance(v, (str, bytes)) or v is None:
+        raise TypeError(f"{name}: must be a real number or an array of them, got "
+                        f"{type(v).__name__}")
+    try:
+        arr = np.asarray(v, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name}: must be a real number or an array of them, got "
+                        f"{type(v).__name__}") from None
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name}: must be finite")
+    return arr
+
+
+def _gains(gains: Any) -> np.ndarray:
+    """The validator of ``gains``: 5 finite numbers k1…k5."""
+    k = _finite_array("gains", gains).ravel()
+    if k.shape != (5,):
+        raise ValueError(f"gains: need 5 finite numbers k1..k5, got {k.size}")
+    return k
+
+
+def _positive(name: str, v: Any) -> float:
+    """``v`` as a finite float > 0; ``TypeError``/``ValueError`` naming ``name``."""
+    v = _num(name, v)
+    if not v > 0:
+        raise ValueError(f"{name}: must be > 0, got {v}")
+    return v
+
+
+@dataclass(frozen=True)
+class RobotParams:
+    r"""Parameters of the robot; defaults are those of §7 of Golubev 2003 (SI units).
+
+    Frozen and validated on construction; the abbreviations of (1.3), (2.2) and (4.6) are
+    properties (``zc``, ``kappa``, ``b``, ``c``, ``d``, ``e``, ``a_aa``, ``a_ab``, ``a_bb``,
+    ``a_pp``, ``a_ap``, ``Delta``, ``Delta0``, ``zc_bar``, ``j``).
+
+    Parameters
+    ----------
+    l : float
+        Height (m) of the flywheel centre B above the board.
+    m0 : float
+        Cylinder mass (kg).
+    c1 : float
+        Motor torque constant (N·m/V) of (4.1); §7 prints −0.8.  Nonzero.
+    J_m : float
+        Flywheel central moment (kg·m²).
+    R : float
+        Cylinder radius (m).
+    M : float
+        Board + rod mass (kg).
+    c2 : float
+        Back-EMF (damping) coefficient (N·m·s) of (4.1); ``>= 0``.
+    J : float
+        Board + rod central moment (kg·m²).
+    a : float
+        Height (m) of their centre of mass C.
+    m : float
+        Flywheel mass (kg).
+    J_u : float
+        Rotor moment (kg·m²).
+    J_0 : float
+        Cylinder central moment (kg·m²).
+    gamma : float
+        Gear ratio flywheel → rotor (1); not :math:`\gamma^* = -J_m/J_u`.
+    u0 : float
+        Voltage limit (V) of (4.5).
+    g : float
+        Gravity (m/s²); §7 does not say which value, 9.8 reproduces its printed digits.
+
+    Raises
+    ------
+    TypeError
+        A field that is not a real number (``bool`` and ``str`` included), naming it.
+    ValueError
+        A non-finite or non-physical value (non-positive lengths, masses, moments, ``u0``,
+        ``g``; negative ``c2``; ``c1 = 0``), or ``gamma = -J_m/J_u`` (then
+        :math:`a_{\alpha\varphi} = 0`: the flywheel has no influence on the tilt — the paper's
+        :math:`\gamma^*`, §1).
+
+    Examples
+    --------
+    >>> RobotParams().a_pp, RobotParams().a_ap
+    (0.04, 0.029)
+    >>> RobotParams(R=-1)
+    Traceback (most recent call last):
+    ...
+    ValueError: R: must be > 0, got -1.0
+    """
+
+    l: float = 1.0
+    m0: float = 3.0
+    c1: float = -0.8
+    J_m: float = 0.03
+    R: float = 0.05
+    M: float = 2.0
+    c2: float = 0.76
+    J: float = 0.297
+    a: float = 0.55
+    m: float = 3.0
+    J_u: float = 1e-4
+    J_0: float = 3.75e-3
+    gamma: float = -10.0
+    u0: float = 12.0
+    g: float = 9.8
+
+    def __post_init__(self) -> None:
+        positive = ("l", "m0", "J_m", "R", "M", "J", "a", "m", "J_u", "J_0", "u0", "g")
+        for f in fields(self):
+            v = _num(f.name, getattr(self, f.name))
+            object.__setattr__(self, f.name, v)
+            if f.name in positive and not v > 0:
+                raise ValueError(f"{f.name}: must be > 0, got {v}")
+        if self.c2 < 0:
+            raise ValueError(f"c2: back-EMF coefficient must be >= 0, got {self.c2}")
+        if self.c1 == 0:
+            raise ValueError("c1: must be nonzero (no control otherwise)")
+        if abs(self.a_ap) <= 1e-12 * (self.J_m + abs(self.gamma) * self.J_u):
+            raise ValueError(f"gamma: gamma = -J_m/J_u = {self.gamma} makes a_alpha_phi = 0 "
+                             "(the flywheel loses its influence on alpha, beta)")
+
+    def replace(self, **kw: Any) -> RobotParams:
+        """A copy with some fields changed (validated as on construction).
+
+        Parameters
+        ----------
+        **kw : float
+            New values of fields, by name.
+
+        Returns
+        -------
+        RobotParams
+
+        Raises
+        ------
+        TypeError, ValueError
+            As :class:`RobotParams` (an unknown field name is a ``TypeError``).
+
+        Examples
+        --------
+        >>> RobotParams().replace(c2=0.0).c2
+        0.0
+        """
+        return replace(self, **kw)
+
+    # --- the abbreviations of (1.3), (2.2)
+    @property
+    def zc(self) -> float:
+        """z'_c = (aM + lm)/(M + m), height of the centre of mass above the board, (1.3)."""
+        return (self.a * self.M + self.l * self.m) / (self.M + self.m)
+
+    @property
+    def b(self) -> float:
+        """b = R(M+m)(R + z'_c) of (2.2)."""
+        return self.R * (self.M + self.m) * (self.R + self.zc)
+
+    @property
+    def c(self) -> float:
+        """c = (M+m)R² of (2.2)."""
+        return (self.M + self.m) * self.R ** 2
+
+    @property
+    def e(self) -> float:
+        """e = J_0 + m_0R² of (2.2)."""
+        return self.J_0 + self.m0 * self.R ** 2
+
+    @property
+    def d(self) -> float:
+        """d = Ma² + ml² + J + J_m + J_u + e of (2.2)."""
+        return (self.M * self.a ** 2 + self.m * self.l ** 2 + self.J + self.J_m + self.J_u
+                + self.e)
+
+    @property
+    def kappa(self) -> float:
+        """κ = R(M+m)(2R + z'_c) of (1.3) (printed ``k`` by the OCR); κ = b + c."""
+        return self.R * (self.M + self.m) * (2 * self.R + self.zc)
+
+    @property
+    def a_aa(self) -> float:
+        """a_αα = 4b + d of (2.2)."""
+        return 4 * self.b + self.d
+
+    @property
+    def a_ab(self) -> float:
+        """a_αβ = 2(b + c) + e of (2.2)."""
+        return 2 * (self.b + self.c) + self.e
+
+    @property
+    def a_bb(self) -> float:
+        """a_ββ = 4c + e of (2.2)."""
+        return 4 * self.c + self.e
+
+    @property
+    def a_pp(self) -> float:
+        """a_φφ = J_m + γ²J_u of (2.2)."""
+        return self.J_m + self.gamma ** 2 * self.J_u
+
+    @property
+    def a_ap(self) -> float:
+        """a_αφ = J_m + γJ_u of (2.2)."""
+        return self.J_m + self.gamma * self.J_u
+
+    @property
+    def Delta(self) -> float:
+        """Δ = a_αα a_ββ − a_αβ² of (2.2)."""
+        return self.a_aa * self.a_bb - self.a_ab ** 2
+
+    @property
+    def Delta0(self) -> float:
+        """Δ0 = a_φφ Δ − a_αφ² a_ββ of (2.2) (the determinant of the kinetic matrix)."""
+        return self.a_pp * self.Delta - self.a_ap ** 2 * self.a_bb
+
+    @property
+    def zc_bar(self) -> float:
+        """bar z'_c = R[1 + 4R²(M+m)/(J_0 + m_0R²)] of criterion (4.6)."""
+        return self.R * (1 + 4 * self.R ** 2 * (self.M + self.m) / self.e)
+
+    @property
+    def j(self) -> float:
+        """j = J_m / J_u of f(γ)."""
+        return self.J_m / self.J_u
+
+
+def _check_params(params: Any) -> RobotParams:
+    """``params`` itself if it is a :class:`RobotParams`, else ``TypeError`` naming it."""
+    if not isinstance(params, RobotParams):
+        raise TypeError(f"params: must be a RobotParams, got {type(params).__name__}")
+    return params
+
