@@ -106,7 +106,8 @@ def flywheel_offset_speed(params: RobotParams, gains: Any, delta_u: float) -> fl
     p = _check_params(params)
     k = _gains(gains)
     delta_u = _num("delta_u", delta_u)
-    den = p.c2 - p.c1 * float(k[4])
-    if den == 0:
+    c1k5 = p.c1 * float(k[4])
+    den = p.c2 - c1k5
+    if abs(den) <= 4 * np.finfo(float).eps * max(p.c2, abs(c1k5)):   # zero up to round-off
         raise ValueError("gains: k5 = c2/c1 leaves no equilibrium of the flywheel speed")
     return p.c1 * delta_u / den
