@@ -283,9 +283,11 @@ def max_recoverable_tilt(params: RobotParams, gains: Any, hi: float = 0.6, t_fin
 
     Bisection on :math:`\alpha_0\in(0,` ``hi``) of :func:`recovers`, assuming the recovered set
     is an interval :math:`[0, \alpha_{\max})` along this ray (checked in the chapter by a scan).
-    Bisection is correct under that assumption: the invariant "``lo`` recovers, ``hi`` does
-    not" holds at every step, and the bracket halves, so it terminates after
-    :math:`\lceil\log_2(1/\text{rel\_tol})\rceil` simulations at most.
+    Bisection is correct under that assumption: the invariant "``lo`` recovers (or is 0),
+    ``hi`` does not" holds at every step and the bracket halves; since 1e-6 rad recovers,
+    ``hi`` stays above :math:`\alpha_{\max} \ge 10^{-6}`, so it stops after at most
+    :math:`\log_2(\text{hi}/(\text{rel\_tol}\cdot 10^{-6}))` simulations (about
+    :math:`\log_2(\text{hi}/(\text{rel\_tol}\,\alpha_{\max}))` in practice).
 
     Parameters
     ----------
@@ -322,15 +324,14 @@ def max_recoverable_tilt(params: RobotParams, gains: Any, hi: float = 0.6, t_fin
     rel_tol = _num("rel_tol", rel_tol)
     if not 0 < rel_tol < 1:
         raise ValueError(f"rel_tol: must be in (0, 1), got {rel_tol}")
-    params = p
     lo = 0.0
-    if not recovers(params, gains, 1e-6, t_final):
+    if not recovers(p, gains, 1e-6, t_final):
         return 0.0
-    if recovers(params, gains, hi, t_final):
+    if recovers(p, gains, hi, t_final):
         return hi
     while hi - lo > rel_tol * hi:
         mid = 0.5 * (lo + hi)
-        if recovers(params, gains, mid, t_final):
+        if recovers(p, gains, mid, t_final):
             lo = mid
         else:
             hi = mid
