@@ -79,11 +79,35 @@ _B = sp.symbols("b0:9")
 # ------------------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class ExampleSystem:
-    """One worked example of the paper: F(p) = Φ(p) + ρΨ(p).
+    """One worked example of the paper: F(p) = Φ(p) + ρΨ(p) (eq. (1) of Bendrikov 1971).
 
     ``phi``/``psi`` are exact coefficients (ints or Fractions, highest power first) obtained by
     expanding ``phi_factored``/``psi_factored`` (sympy strings in ``p``, the form the paper
     writes the system in).
+
+    Parameters
+    ----------
+    key : str
+        Key of the example (``"ex31e"``), as in :mod:`rootstab_lib.papers.bendrikov1971`.
+    label : str
+        Short label for tables and widgets.
+    where : str
+        Where the paper gives the example (``"[3;1] case д), Fig. 1"``).
+    phi_factored : str
+        Φ(p) as the paper writes it, sympy text in ``p`` (``"p*(p+1)*(p+2)"``).
+    psi_factored : str
+        Ψ(p) as the paper writes it, sympy text in ``p``.
+
+    Attributes
+    ----------
+    phi, psi : tuple of int or Fraction
+        The expanded coefficients of Φ and Ψ, highest power first (computed, exact).
+
+    Examples
+    --------
+    >>> s = ExampleSystem("k", "label", "here", "p*(p+1)", "p+1/2")
+    >>> s.phi, s.psi, s.cls
+    ((1, 1, 0), (1, Fraction(1, 2)), (2, 1))
     """
 
     key: str
@@ -104,7 +128,18 @@ class ExampleSystem:
         return len(self.phi) - 1, len(self.psi) - 1
 
     def latex(self) -> str:
-        """F(p) as the paper writes it (factored), in LaTeX."""
+        r"""F(p) as the paper writes it (factored), in LaTeX.
+
+        Returns
+        -------
+        str
+            LaTeX of ``Φ(p) + ρ(Ψ(p))`` with Φ, Ψ in the paper's factored form.
+
+        Examples
+        --------
+        >>> print(SYSTEMS["ex31e"].latex())
+        p \left(p + 1\right) \left(p + 2\right) + \rho\left(p + 5\right)
+        """
         phi = sp.latex(sp.sympify(self.phi_factored, locals={"p": P}, rational=True))
         psi = sp.latex(sp.sympify(self.psi_factored, locals={"p": P}, rational=True))
         return rf"{phi} + \rho\left({psi}\right)"
@@ -146,7 +181,30 @@ SYSTEMS: dict[str, ExampleSystem] = {s.key: s for s in [
 
 
 def system(key: str) -> ExampleSystem:
-    """The example ``key`` (``ValueError`` naming the known keys otherwise)."""
+    """The worked example ``key`` of :data:`SYSTEMS`.
+
+    Parameters
+    ----------
+    key : str
+        One of the keys of :data:`SYSTEMS` (``"ex31a"`` … ``"ex32"``).
+
+    Returns
+    -------
+    ExampleSystem
+        The example.
+
+    Raises
+    ------
+    TypeError
+        If ``key`` is not a string.
+    ValueError
+        If ``key`` names no example (the message lists the known keys).
+
+    Examples
+    --------
+    >>> system("ex41").phi_factored
+    'p*(p-1)*(p+10)**2'
+    """
     if not isinstance(key, str):
         raise TypeError(f"system: expected a string key, got {type(key).__name__}")
     if key not in SYSTEMS:
@@ -158,6 +216,23 @@ def system(key: str) -> ExampleSystem:
 def root_locus(key: str):  # noqa: ANN201 - returns rootstab_lib.rootlocus.RootLocus
     """The generic :class:`rootstab_lib.rootlocus.RootLocus` of example ``key`` (cached).
 
+    Parameters
+    ----------
+    key : str
+        One of the keys of :data:`SYSTEMS`.
+
+    Returns
+    -------
+    rootstab_lib.rootlocus.RootLocus
+        The family Φ + ρΨ of the example, with its exact coefficients.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``key`` is not a string naming an example (see :func:`system`).
+
+    Examples
+    --------
     >>> root_locus("ex31e").stability_intervals()
     [StabilityInterval(lower=0, upper=3)]
     """
@@ -187,6 +262,29 @@ def _check_class(n: Any, m: Any) -> tuple[int, int]:
 def coefficient_symbols(n: int, m: int) -> tuple[tuple[sp.Symbol, ...], tuple[sp.Symbol, ...]]:
     """Symbols ``(a0, …, an), (b0, …, bm)`` of class [n; m] (plain sympy symbols).
 
+    Parameters
+    ----------
+    n : int
+        Degree of Φ (``n >= 1``).
+    m : int
+        Degree of Ψ (``0 <= m <= n``).
+
+    Returns
+    -------
+    tuple of sympy.Symbol
+        ``(a0, …, an)``, the coefficients of Φ (eq. (1) of Bendrikov 1971).
+    tuple of sympy.Symbol
+        ``(b0, …, bm)``, the coefficients of Ψ.
+
+    Raises
+    ------
+    TypeError
+        If ``n`` or ``m`` is not an integer.
+    ValueError
+        If ``n < 1``, ``m < 0`` or ``m > n``.
+
+    Examples
+    --------
     >>> coefficient_symbols(2, 1)
     ((a0, a1, a2), (b0, b1))
     """
@@ -200,13 +298,40 @@ def _coef(seq: Sequence[sp.Expr], k: int) -> sp.Expr:
 
 
 def corrected_ci(n: int, m: int, i: int) -> sp.Expr:
-    r"""Eq. (9)'s coefficient with the b index corrected:
-    :math:`c_i = (-1)^i\sum_{j=0}^{2i+1}(-1)^j a_{n-j}\,b_{(m+j)-(2i+1)}`.
+    r"""Coefficient :math:`c_i` of T(x), eq. (9) of Bendrikov & Fonseca Araujo 1971 corrected.
 
-    This is the coefficient of :math:`x^i` in :math:`U_\Phi V_\Psi - U_\Psi V_\Phi`: the
+    With the b index corrected,
+    :math:`c_i = (-1)^i\sum_{j=0}^{2i+1}(-1)^j a_{n-j}\,b_{(m+j)-(2i+1)}`
+    (coefficients with an index outside their range are zero).  This is the coefficient of :math:`x^i` in :math:`U_\Phi V_\Psi - U_\Psi V_\Phi`: the
     product of the :math:`x^k` term of :math:`U_\Phi` (:math:`(-1)^k a_{n-2k}`) and the
     :math:`x^{i-k}` term of :math:`V_\Psi` (:math:`(-1)^{i-k} b_{m-2(i-k)-1}`) is the
     even-:math:`j` term (:math:`j = 2k`), the other product gives the odd-:math:`j` terms.
+
+    Parameters
+    ----------
+    n : int
+        Degree of Φ (``n >= 1``).
+    m : int
+        Degree of Ψ (``0 <= m <= n``).
+    i : int
+        Power of x (``i >= 0``).
+
+    Returns
+    -------
+    sympy.Expr
+        :math:`c_i` in the symbols of :func:`coefficient_symbols` (0 beyond the degree of T).
+
+    Raises
+    ------
+    TypeError
+        If ``n`` or ``m`` is not an integer.
+    ValueError
+        If ``n < 1``, ``m < 0`` or ``m > n``, or ``i`` is not a nonnegative integer.
+
+    Examples
+    --------
+    >>> corrected_ci(3, 1, 1)
+    a0*b1 - a1*b0
     """
     a, b = coefficient_symbols(n, m)
     if isinstance(i, bool) or not isinstance(i, int) or i < 0:
@@ -217,16 +342,69 @@ def corrected_ci(n: int, m: int, i: int) -> sp.Expr:
 
 
 def printed_degree_f(n: int, m: int) -> int:
-    """Degree f of T(x) by eqs. (9)/(11) as printed: (n+m−2)/2 (n+m even), (n+m−1)/2 (odd)."""
+    """Degree f of T(x) by eqs. (9)/(11) of Bendrikov & Fonseca Araujo 1971, as printed.
+
+    The paper prints f = (n + m − 2)/2 for n + m even and f = (n + m − 1)/2 for n + m odd
+    (compare :func:`eliminant_degree`, the degree derived from Φ(jω), Ψ(jω)).
+
+    Parameters
+    ----------
+    n : int
+        Degree of Φ (``n >= 1``).
+    m : int
+        Degree of Ψ (``0 <= m <= n``).
+
+    Returns
+    -------
+    int
+        The printed degree f.
+
+    Raises
+    ------
+    TypeError
+        If ``n`` or ``m`` is not an integer.
+    ValueError
+        If ``n < 1``, ``m < 0`` or ``m > n``.
+
+    Examples
+    --------
+    >>> printed_degree_f(12, 0), printed_degree_f(3, 2)
+    (5, 2)
+    """
     n, m = _check_class(n, m)
     return (n + m - 2) // 2 if (n + m) % 2 == 0 else (n + m - 1) // 2
 
 
 def printed_h(n: int, m: int) -> int:
-    """h of Table 1 (last column) — pairs of asymptotes that can cross the jω axis.
+    """The h of Table 1 (last column): pairs of asymptotes that can cross the jω axis.
 
     The paper defines h as the degree f of T for the class [n − m; 0] (its remark before
-    eq. (10)), so ``printed_h(n, m) = printed_degree_f(n - m, 0)`` (0 for n = m).
+    eq. (10)), so ``printed_h(n, m) = printed_degree_f(n - m, 0)`` (0 for n = m); compare
+    :func:`asymptote_pairs_h`, the count from the asymptotes.
+
+    Parameters
+    ----------
+    n : int
+        Degree of Φ (``n >= 1``).
+    m : int
+        Degree of Ψ (``0 <= m <= n``).
+
+    Returns
+    -------
+    int
+        The printed h.
+
+    Raises
+    ------
+    TypeError
+        If ``n`` or ``m`` is not an integer.
+    ValueError
+        If ``n < 1``, ``m < 0`` or ``m > n``.
+
+    Examples
+    --------
+    >>> printed_h(12, 0), printed_h(4, 2), printed_h(3, 3)
+    (5, 0, 0)
     """
     n, m = _check_class(n, m)
     return 0 if n == m else printed_degree_f(n - m, 0)
@@ -240,8 +418,31 @@ def jomega_parts(n: int, m: int) -> tuple[sp.Expr, sp.Expr, sp.Expr, sp.Expr]:
     r"""``(U_Φ, V_Φ, U_Ψ, V_Ψ)`` in ``x`` for class [n; m], from :math:`\Phi(j\omega)` by sympy.
 
     :math:`\Phi(j\omega)` is expanded with a real symbol ω and split with ``re``/``im``;
-    ``V = Im/ω``; then ω² → x.  (The derivation of eq. (6), done by the computer.)
+    ``V = Im/ω``; then ω² → x.  (The derivation of eq. (6) of Bendrikov & Fonseca Araujo
+    1971, done by the computer.)
 
+    Parameters
+    ----------
+    n : int
+        Degree of Φ (``n >= 1``).
+    m : int
+        Degree of Ψ (``0 <= m <= n``).
+
+    Returns
+    -------
+    tuple of sympy.Expr
+        ``(U_Φ, V_Φ, U_Ψ, V_Ψ)``: Φ(jω) = U_Φ(x) + jω V_Φ(x), Ψ(jω) = U_Ψ(x) + jω V_Ψ(x),
+        in ``x`` = :data:`X` and the symbols of :func:`coefficient_symbols`.
+
+    Raises
+    ------
+    TypeError
+        If ``n`` or ``m`` is not an integer.
+    ValueError
+        If ``n < 1``, ``m < 0`` or ``m > n``.
+
+    Examples
+    --------
     >>> jomega_parts(3, 1)[:2]
     (-a1*x + a3, -a0*x + a2)
     """
@@ -264,7 +465,32 @@ def derived_T_coeffs(n: int, m: int) -> list[sp.Expr]:
     """Coefficients of T(x) (highest power first) for class [n; m], from the generic library.
 
     Calls :func:`rootstab_lib.rootlocus.critical_frequency_coefficients` and brings its
-    symbols to the plain ``a0…``, ``b0…`` of :func:`coefficient_symbols`.
+    symbols to the plain ``a0…``, ``b0…`` of :func:`coefficient_symbols` (T is eq. (8) of
+    Bendrikov & Fonseca Araujo 1971, its coefficients what eq. (9) prints).
+
+    Parameters
+    ----------
+    n : int
+        Degree of Φ (``n >= 1``).
+    m : int
+        Degree of Ψ (``0 <= m <= n``).
+
+    Returns
+    -------
+    list of sympy.Expr
+        ``[c_f, …, c_0]``, leading zeros removed.
+
+    Raises
+    ------
+    TypeError
+        If ``n`` or ``m`` is not an integer.
+    ValueError
+        If ``n < 1``, ``m < 0`` or ``m > n``.
+
+    Examples
+    --------
+    >>> derived_T_coeffs(2, 1)
+    [-a0*b0, -a1*b1 + a2*b0]
     """
     from rootstab_lib.rootlocus import critical_frequency_coefficients
 
@@ -287,6 +513,27 @@ def eliminant_degree(n: int, m: int) -> int:
     Computed from :func:`jomega_parts` (sympy's re/im split of Φ(jω), Ψ(jω)), independently of
     the library's closed formula :func:`rootstab_lib.rootlocus.critical_frequency_degree`.
 
+    Parameters
+    ----------
+    n : int
+        Degree of Φ (``n >= 1``).
+    m : int
+        Degree of Ψ (``0 <= m <= n``).
+
+    Returns
+    -------
+    int
+        The degree of T(x) (eq. (8) of Bendrikov & Fonseca Araujo 1971); −1 if T ≡ 0.
+
+    Raises
+    ------
+    TypeError
+        If ``n`` or ``m`` is not an integer.
+    ValueError
+        If ``n < 1``, ``m < 0`` or ``m > n``.
+
+    Examples
+    --------
     >>> eliminant_degree(12, 0), eliminant_degree(4, 4)
     (5, 3)
     """
@@ -296,12 +543,33 @@ def eliminant_degree(n: int, m: int) -> int:
 
 
 def asymptote_pairs_h(n: int, m: int) -> int:
-    """h counted from the asymptotes: directions strictly inside (0°, 90°), both signs of ρ.
+    """The h of Table 1 counted from the asymptotes: directions inside (0°, 90°), both ρ signs.
 
     Each such direction, with its mirror image, is a pair of asymptotes that crosses the
     imaginary axis when the centre lies on the other side; uses
     :meth:`rootstab_lib.rootlocus.RootLocus.asymptotes` on a class-[n; m] family.
 
+    Parameters
+    ----------
+    n : int
+        Degree of Φ (``n >= 1``).
+    m : int
+        Degree of Ψ (``0 <= m <= n``).
+
+    Returns
+    -------
+    int
+        The number of such pairs (0 for n = m).
+
+    Raises
+    ------
+    TypeError
+        If ``n`` or ``m`` is not an integer.
+    ValueError
+        If ``n < 1``, ``m < 0`` or ``m > n``.
+
+    Examples
+    --------
     >>> asymptote_pairs_h(12, 0), asymptote_pairs_h(4, 2)
     (5, 0)
     """
