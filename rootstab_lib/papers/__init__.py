@@ -85,6 +85,18 @@ class Printed:
         Key of the erratum that explains a ``"differs"`` record.
     note : str
         Free text (e.g. which normalisation a table row uses).
+
+    Raises
+    ------
+    ValueError
+        If ``expected`` is not a known verdict, a ``"differs"`` record names no erratum, or
+        ``value`` is not a decimal string.
+
+    Examples
+    --------
+    >>> r = Printed("eq. (16)", "omega_1", "0.0348")
+    >>> r.decimal, r.quantum
+    (Decimal('0.0348'), Decimal('0.0001'))
     """
 
     where: str
@@ -106,6 +118,7 @@ class Printed:
 
     @property
     def decimal(self) -> Decimal:
+        """The printed value as an exact :class:`~decimal.Decimal` (``"0.0348"``)."""
         return Decimal(self.value)
 
     @property
@@ -195,6 +208,13 @@ class Erratum:
         Its effect on the paper's conclusions ("none — typographical", "changes ρ_k by 10×"...).
     test : str
         Name of the test that re-does the computation (``tests/...::test_name``).
+
+    Examples
+    --------
+    >>> e = Erratum("paper-eq9", "eq. (9)", "$b_{m-j}$", "$b_{m+j-2i-1}$",
+    ...             "sympy expansion of (8)", "none: typographical")
+    >>> e.key, e.test
+    ('paper-eq9', '')
     """
 
     key: str
@@ -208,6 +228,24 @@ class Erratum:
 
 @dataclass(frozen=True)
 class Comparison:
+    """The outcome of :func:`compare`: a printed record, the computed value and the verdict.
+
+    Parameters
+    ----------
+    record : Printed
+        The printed record compared with.
+    computed : float
+        The computed value (real).
+    verdict : str
+        ``"reproduced"``, ``"truncated"`` or ``"differs"`` (see :func:`compare`).
+
+    Examples
+    --------
+    >>> c = compare(Printed("eq. (16)", "omega_1", "1.234"), 1.2349)
+    >>> c.verdict, c.ok
+    ('truncated', False)
+    """
+
     record: Printed
     computed: float
     verdict: str
@@ -227,7 +265,32 @@ def compare(record: Printed, computed: float | complex) -> Comparison:
 
     The verdict is ``"reproduced"`` if the computed value, rounded (half-up or half-even) to
     the last printed digit, equals the printed value; ``"truncated"`` if it does not but
-    chopping it there does; ``"differs"`` otherwise.
+    chopping it there does; ``"differs"`` otherwise.  Deciding from the printed digits alone
+    is right because a printed value carries no other statement of its precision.
+
+    Parameters
+    ----------
+    record : Printed
+        The printed record.
+    computed : float or complex
+        The computed value; a complex value must have a zero imaginary part.
+
+    Returns
+    -------
+    Comparison
+        The record, ``float(computed)`` and the verdict.
+
+    Raises
+    ------
+    TypeError
+        If ``computed`` is complex with a nonzero imaginary part.
+    ValueError
+        If ``computed`` is not finite.
+
+    Examples
+    --------
+    >>> compare(Printed("Table 1", "x", "-0.05"), -0.0559).verdict
+    'truncated'
     """
     if isinstance(computed, complex):
         if computed.imag != 0:
@@ -250,7 +313,29 @@ def compare(record: Printed, computed: float | complex) -> Comparison:
 def assert_printed(record: Printed, computed: float) -> Comparison:
     """Assert that ``computed`` compares with ``record`` as the record expects.
 
-    Raises ``AssertionError`` with both values if not; returns the :class:`Comparison`.
+    Parameters
+    ----------
+    record : Printed
+        The printed record.
+    computed : float
+        The computed value.
+
+    Returns
+    -------
+    Comparison
+        The comparison (its verdict is ``record.expected``).
+
+    Raises
+    ------
+    AssertionError
+        With both values, if the verdict is not ``record.expected``.
+    TypeError, ValueError
+        As :func:`compare`.
+
+    Examples
+    --------
+    >>> assert_printed(Printed("eq. (16)", "omega_1", "1.234"), 1.2341).verdict
+    'reproduced'
     """
     cmp = compare(record, computed)
     if not cmp.ok:
@@ -262,7 +347,25 @@ def assert_printed(record: Printed, computed: float) -> Comparison:
 
 
 def comparison_table(comparisons: list[Comparison]) -> str:
-    """A MyST/markdown table of comparisons (where, quantity, printed, computed, verdict)."""
+    """A MyST/markdown table of comparisons (where, quantity, printed, computed, verdict).
+
+    Parameters
+    ----------
+    comparisons : list of Comparison
+        Results of :func:`compare`.
+
+    Returns
+    -------
+    str
+        The table; a record's erratum key follows its verdict.
+
+    Examples
+    --------
+    >>> print(comparison_table([compare(Printed("eq. (16)", "w", "1.23"), 1.2301)]))
+    | where | quantity | printed | computed | verdict |
+    |---|---|---|---|---|
+    | eq. (16) | w | 1.23 | 1.2301 | reproduced |
+    """
     lines = ["| where | quantity | printed | computed | verdict |", "|---|---|---|---|---|"]
     for c in comparisons:
         verdict = c.verdict + (f" ({c.record.erratum})" if c.record.erratum else "")
@@ -280,7 +383,29 @@ class _ErrataSection:
 
 
 def errata_by_key(errata: list[Erratum]) -> dict[str, Erratum]:
-    """Errata keyed by :attr:`Erratum.key`; raises ``ValueError`` on a duplicate key."""
+    """Errata keyed by :attr:`Erratum.key`.
+
+    Parameters
+    ----------
+    errata : list of Erratum
+        The records.
+
+    Returns
+    -------
+    dict of str to Erratum
+        Key → record, in the order given.
+
+    Raises
+    ------
+    ValueError
+        On a duplicate key.
+
+    Examples
+    --------
+    >>> e = Erratum("k", "eq. (9)", "$a$", "$b$", "sympy", "none")
+    >>> list(errata_by_key([e]))
+    ['k']
+    """
     out: dict[str, Erratum] = {}
     for e in errata:
         if e.key in out:
@@ -342,9 +467,27 @@ def errata_markdown(errata: list[Erratum], records: dict[str, list[str]] | None 
 
 
 def load_paper(paper: str):  # noqa: ANN201 - returns a module
-    """Import ``rootstab_lib.papers.<paper>``; ``None`` if that chapter's records do not exist yet.
+    """Import ``rootstab_lib.papers.<paper>``, the records of one paper.
 
-    Raises ``ValueError`` for a name that is not one of :data:`PAPERS`.
+    Parameters
+    ----------
+    paper : str
+        One of the keys of :data:`PAPERS` (``"borovoy1990"``).
+
+    Returns
+    -------
+    module or None
+        The module; ``None`` if that chapter's records do not exist yet.
+
+    Raises
+    ------
+    ValueError
+        If ``paper`` is not one of :data:`PAPERS`.
+
+    Examples
+    --------
+    >>> load_paper("borovoy1990").__name__
+    'rootstab_lib.papers.borovoy1990'
     """
     import importlib
     import importlib.util

@@ -126,7 +126,31 @@ PRINTED: dict[str, Printed] = {
 
 
 def records(prefix: str) -> dict[str, Printed]:
-    """The records of one example: ``records("ex32")`` → ``{"T_B": ..., ...}``."""
+    """The printed records of one worked example, keyed without the example prefix.
+
+    Parameters
+    ----------
+    prefix : str
+        Key of the example (``"ex32"``): the part of the :data:`PRINTED` keys before the dot.
+
+    Returns
+    -------
+    dict of str to Printed
+        ``records("ex32")`` → ``{"a1": ..., "T_B": ..., ...}`` (keys of :data:`PRINTED` without
+        ``"ex32."``), in the order of :data:`PRINTED`.
+
+    Raises
+    ------
+    TypeError
+        If ``prefix`` is not a non-empty string.
+    ValueError
+        If no record has that prefix.
+
+    Examples
+    --------
+    >>> records("ex32")["a1"].value
+    '-0.4'
+    """
     if not isinstance(prefix, str) or not prefix:
         raise TypeError("prefix must be a non-empty string")
     out = {k.split(".", 1)[1]: v for k, v in PRINTED.items() if k.split(".", 1)[0] == prefix}
@@ -587,5 +611,22 @@ ERRATA: list[Erratum] = [
 
 
 def errata_by_key() -> dict[str, Erratum]:
-    """The errata keyed by :attr:`Erratum.key` (raises on duplicate keys)."""
+    """The errata of the paper keyed by :attr:`~rootstab_lib.papers.Erratum.key`.
+
+    Returns
+    -------
+    dict of str to Erratum
+        Erratum key → record, in the order of :data:`ERRATA`.
+
+    Raises
+    ------
+    ValueError
+        If two errata share a key.
+
+    Examples
+    --------
+    >>> e = errata_by_key()
+    >>> len(e), next(iter(e))
+    (19, 'bendrikov-eq9-ci-index')
+    """
     return _errata_by_key(ERRATA)

@@ -438,5 +438,22 @@ ERRATA: list[Erratum] = [
 
 
 def errata_by_key() -> dict[str, Erratum]:
-    """The errata keyed by ``Erratum.key`` (raises on a duplicate key)."""
+    """The errata of the paper keyed by :attr:`~rootstab_lib.papers.Erratum.key`.
+
+    Returns
+    -------
+    dict of str to Erratum
+        Erratum key → record, in the order of :data:`ERRATA`.
+
+    Raises
+    ------
+    ValueError
+        If two errata share a key.
+
+    Examples
+    --------
+    >>> e = errata_by_key()
+    >>> len(e), next(iter(e))
+    (21, 'golubev-ocr-kappa')
+    """
     return _errata_by_key(ERRATA)

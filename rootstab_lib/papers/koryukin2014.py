@@ -375,5 +375,22 @@ ERRATA: list[Erratum] = [
 
 
 def errata_by_key() -> dict[str, Erratum]:
-    """The errata keyed by :attr:`Erratum.key` (raises on a duplicate key)."""
+    """The errata of the paper keyed by :attr:`~rootstab_lib.papers.Erratum.key`.
+
+    Returns
+    -------
+    dict of str to Erratum
+        Erratum key → record, in the order of :data:`ERRATA`.
+
+    Raises
+    ------
+    ValueError
+        If two errata share a key.
+
+    Examples
+    --------
+    >>> e = errata_by_key()
+    >>> len(e), next(iter(e))
+    (14, 'koryukin-links-normalised-sign')
+    """
     return _errata_by_key(ERRATA)
