@@ -127,6 +127,12 @@ class EntryCheck:
         The printed entry and λ × the derived one.
     ok : bool
         Whether they are identical.
+
+    Examples
+    --------
+    >>> e = [e for e in check_row(5, 3).entries if e.name == "E"][0]   # Table 4, row [5; 3]
+    >>> e.printed, e.ok
+    (a0*b3 + a1*b2 - a2*b1 + a3*b0, False)
     """
 
     name: str
@@ -153,6 +159,12 @@ class RowCheck:
         The row factor λ.
     entries : tuple of EntryCheck
         One per printed entry.
+
+    Examples
+    --------
+    >>> r = check_row(5, 3)
+    >>> r.table, r.factor, r.ok, r.wrong
+    (4, 1, False, ['E'])
     """
 
     n: int
@@ -315,6 +327,11 @@ class Table1Cell:
         ``printed == derived == library``.
     row : int
         The row n − m of Table 1.
+
+    Examples
+    --------
+    >>> check_table1()[0]
+    Table1Cell(n=1, m=1, printed=0, derived=0, library=0, ok=True, row=0)
     """
 
     n: int | str
@@ -474,6 +491,12 @@ class FalseCrossings:
         Positive roots x = ω² of the printed and of the derived T.
     checks : list of tuple
         ``(ω*, ρ*, d)`` for every printed root.
+
+    Examples
+    --------
+    >>> r = false_crossings(5, 3, *COUNTEREXAMPLES[(5, 3)])
+    >>> [round(x, 6) for x in r.printed_x], [round(x, 6) for x in r.derived_x]
+    ([1.0], [0.650165])
     """
 
     printed_x: list[float]
@@ -546,6 +569,12 @@ class RhoFormulaCheck:
         ρ given by each printed expression.
     distance : list of float
         For each, the relative distance of F's nearest root from jω at that ρ.
+
+    Examples
+    --------
+    >>> c = rho_formula_check(4, 4, *COUNTEREXAMPLES[(4, 4)])[0]
+    >>> round(c.omega, 6), [round(r, 6) for r in c.printed_rho]
+    (0.643942, [1.36922, 0.767208])
     """
 
     omega: float
@@ -643,8 +672,9 @@ def _reproduced() -> tuple[tuple[str, float], ...]:
 
 @dataclass(frozen=True)
 class Eq9Check:
-    """Eq. (9) against the generic eliminant on every class n ≤ 8, m ≤ n (see
-    :func:`eq9_check`).
+    """Eq. (9) of Bendrikov & Fonseca Araujo 1971 against the generic eliminant, n ≤ 8, m ≤ n.
+
+    The result of :func:`eq9_check`.
 
     Parameters
     ----------
@@ -654,6 +684,12 @@ class Eq9Check:
         Classes on which the corrected c_i equal every coefficient of the eliminant.
     printed_wrong : tuple of (int, int)
         Classes on which some printed c_i differs.
+
+    Examples
+    --------
+    >>> e = eq9_check()
+    >>> e.corrected_right == e.classes, (2, 1) in e.printed_wrong
+    (True, True)
     """
 
     classes: int

@@ -40,8 +40,9 @@ __all__ = ["PrintedDerivation", "printed_derivation", "derivation_residuals",
 
 @dataclass(frozen=True)
 class PrintedDerivation:
-    """The printed formulas of §1 of Golubev 2003 as sympy expressions (see
-    :func:`printed_derivation`).
+    """The printed formulas of §1 of Golubev 2003 as sympy expressions.
+
+    The result of :func:`printed_derivation`.
 
     Parameters
     ----------
@@ -57,6 +58,12 @@ class PrintedDerivation:
         The abbreviations b, c, d, e, kappa, zc of (1.3).
     coefficients : dict
         A_aa, A_bb, A_ab, a_pp, a_ap of (1.2).
+
+    Examples
+    --------
+    >>> pd = printed_derivation()
+    >>> sorted(pd.coefficients)
+    ['A_aa', 'A_ab', 'A_bb', 'a_ap', 'a_pp']
     """
 
     y0: sp.Expr
