@@ -185,7 +185,9 @@ def _parse_coeffs(name: str, v: Any) -> list[Any]:
     return list(v)
 
 
-def table_checker_frame(cls: str, phi: Any = None, psi: Any = None) -> Frame:
+# numpydoc takes a first argument named ``cls`` for a classmethod's and drops it (PR02)
+def table_checker_frame(cls: str, phi: Any = None, psi: Any = None,
+                        ) -> Frame:  # numpydoc ignore=PR02
     """Widget: evaluate the printed row of class ``cls`` ("5;3") on Φ, Ψ and test it.
 
     ``phi``/``psi``: coefficient lists or comma-separated strings ("1, 2, 3"); ``None`` or an

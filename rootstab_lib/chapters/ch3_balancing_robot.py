@@ -267,7 +267,9 @@ def strip_frame(c2: float = 0.76, params: RobotParams | None = None) -> Frame:
 class RobotDrawing:
     r"""Coordinates (y, z) of the parts of the robot, from the geometry (1.1) of Golubev 2003.
 
-    Attributes
+    The result of :func:`robot_drawing`.
+
+    Parameters
     ----------
     G : numpy.ndarray
         Centre of the cylinder, shape (2,).
@@ -283,6 +285,12 @@ class RobotDrawing:
         Drawn radius of the flywheel.
     spoke : numpy.ndarray
         B and a point of the flywheel turning with :math:`\alpha+\varphi`, shape (2, 2).
+
+    Examples
+    --------
+    >>> d = robot_drawing(RobotParams(), 0.0, 0.0, 0.0)
+    >>> d.G, d.R
+    (array([0. , 0.1]), 0.1)
     """
 
     G: np.ndarray

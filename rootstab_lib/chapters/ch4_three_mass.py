@@ -39,10 +39,11 @@ __all__ = ["OvalCurves", "WIDGET_LAYOUT", "oval_curves", "plant_widget_frame", "
 
 @dataclass(frozen=True)
 class OvalCurves:
-    """The zero sets of the (X, q) plane for one t, each a list of polylines ((m, 2) arrays
-    of (X, q) points).
+    """The zero sets of the (X, q) plane for one t (the result of :func:`oval_curves`).
 
-    Attributes
+    Each is a list of polylines, (m, 2) arrays of (X, q) points.
+
+    Parameters
     ----------
     O : list of numpy.ndarray
         The oval O(X, q) = 0 (eq. (11) of Koryukin 2014).
@@ -52,6 +53,13 @@ class OvalCurves:
         The hyperbola g₁ = 0 of (12).
     h1 : list of numpy.ndarray
         The line h₁ = 4X + 3q − 1 = 0 (z = ∞).
+
+    Examples
+    --------
+    >>> cur = oval_curves(0.24, n=60)
+    >>> line = cur.h1[0]                       # points of 4X + 3q = 1
+    >>> bool(abs(4 * line[:, 0] + 3 * line[:, 1] - 1).max() < 1e-12)
+    True
     """
 
     O: list[np.ndarray]
@@ -72,7 +80,7 @@ def oval_curves(t: float, *, X_max: float = 0.2, q_max: float = 0.6, n: int = 24
     Parameters
     ----------
     t : float
-        :math:`t = b/a^2 \\in [0, 1/3)`.
+        :math:`t = b/a^2 \in [0, 1/3)`.
     X_max, q_max : float, optional
         The window :math:`[0, X_{max}] \times [0, q_{max}]` (both > 0).
     n : int, default 240

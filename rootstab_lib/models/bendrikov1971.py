@@ -63,6 +63,7 @@ __all__ = [
     "derived_T_coeffs",
     "eliminant_degree",
     "asymptote_pairs_h",
+    "reproduce_printed",
 ]
 
 P = sp.Symbol("p")
@@ -302,7 +303,8 @@ def corrected_ci(n: int, m: int, i: int) -> sp.Expr:
 
     With the b index corrected,
     :math:`c_i = (-1)^i\sum_{j=0}^{2i+1}(-1)^j a_{n-j}\,b_{(m+j)-(2i+1)}`
-    (coefficients with an index outside their range are zero).  This is the coefficient of :math:`x^i` in :math:`U_\Phi V_\Psi - U_\Psi V_\Phi`: the
+    (coefficients with an index outside their range are zero).  This is the coefficient of
+    :math:`x^i` in :math:`U_\Phi V_\Psi - U_\Psi V_\Phi`: the
     product of the :math:`x^k` term of :math:`U_\Phi` (:math:`(-1)^k a_{n-2k}`) and the
     :math:`x^{i-k}` term of :math:`V_\Psi` (:math:`(-1)^{i-k} b_{m-2(i-k)-1}`) is the
     even-:math:`j` term (:math:`j = 2k`), the other product gives the odd-:math:`j` terms.
@@ -599,6 +601,13 @@ def reproduce_printed() -> dict[str, float]:
     ``ex32`` ``T_*`` values the coefficients of the monic T, ``ex41.rho_c*`` the coefficients of
     ρ_k = c0 + c1 ω_k² from eq. (6) (−ρ = (a3 − a1 ω²)/b0).
 
+    Returns
+    -------
+    dict of str to float
+        Key of :data:`rootstab_lib.papers.bendrikov1971.PRINTED` → the recomputed number.
+
+    Examples
+    --------
     >>> v = reproduce_printed()
     >>> round(v["ex31e.rho_k"], 12), round(v["ex32.rho_k2"], 6)
     (3.0, 2.266667)
