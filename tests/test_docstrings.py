@@ -2,8 +2,9 @@
 
 Every public callable of a linted module — functions, classes and the public methods of those
 classes — is run through :func:`numpydoc.validate.validate`, and none may have an error of
-:data:`CHECKS`.  The public names of a module are its ``__all__`` if it has one, else the names
-without a leading underscore; a name imported from elsewhere (a re-export, e.g. every name of
+:data:`CHECKS`, nor raise an exception its Raises section does not document.  The public
+names of a module are its ``__all__`` if it has one, else the names without a leading
+underscore; a name imported from elsewhere (a re-export, e.g. every name of
 ``rootstab_lib.viz``, or ``Printed`` in ``rootstab_lib.checks``) is validated once, in the
 module that defines it.  One test per object, parametrised by its dotted name, so a failure
 names the object.
@@ -19,10 +20,12 @@ The examples the docstrings must contain are run as doctests (``--doctest-module
 
 from __future__ import annotations
 
+import ast
 import functools
 import importlib
 import inspect
 import pkgutil
+import textwrap
 from types import ModuleType
 
 import pytest
@@ -37,11 +40,17 @@ import rootstab_lib  # noqa: E402
 #: and ends with a period (SS03); every parameter is documented (PR01), with a type (PR04),
 #: no unknown one is (PR02) and the order matches the signature (PR03); a function that
 #: returns something has a Returns section (RT01); sections are known (GL06) and in order
-#: (GL07); and every callable has an Examples section (EX01).
+#: (GL07); and every callable has an Examples section (EX01).  On top of these, our own check
+#: :data:`RAISES_CHECK`.
 CHECKS: frozenset[str] = frozenset(
     {"GL06", "GL07", "GL08", "SS01", "SS02", "SS03", "PR01", "PR02", "PR03", "PR04", "RT01",
      "EX01"}
 )
+
+#: numpydoc has no check that raised exceptions are documented; ours: a function (or a class's
+#: ``__init__``/``__post_init__``) with a ``raise <exception>`` statement in its own body
+#: must have a Raises section (exceptions raised by the helpers it calls are not detected).
+RAISES_CHECK = "Raises"
 
 #: Checks for a property (documented like an attribute: a summary, no sections needed).
 PROPERTY_CHECKS: frozenset[str] = frozenset({"GL08", "SS01", "SS02", "SS03"})
@@ -131,6 +140,30 @@ def _objects() -> list[tuple[str, object, frozenset[str]]]:
     return out
 
 
+def _raises_directly(func: object) -> bool:
+    """Whether ``func``'s own body (not a nested function) has a ``raise <exception>``."""
+    try:
+        source = textwrap.dedent(inspect.getsource(inspect.unwrap(func)))
+    except (OSError, TypeError):
+        return False
+    todo = list(ast.parse(source).body[0].body)
+    while todo:
+        node = todo.pop()
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda, ast.ClassDef)):
+            continue
+        if isinstance(node, ast.Raise) and node.exc is not None:
+            return True
+        todo.extend(ast.iter_child_nodes(node))
+    return False
+
+
+def _must_document_raises(obj: object) -> bool:
+    if inspect.isclass(obj):
+        return any(_raises_directly(f) for k, f in vars(obj).items()
+                   if k in ("__init__", "__post_init__") and inspect.isfunction(f))
+    return _raises_directly(obj)
+
+
 _OBJECTS = _objects()
 
 
@@ -143,6 +176,44 @@ def test_every_module_is_linted_or_listed() -> None:
     both = [m for m in _all_modules() if (m in LINTED_INITS or _under(m, LINTED_PACKAGES))
             and _under(m, NOT_YET_LINTED)]
     assert both == [], f"modules both linted and listed as not yet linted: {both}"
+
+
+def test_the_raises_check_detects_raise() -> None:
+    """The Raises check sees a direct ``raise`` and ignores nested functions and re-raises."""
+    def direct(x: int) -> int:
+        if x < 0:
+            raise ValueError("x: must be >= 0")
+        return x
+
+    def nested() -> None:
+        def inner() -> None:
+            raise ValueError("inner")
+
+        try:
+            inner()
+        except ValueError:
+            raise
+
+    assert _raises_directly(direct)
+    assert not _raises_directly(nested)
+
+
+def test_the_checks_catch_a_bad_docstring() -> None:
+    """The validation reports what :data:`CHECKS` names (guards a silent numpydoc change)."""
+    def bad(a: int, b: int) -> int:
+        """no capital, no period, b and the return value undocumented, no example
+
+        Parameters
+        ----------
+        a : int
+            A number.
+        c : int
+            Not a parameter.
+        """
+        return a + b
+
+    codes = {code for code, _ in numpydoc_validate.validate(get_doc_object(bad))["errors"]}
+    assert {"SS02", "SS03", "PR01", "PR02", "RT01", "EX01"} <= codes & CHECKS
 
 
 def test_the_lint_finds_objects() -> None:
@@ -160,4 +231,7 @@ def test_the_lint_finds_objects() -> None:
 def test_numpydoc(name: str, obj: object, checks: frozenset[str]) -> None:
     result = numpydoc_validate.validate(get_doc_object(obj))
     errors = [f"{code}: {msg}" for code, msg in result["errors"] if code in checks]
+    if (checks is CHECKS and _must_document_raises(obj)
+            and not get_doc_object(obj)[RAISES_CHECK]):
+        errors.append("Raises: the body raises an exception but there is no Raises section")
     assert errors == [], f"{name}:\n  " + "\n  ".join(errors)
