@@ -247,8 +247,8 @@ def test_bendrikov_3_1_cases(key: str, interval: tuple) -> None:
         assert is_hurwitz(_F(key, 10**9))
     # the printed statements: stable for all ρ > 0 (а–г), 0 < ρ < ρ_k (д)
     claim = B.STABILITY_CLAIMS[key]
-    if "interval" in claim:
-        c_lo, c_hi = claim["interval"]
+    if claim.interval is not None:
+        c_lo, c_hi = claim.interval
         assert float(iv[0].lower) == c_lo
         if c_hi is None:
             assert iv[0].upper == sp.oo
@@ -256,7 +256,7 @@ def test_bendrikov_3_1_cases(key: str, interval: tuple) -> None:
             assert_printed(B.PRINTED[f"{key}.{c_hi}"], iv[0].upper_float)
     else:  # а): contains (0, ∞), boundary at the printed ρ_k
         assert iv[0].upper == sp.oo and iv[0].lower < 0
-        assert_printed(B.PRINTED[f"{key}.{claim['boundary']}"], iv[0].lower_float)
+        assert_printed(B.PRINTED[f"{key}.{claim.boundary}"], iv[0].lower_float)
     f_lo = float(interval[0])
     f_hi = 10.0 if interval[1] == sp.oo else float(interval[1])
     _check_intervals_by_scan(key, [(f_lo, math.inf if interval[1] == sp.oo else f_hi)],

@@ -10,7 +10,8 @@ trajectories), Vestnik Moskovskogo Universiteta, Fizika, Astronomiya, 1971 (rece
   prints in its worked examples (keys ``"<example>.<quantity>"``); the printed digits are kept
   as strings so the printed precision is known.
 * :data:`TABLE1` — Table 1 as printed (the degree ``f`` of T(x) per class, ``h`` for [n; 0]).
-* :data:`STABILITY_CLAIMS` — the stability statements of the examples, as printed.
+* :data:`STABILITY_CLAIMS` — the stability statements of the examples, as printed
+  (:class:`StabilityClaim` records).
 * :data:`ERRATA` — every misprint found: the 18 substantive ones, then one OCR/typesetting
   confusion of p and ρ that changes the meaning of two printed equations; each with the test
   that re-does the computation.  Garbled symbols any reader corrects (α_n for a_n in (5),
@@ -40,8 +41,8 @@ from dataclasses import dataclass
 from rootstab_lib.papers import Erratum, Printed, PrintedFormula
 from rootstab_lib.papers import errata_by_key as _errata_by_key
 
-__all__ = ["PAPER", "PRINTED", "TABLE1", "STABILITY_CLAIMS", "ERRATA", "errata_by_key",
-           "records", "PrintedRow", "PRINTED_ROWS", "FORMULAS", "formula_key"]
+__all__ = ["PAPER", "PRINTED", "TABLE1", "StabilityClaim", "STABILITY_CLAIMS", "ERRATA",
+           "errata_by_key", "records", "PrintedRow", "PRINTED_ROWS", "FORMULAS", "formula_key"]
 
 PAPER = "bendrikov_1971"
 _T = "tests/test_bendrikov1971_examples.py::"
@@ -178,23 +179,58 @@ TABLE1: dict[int, tuple[tuple[int | None, ...], str, int]] = {
     12: ((5, 6, 7, 8, 9, 10, 11, 12), "n-7", 5),
 }
 
-#: Stability statements as printed: example → (lower, upper) bound of the printed stable
-#: range in ρ ("rho_k1" etc. name a printed record of the same example; None = unbounded),
-#: plus the printed words.  Where the paper gives no interval the bounds are absent.
-STABILITY_CLAIMS: dict[str, dict[str, object]] = {
-    "ex31a": {"text": "unstable oscillatorily for positive feedback (ω_k = ±1, ρ_k = −10); "
-                      "absolutely stable for all 0 < ρ < ∞", "contains": (0, None),
-              "boundary": "rho_k"},
-    "ex31b": {"text": "absolutely stable for ρ > 0, unstable for ρ < 0", "interval": (0, None)},
-    "ex31c": {"text": "absolutely stable for ρ > 0, unstable for ρ < 0", "interval": (0, None)},
-    "ex31d": {"text": "absolutely stable for ρ > 0, unstable for ρ < 0", "interval": (0, None)},
-    "ex31e": {"text": "oscillatory loss of stability for ρ > 0 (ω_k = ±√5, ρ_k = 3)",
-              "interval": (0, "rho_k")},
-    "ex12_0": {"text": "stable for 0 < ρ < ρ_k1", "interval": (0, "rho_k1")},
-    "ex41": {"text": "conditionally stable (ρ_k1, ρ_k2 of the same sign)",
-             "interval": ("rho_k1", "rho_k2")},
-    "ex32": {"text": "stable with negative feedback only for +∞ > ρ > ρ_k2",
-             "interval": ("rho_k2", None)},
+#: A bound of a printed stable range: a number, a printed record's key, or None (unbounded).
+Bound = int | str | None
+
+
+@dataclass(frozen=True)
+class StabilityClaim:
+    """One stability statement of a worked example, as printed.
+
+    A bound is a number, the key of a printed record of the same example (``"rho_k1"``: the
+    bound is that printed ρ) or ``None`` (unbounded).
+
+    Parameters
+    ----------
+    text : str
+        The printed words.
+    interval : tuple of (Bound, Bound), optional
+        ``(lower, upper)`` of the printed stable range of ρ; ``None`` where the paper states
+        no interval.
+    contains : tuple of (Bound, Bound), optional
+        A range the paper says is stable, where the stable interval extends beyond it.
+    boundary : str
+        For a ``contains`` claim: the printed record at which the stable interval ends.
+
+    Examples
+    --------
+    >>> STABILITY_CLAIMS["ex31e"].interval
+    (0, 'rho_k')
+    >>> STABILITY_CLAIMS["ex31a"].interval is None, STABILITY_CLAIMS["ex31a"].boundary
+    (True, 'rho_k')
+    """
+
+    text: str
+    interval: tuple[Bound, Bound] | None = None
+    contains: tuple[Bound, Bound] | None = None
+    boundary: str = ""
+
+
+#: Stability statements as printed, one :class:`StabilityClaim` per example.
+STABILITY_CLAIMS: dict[str, StabilityClaim] = {
+    "ex31a": StabilityClaim("unstable oscillatorily for positive feedback (ω_k = ±1, "
+                            "ρ_k = −10); absolutely stable for all 0 < ρ < ∞",
+                            contains=(0, None), boundary="rho_k"),
+    "ex31b": StabilityClaim("absolutely stable for ρ > 0, unstable for ρ < 0", (0, None)),
+    "ex31c": StabilityClaim("absolutely stable for ρ > 0, unstable for ρ < 0", (0, None)),
+    "ex31d": StabilityClaim("absolutely stable for ρ > 0, unstable for ρ < 0", (0, None)),
+    "ex31e": StabilityClaim("oscillatory loss of stability for ρ > 0 (ω_k = ±√5, ρ_k = 3)",
+                            (0, "rho_k")),
+    "ex12_0": StabilityClaim("stable for 0 < ρ < ρ_k1", (0, "rho_k1")),
+    "ex41": StabilityClaim("conditionally stable (ρ_k1, ρ_k2 of the same sign)",
+                           ("rho_k1", "rho_k2")),
+    "ex32": StabilityClaim("stable with negative feedback only for +∞ > ρ > ρ_k2",
+                           ("rho_k2", None)),
 }
 
 @dataclass(frozen=True)
