@@ -28,12 +28,11 @@ import pkgutil
 import textwrap
 from types import ModuleType
 
+import numpydoc.validate as numpydoc_validate  # pinned in requirements.txt: fail, not skip
 import pytest
+from numpydoc.docscrape import get_doc_object
 
-numpydoc_validate = pytest.importorskip("numpydoc.validate")
-from numpydoc.docscrape import get_doc_object  # noqa: E402
-
-import rootstab_lib  # noqa: E402
+import rootstab_lib
 
 #: The numpydoc checks enforced (codes of :data:`numpydoc.validate.ERROR_MSGS`):
 #: a docstring exists (GL08) with a one-line summary (SS01) that starts with a capital (SS02)
