@@ -61,6 +61,7 @@ LINTED_PACKAGES: tuple[str, ...] = (
     "rootstab_lib.viz",
     "rootstab_lib.chapters",
     "rootstab_lib.models.bendrikov1971",
+    "rootstab_lib.models.balancing_robot",
 )
 
 #: Package ``__init__`` modules linted on their own (their submodules are listed separately).
@@ -75,8 +76,6 @@ NOT_YET_LINTED: tuple[str, ...] = (
     "rootstab_lib.regions",
     "rootstab_lib.abscissa",
     "rootstab_lib.placement",
-    "rootstab_lib.polynomials",
-    "rootstab_lib.models.balancing_robot",
     "rootstab_lib.models.manipulator",
     "rootstab_lib.models.three_mass",
 )

@@ -34,7 +34,7 @@ __all__ = ["K4ZeroDesign", "chi", "gains_k4_zero", "voltage_gains"]
 
 
 def voltage_gains(params: RobotParams, poles: Any) -> np.ndarray:
-    r"""k1…k5 of the voltage law (4.3),
+    r"""Gains k1…k5 of the voltage law (4.3),
     :math:`V = k\cdot(\alpha,\beta,\dot\alpha,\dot\beta,\dot\varphi)`.
 
     From (4.4) (with :math:`\kappa_i`, printed ``k_i`` by the OCR):

@@ -189,58 +189,58 @@ class RobotParams:
     # --- the abbreviations of (1.3), (2.2)
     @property
     def zc(self) -> float:
-        """z'_c = (aM + lm)/(M + m), height of the centre of mass above the board, (1.3)."""
+        """Height z'_c = (aM + lm)/(M + m), height of the centre of mass above the board, (1.3)."""
         return (self.a * self.M + self.l * self.m) / (self.M + self.m)
 
     @property
     def b(self) -> float:
-        """b = R(M+m)(R + z'_c) of (2.2)."""
+        """Abbreviation b = R(M+m)(R + z'_c) of (2.2)."""
         return self.R * (self.M + self.m) * (self.R + self.zc)
 
     @property
     def c(self) -> float:
-        """c = (M+m)R² of (2.2)."""
+        """Abbreviation c = (M+m)R² of (2.2)."""
         return (self.M + self.m) * self.R ** 2
 
     @property
     def e(self) -> float:
-        """e = J_0 + m_0R² of (2.2)."""
+        """Abbreviation e = J_0 + m_0R² of (2.2)."""
         return self.J_0 + self.m0 * self.R ** 2
 
     @property
     def d(self) -> float:
-        """d = Ma² + ml² + J + J_m + J_u + e of (2.2)."""
+        """Abbreviation d = Ma² + ml² + J + J_m + J_u + e of (2.2)."""
         return (self.M * self.a ** 2 + self.m * self.l ** 2 + self.J + self.J_m + self.J_u
                 + self.e)
 
     @property
     def kappa(self) -> float:
-        """κ = R(M+m)(2R + z'_c) of (1.3) (printed ``k`` by the OCR); κ = b + c."""
+        """Abbreviation κ = R(M+m)(2R + z'_c) of (1.3) (printed ``k`` by the OCR); κ = b + c."""
         return self.R * (self.M + self.m) * (2 * self.R + self.zc)
 
     @property
     def a_aa(self) -> float:
-        """a_αα = 4b + d of (2.2)."""
+        """Kinetic coefficient a_αα = 4b + d of (2.2)."""
         return 4 * self.b + self.d
 
     @property
     def a_ab(self) -> float:
-        """a_αβ = 2(b + c) + e of (2.2)."""
+        """Kinetic coefficient a_αβ = 2(b + c) + e of (2.2)."""
         return 2 * (self.b + self.c) + self.e
 
     @property
     def a_bb(self) -> float:
-        """a_ββ = 4c + e of (2.2)."""
+        """Kinetic coefficient a_ββ = 4c + e of (2.2)."""
         return 4 * self.c + self.e
 
     @property
     def a_pp(self) -> float:
-        """a_φφ = J_m + γ²J_u of (2.2)."""
+        """Kinetic coefficient a_φφ = J_m + γ²J_u of (2.2)."""
         return self.J_m + self.gamma ** 2 * self.J_u
 
     @property
     def a_ap(self) -> float:
-        """a_αφ = J_m + γJ_u of (2.2)."""
+        """Kinetic coefficient a_αφ = J_m + γJ_u of (2.2)."""
         return self.J_m + self.gamma * self.J_u
 
     @property
@@ -255,12 +255,12 @@ class RobotParams:
 
     @property
     def zc_bar(self) -> float:
-        """bar z'_c = R[1 + 4R²(M+m)/(J_0 + m_0R²)] of criterion (4.6)."""
+        """Critical height bar z'_c = R[1 + 4R²(M+m)/(J_0 + m_0R²)] of criterion (4.6)."""
         return self.R * (1 + 4 * self.R ** 2 * (self.M + self.m) / self.e)
 
     @property
     def j(self) -> float:
-        """j = J_m / J_u of f(γ)."""
+        """Inertia ratio j = J_m / J_u of f(γ)."""
         return self.J_m / self.J_u
 
 

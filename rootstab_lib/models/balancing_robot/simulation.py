@@ -78,32 +78,32 @@ class SimResult:
 
     @property
     def alpha(self) -> np.ndarray:
-        """α (rad) over ``t``."""
+        """Tilt α (rad) over ``t``."""
         return self.y[0]
 
     @property
     def beta(self) -> np.ndarray:
-        """β (rad) over ``t``."""
+        """Board angle β (rad) over ``t``."""
         return self.y[1]
 
     @property
     def phi(self) -> np.ndarray:
-        """φ (rad) over ``t``."""
+        """Flywheel angle φ (rad) over ``t``."""
         return self.y[2]
 
     @property
     def alpha_dot(self) -> np.ndarray:
-        """α̇ (rad/s) over ``t``."""
+        """Rate α̇ (rad/s) over ``t``."""
         return self.y[3]
 
     @property
     def beta_dot(self) -> np.ndarray:
-        """β̇ (rad/s) over ``t``."""
+        """Rate β̇ (rad/s) over ``t``."""
         return self.y[4]
 
     @property
     def phi_dot(self) -> np.ndarray:
-        """φ̇ (rad/s) over ``t``."""
+        """Flywheel speed φ̇ (rad/s) over ``t``."""
         return self.y[5]
 
 
