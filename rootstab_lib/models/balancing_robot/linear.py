@@ -315,7 +315,7 @@ def _poles(poles: Any) -> np.ndarray:
 
 
 def kappa_gains(params: RobotParams, poles: Any) -> np.ndarray:
-    r"""Gains κ1…κ5 of the law (3.2) :math:`\bar u = \kappa\cdot x`, by the paper's (3.7)–(3.8), (3.10).
+    r"""Gains κ1…κ5 of the law (3.2) :math:`\bar u = \kappa\cdot x`, by (3.7)–(3.8), (3.10).
 
     Correct because (3.1) is controllable (det of the controllability matrix
     :math:`-b_3^2a_{52}(b_3a_{41}-b_4a_{31})^3 \ne 0`) and (3.7)–(3.8) are Ackermann's formula
