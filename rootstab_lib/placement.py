@@ -49,6 +49,7 @@ from __future__ import annotations
 
 import numbers
 import warnings
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -65,10 +66,34 @@ __all__ = [
     "place",
     "closed_loop_eigenvalues",
     "closed_loop_check",
+    "ClosedLoopCheck",
 ]
 
 #: Condition number of the controllability matrix above which :func:`place` warns.
 COND_WARN = 1e10
+
+
+@dataclass(frozen=True)
+class ClosedLoopCheck:
+    r"""How exactly a closed loop :math:`A - BK` has the prescribed poles (:func:`closed_loop_check`).
+
+    Parameters
+    ----------
+    poly_rel_err : float
+        Max relative difference between the coefficients of :math:`\det(\lambda I - A + BK)`
+        and of :math:`\prod(\lambda - \lambda_i)` — well conditioned even for repeated poles.
+    eig_max_err : float
+        Max distance of the eigenvalues from the poles after an optimal one-to-one matching;
+        for a pole of multiplicity :math:`k` only accurate to about :math:`\varepsilon^{1/k}`.
+
+    Examples
+    --------
+    >>> ClosedLoopCheck(poly_rel_err=0.0, eig_max_err=1e-16).poly_rel_err
+    0.0
+    """
+
+    poly_rel_err: float
+    eig_max_err: float
 
 
 class PlacementConditioningWarning(UserWarning):
@@ -291,23 +316,23 @@ def closed_loop_eigenvalues(A: Any, B: Any, K: Any) -> np.ndarray:
     return ev[np.lexsort((ev.imag, ev.real))]
 
 
-def closed_loop_check(A: Any, B: Any, K: Any, poles: Any) -> dict[str, float]:
+def closed_loop_check(A: Any, B: Any, K: Any, poles: Any) -> ClosedLoopCheck:
     r"""How exactly ``A - BK`` has the poles ``poles``.
 
     Returns
     -------
-    dict
-        ``"poly_rel_err"``: max relative difference between the coefficients of
+    ClosedLoopCheck
+        ``poly_rel_err``: max relative difference between the coefficients of
         :math:`\det(\lambda I - A + BK)` (from ``numpy.poly`` of the matrix) and of
         :math:`\prod(\lambda - \lambda_i)` — well conditioned even for repeated poles;
-        ``"eig_max_err"``: max distance of the eigenvalues from the poles after an optimal
+        ``eig_max_err``: max distance of the eigenvalues from the poles after an optimal
         one-to-one matching (``scipy.optimize.linear_sum_assignment``) — for a pole of
         multiplicity :math:`k` it is only accurate to about :math:`\varepsilon^{1/k}`.
 
     Examples
     --------
     >>> r = closed_loop_check([[0.0, 1.0], [0.0, 0.0]], [0.0, 1.0], [[6.0, 5.0]], [-2, -3])
-    >>> r["eig_max_err"] < 1e-12 and r["poly_rel_err"] < 1e-12
+    >>> r.eig_max_err < 1e-12 and r.poly_rel_err < 1e-12
     True
     """
     ev = closed_loop_eigenvalues(A, B, K)
@@ -322,5 +347,5 @@ def closed_loop_check(A: Any, B: Any, K: Any, poles: Any) -> dict[str, float]:
     got = np.poly(A_ - B_ @ Kf)
     want = np.real(np.poly(target))
     scale = np.maximum(np.abs(want), 1e-300)
-    return {"poly_rel_err": float(np.max(np.abs(got - want) / scale)),
-            "eig_max_err": float(cost[r, c].max())}
+    return ClosedLoopCheck(poly_rel_err=float(np.max(np.abs(got - want) / scale)),
+                           eig_max_err=float(cost[r, c].max()))

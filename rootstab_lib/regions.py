@@ -67,6 +67,7 @@ from rootstab_lib.validation import real_array, real_scalar
 __all__ = [
     "DDecomposition",
     "Line",
+    "DRegions",
     "stable_parameter_set",
     "hurwitz_scan",
 ]
@@ -262,7 +263,7 @@ class DDecomposition:
         shape = C.shape[:-1]
         return count_rhp_roots_batch(C.reshape(-1, C.shape[-1])).reshape(shape)
 
-    def regions(self, xs: Any, ys: Any) -> dict[str, Any]:
+    def regions(self, xs: Any, ys: Any) -> DRegions:
         r"""The regions of the D-decomposition on the grid ``xs × ys``.
 
         Returns a dict with ``count`` (RHP count on the grid, shape ``(len(ys), len(xs))``),
@@ -286,8 +287,38 @@ class DDecomposition:
                 label[lab == i] = nxt
                 region_count[nxt] = int(v)
                 nxt += 1
-        return {"count": cnt, "label": label, "region_count": region_count,
-                "stable": cnt == 0}
+        return DRegions(count=cnt, label=label, region_count=region_count, stable=cnt == 0)
+
+
+@dataclass(frozen=True, eq=False)
+class DRegions:
+    """The regions of a D-decomposition on a grid (:meth:`DDecomposition.regions`).
+
+    Parameters
+    ----------
+    count : numpy.ndarray
+        Number of right-half-plane roots at each grid point, shape ``(len(ys), len(xs))``
+        (-1 where the degree drops).
+    label : numpy.ndarray
+        Connected components of constant ``count`` (1-based, 4-connectivity), same shape.
+    region_count : dict of int to int
+        Label -> RHP count of that region.
+    stable : numpy.ndarray
+        Boolean mask ``count == 0``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> r = DRegions(count=np.array([[0, 2]]), label=np.array([[1, 2]]),
+    ...              region_count={1: 0, 2: 2}, stable=np.array([[True, False]]))
+    >>> r.stable.tolist(), r.region_count[2]
+    ([[True, False]], 2)
+    """
+
+    count: np.ndarray
+    label: np.ndarray
+    region_count: dict[int, int]
+    stable: np.ndarray
 
 
 def _omega(omega: Any) -> np.ndarray:

@@ -32,7 +32,7 @@ def test_gains_frame_extremes(kw):
     assert isinstance(fr, Frame) and fr.traces
     A, B = br.linear_model(P, "voltage")
     r = placement.closed_loop_check(A, B, -fr.data["gains"].reshape(1, 5), fr.data["poles"])
-    assert r["poly_rel_err"] < 1e-6
+    assert r.poly_rel_err < 1e-6
     if kw.get("k4_zero"):
         assert abs(fr.data["gains"][3]) < 1e-8 * np.abs(fr.data["gains"]).max()
 

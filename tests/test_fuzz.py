@@ -116,7 +116,8 @@ def test_valid_calls_of_the_fuzz_table_work(func, args, kwargs):
 def test_every_public_callable_is_fuzzed():
     records = {"Coeffs", "RootCounts", "RootCountsBatch", "RouthTable", "Line",
                "MinimizationResult", "PlacementConditioningWarning", "CriticalPoint",
-               "InfinityCrossing", "Asymptotes", "StabilityInterval", "closed_loop_check"}
+               "InfinityCrossing", "Asymptotes", "StabilityInterval", "closed_loop_check",
+               "ClosedLoopCheck", "DRegions"}
     covered = {f.__name__ for f, *_ in CASES}
     for mod in (poly, regions, abscissa, placement, rootlocus):
         for n in mod.__all__:

@@ -75,7 +75,7 @@ def test_golubev_section7_gains_set1():
     Ka = np.ravel(control.place_acker(A, B, poles))
     np.testing.assert_allclose(-Ka, k, rtol=1e-7, atol=1e-9 * np.abs(k).max())
     r = placement.closed_loop_check(A, B, -k.reshape(1, 5), poles)
-    assert r["poly_rel_err"] < 1e-9
+    assert r.poly_rel_err < 1e-9
     # the eigenvalues of A + Bk with |k| ~ 1e5 and cond(U) ~ 3e7 are found only to ~1e-5
     # relative (measured 3.6e-6): a property of the numerical eigenproblem, not of the gains
     ev = placement.closed_loop_eigenvalues(A, B, -k.reshape(1, 5))
@@ -95,7 +95,7 @@ def test_golubev_section7_gains_set2():
     Kp = np.ravel(control.place(A, B, gp.POLES_SET2))
     np.testing.assert_allclose(-Kp, k, rtol=1e-4)
     r = placement.closed_loop_check(A, B, -k.reshape(1, 5), gp.POLES_SET2)
-    assert r["poly_rel_err"] < 1e-9 and r["eig_max_err"] < 1e-4
+    assert r.poly_rel_err < 1e-9 and r.eig_max_err < 1e-4
 
 
 def test_golubev_section7_which_g():

@@ -132,7 +132,7 @@ def test_voltage_gains_place_the_poles(poles):
     A, B = br.linear_model(P, "voltage")
     k = br.voltage_gains(P, poles)
     r = placement.closed_loop_check(A, B, -k.reshape(1, 5), poles)
-    assert r["poly_rel_err"] < 1e-8
+    assert r.poly_rel_err < 1e-8
     Ka = np.ravel(control.place_acker(A, B, poles))
     np.testing.assert_allclose(-Ka, k, rtol=1e-7)
 
@@ -320,7 +320,7 @@ def test_voltage_gains_complex_pair_and_bad_pairs():
     k = br.voltage_gains(P, poles)
     assert np.isrealobj(k)
     r = placement.closed_loop_check(A, B, -k.reshape(1, 5), poles)
-    assert r["poly_rel_err"] < 1e-10 and r["eig_max_err"] < 1e-8
+    assert r.poly_rel_err < 1e-10 and r.eig_max_err < 1e-8
     with pytest.raises(ValueError, match="poles"):
         br.voltage_gains(P, [-1 + 1j, -1 + 1j, -2.0, -3.0, -4.0])
     with pytest.raises(TypeError, match="poles"):

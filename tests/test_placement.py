@@ -74,9 +74,9 @@ def test_place_repeated_poles_where_control_place_refuses():
     K = place(A, B, poles)
     np.testing.assert_allclose(K[0], np.ravel(control.place_acker(A, B, poles)), rtol=1e-12)
     r = closed_loop_check(A, B, K, poles)
-    assert r["poly_rel_err"] < 1e-12
+    assert r.poly_rel_err < 1e-12
     # a triple pole is only found to ~eps^(1/3) by an eigenvalue solver
-    assert r["eig_max_err"] < 1e-4
+    assert r.eig_max_err < 1e-4
 
 
 def test_place_complex_pair():
@@ -105,7 +105,7 @@ def test_place_random_systems_against_control_and_eigenvalues(n, seed, mult):
     # both are Ackermann; they differ only by round-off, amplified by cond(U)
     assert np.linalg.norm(K[0] - Ka) <= 1e-12 * cond * max(scale, 1.0)
     r = closed_loop_check(A, B, K, base)
-    assert r["poly_rel_err"] < 1e-13 * cond + 1e-9
+    assert r.poly_rel_err < 1e-13 * cond + 1e-9
 
 
 def test_place_distinct_poles_match_control_place():

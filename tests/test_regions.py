@@ -39,11 +39,11 @@ def test_vyshnegradsky_hyperbola_and_regions() -> None:
     X, Y = np.meshgrid(xs, xs)
     expect = (X > 0) & (Y > 0) & (X * Y > 1)
     off = np.abs(X * Y - 1) > 1e-9
-    assert np.array_equal(reg["stable"][off], expect[off])
+    assert np.array_equal(reg.stable[off], expect[off])
     # exact counts at a few rational points agree with the batched count
     for xa, yb in [(2, 2), (Fraction(1, 2), Fraction(1, 2)), (-1, 1), (-2, -2), (3, Fraction(1, 5))]:
         assert int(VYSH.rhp_count(float(xa), float(yb))) == count_rhp_roots([1, xa, yb, 1])
-    assert set(reg["region_count"].values()) == {0, 2}
+    assert set(reg.region_count.values()) == {0, 2}
 
 
 def test_crossing_gradient_points_to_more_rhp_roots() -> None:
@@ -174,4 +174,4 @@ def test_d_decomposition_of_a_cubic_family_at_fixed_K() -> None:
     reg = dd.regions(np.linspace(-1, 3, 41), np.linspace(-1, 5, 41))
     X, Y = np.meshgrid(np.linspace(-1, 3, 41), np.linspace(-1, 5, 41))
     ok = (np.abs(Y) > 1e-9) & (np.abs(Y - 2 * X) > 1e-9)
-    assert np.array_equal(reg["stable"][ok], ((Y > 0) & (Y < 2 * X))[ok])
+    assert np.array_equal(reg.stable[ok], ((Y > 0) & (Y < 2 * X))[ok])
