@@ -55,14 +55,23 @@ Kind = Literal["rational", "float", "symbolic"]
 class Coeffs:
     """Validated polynomial coefficients, highest power first.
 
-    Attributes
+    Built by :func:`as_coeffs` (which validates); constructing it directly skips validation.
+
+    Parameters
     ----------
     values : tuple of sympy.Expr or numpy.ndarray
         Tuple of sympy ``Rational`` (kind ``"rational"``), tuple of sympy expressions
         (kind ``"symbolic"``) or a read-only ``float64`` array (kind ``"float"``).
     kind : {"rational", "float", "symbolic"}
+        Exactness class of the coefficients.
     name : str
         The argument name used in error messages.
+
+    Examples
+    --------
+    >>> c = as_coeffs([2, 0, 1])
+    >>> c, c.exact, c.degree
+    (Coeffs([2, 0, 1], kind='rational'), True, 2)
     """
 
     values: Any
@@ -90,14 +99,46 @@ class Coeffs:
         return f"Coeffs({vals}, kind={self.kind!r})"
 
     def to_float(self) -> np.ndarray:
-        """Coefficients as a ``float64`` array (``TypeError`` for free symbols)."""
+        """Coefficients as a ``float64`` array.
+
+        Returns
+        -------
+        numpy.ndarray
+            A new (writable) ``float64`` array; exact values are rounded to nearest.
+
+        Raises
+        ------
+        TypeError
+            Free symbols among the coefficients.
+
+        Examples
+        --------
+        >>> as_coeffs([1, 2]).to_float()
+        array([1., 2.])
+        """
         if self.kind == "float":
             return np.array(self.values, dtype=float)
         _require_numeric(self, "to_float")
         return np.array([float(v) for v in self.values], dtype=float)
 
     def to_fractions(self) -> list[Fraction]:
-        """Exact rational values (floats converted exactly: a float is a dyadic rational)."""
+        """Exact rational values (floats converted exactly: a float is a dyadic rational).
+
+        Returns
+        -------
+        list of fractions.Fraction
+            One per coefficient, highest power first.
+
+        Raises
+        ------
+        TypeError
+            Symbolic or irrational coefficients.
+
+        Examples
+        --------
+        >>> as_coeffs([1, 0.5]).to_fractions()
+        [Fraction(1, 1), Fraction(1, 2)]
+        """
         if self.kind == "float":
             return [Fraction(float(v)) for v in self.values]
         if self.kind == "rational":
@@ -105,7 +146,23 @@ class Coeffs:
         raise TypeError(f"{self.name}: symbolic/irrational coefficients have no exact fraction")
 
     def to_sympy(self, var: sympy.Symbol | None = None) -> sympy.Expr:
-        """The polynomial as a sympy expression in ``var`` (default symbol ``p``)."""
+        """The polynomial as a sympy expression.
+
+        Parameters
+        ----------
+        var : sympy.Symbol, optional
+            The polynomial variable (default :data:`P`, the symbol ``p``).
+
+        Returns
+        -------
+        sympy.Expr
+            ``a0 var**n + ... + an`` (float coefficients become sympy Floats).
+
+        Examples
+        --------
+        >>> as_coeffs([1, 0, 3]).to_sympy()
+        p**2 + 3
+        """
         var = P if var is None else var
         n = self.degree
         vals = self.values
@@ -339,6 +396,27 @@ def pad(*coeffs: Any, length: int | None = None) -> list[list[Any] | np.ndarray]
     Each argument keeps its own kind (rational lists stay exact).  Leading zeros in the
     input are allowed here.
 
+    Parameters
+    ----------
+    *coeffs : coefficient sequences
+        One or more coefficient lists (validated as in :func:`as_coeffs`, leading zeros allowed).
+    length : int, optional
+        Common length; default the longest input.
+
+    Returns
+    -------
+    list of (list or numpy.ndarray)
+        The padded lists, in the order given.
+
+    Raises
+    ------
+    ValueError
+        No input, or ``length`` shorter than the longest input; NaN/inf or empty inputs.
+    TypeError
+        Non-numeric coefficients.
+
+    Examples
+    --------
     >>> pad([1, 2, 3], [5])
     [[1, 2, 3], [0, 0, 5]]
     """
@@ -367,8 +445,25 @@ def _trim(vals: list[Any]) -> list[Any]:
 def polyadd(a: Any, b: Any, *, trim: bool = True) -> list[Any] | np.ndarray:
     """Sum of two polynomials (highest power first), exact if both are exact.
 
-    Leading zeros of the result are removed when ``trim`` (the zero polynomial is ``[0]``).
+    Parameters
+    ----------
+    a, b : coefficient sequences
+        Leading zeros allowed.
+    trim : bool
+        Remove leading zeros of the result (the zero polynomial is ``[0]``).
 
+    Returns
+    -------
+    list or numpy.ndarray
+        Exact sympy numbers for exact input, a float array otherwise.
+
+    Raises
+    ------
+    ValueError, TypeError
+        As :func:`as_coeffs` (NaN/inf, empty input, wrong types).
+
+    Examples
+    --------
     >>> polyadd([1, 2, 3], [1, 1])
     [1, 3, 4]
     >>> polyadd([1, 2], [-1, 0])
@@ -391,6 +486,26 @@ def polyadd(a: Any, b: Any, *, trim: bool = True) -> list[Any] | np.ndarray:
 def polymul(a: Any, b: Any) -> list[Any] | np.ndarray:
     """Product of two polynomials (highest power first), exact if both are exact.
 
+    The coefficients of a product are the discrete convolution of the factors' coefficients
+    (``numpy.convolve`` for floats, the double sum in rational arithmetic otherwise).
+
+    Parameters
+    ----------
+    a, b : coefficient sequences
+        Leading zeros allowed.
+
+    Returns
+    -------
+    list or numpy.ndarray
+        Exact sympy numbers for exact input, a float array otherwise.
+
+    Raises
+    ------
+    ValueError, TypeError
+        As :func:`as_coeffs` (NaN/inf, empty input, wrong types).
+
+    Examples
+    --------
     >>> polymul([1, 1], [1, -1])
     [1, 0, -1]
     """
@@ -414,6 +529,27 @@ def polyval(coeffs: Any, x: Any) -> Any:
     Exact (sympy result) if the coefficients are exact and ``x`` is exact (int, Fraction,
     sympy number or expression); otherwise float/complex, vectorised over numpy arrays ``x``.
 
+    Parameters
+    ----------
+    coeffs : coefficient sequence
+        Highest power first (leading zeros allowed).
+    x : number, sympy expression or numpy array
+        Evaluation point(s).
+
+    Returns
+    -------
+    sympy.Expr, float, complex or numpy.ndarray
+        The value(s) ``coeffs(x)``.
+
+    Raises
+    ------
+    TypeError
+        Non-numeric ``x`` (None, str, bool), symbolic coefficients with a float ``x``.
+    ValueError
+        NaN/inf in ``coeffs`` or ``x``.
+
+    Examples
+    --------
     >>> from fractions import Fraction
     >>> polyval([1, 0, -2], Fraction(3, 2))
     1/4
@@ -456,6 +592,27 @@ def to_sympy_poly(coeffs: Any, var: sympy.Symbol | None = None) -> sympy.Poly:
 
     Rational input gives domain ``QQ``; float input uses sympy Floats (domain ``RR``).
 
+    Parameters
+    ----------
+    coeffs : coefficient sequence
+        Validated by :func:`as_coeffs` (nonzero leading coefficient).
+    var : sympy.Symbol, optional
+        The polynomial variable (default :data:`P`).
+
+    Returns
+    -------
+    sympy.Poly
+        The polynomial in ``var``.
+
+    Raises
+    ------
+    TypeError
+        ``var`` not a Symbol; bad coefficient types.
+    ValueError
+        As :func:`as_coeffs`.
+
+    Examples
+    --------
     >>> to_sympy_poly([1, 0, 2])
     Poly(p**2 + 2, p, domain='QQ')
     """
@@ -573,6 +730,7 @@ def taylor_shift(coeffs: Any, h: Any) -> list[Any] | np.ndarray:
     Returns
     -------
     list of sympy.Rational or numpy.ndarray
+        The coefficients of :math:`f(p + h)`, highest power first.
 
     Raises
     ------

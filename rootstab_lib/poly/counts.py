@@ -107,14 +107,22 @@ class RootCounts:
     With a margin ``delta > 0`` (``tol > 0``): ``left`` counts ``Re z < -delta``, ``axis``
     counts ``|Re z| <= delta`` and ``right`` counts ``Re z > delta``.
 
-    Attributes
+    Parameters
     ----------
     left, axis, right : int
+        Root counts (with multiplicity); they add up to the degree.
     delta : float
         The half-width of the strip counted as "axis" (0 without a margin).
     certified : bool
         ``False`` if ``axis`` contains float roots that could not be separated from the axis
         at the float precision (see the float rule); not part of the comparison ``==``.
+
+    Examples
+    --------
+    >>> root_counts([1, 1, 2, 24])
+    RootCounts(left=1, axis=0, right=2, delta=0.0)
+    >>> root_counts([1, 0, 1]).axis
+    2
     """
 
     left: int
@@ -128,12 +136,18 @@ class RootCounts:
 class RootCountsBatch:
     """Root counts of many polynomials (one entry per row), see :func:`root_counts_batch`.
 
-    Attributes
+    Parameters
     ----------
     left, axis, right : numpy.ndarray of int
         ``-1`` in every field for a row whose leading coefficient is zero (degree drop).
     certified : numpy.ndarray of bool
         ``False`` for rows whose ``axis`` count holds undecided roots (see the float rule).
+
+    Examples
+    --------
+    >>> b = root_counts_batch([[1.0, 3.0, 2.0], [1.0, -1.0, 2.0]])
+    >>> b.right.tolist(), b.certified.tolist()
+    ([0, 2], [True, True])
     """
 
     left: np.ndarray

@@ -316,6 +316,27 @@ def poly_from_roots(roots: Any, *, tol: float = 1e-9) -> list[Any] | np.ndarray:
     ``1 + 2*I`` or ``sqrt(2)``) gives exact sympy coefficients; the product must then be real
     exactly.
 
+    Parameters
+    ----------
+    roots : sequence or 1-D numpy array of numbers
+        The roots, with multiplicity (ints, Fractions, floats, complex, exact sympy numbers).
+    tol : float
+        Relative tolerance in [0, 1) for pairing float complex roots with their conjugates.
+
+    Returns
+    -------
+    list of sympy.Expr or numpy.ndarray
+        ``[1, c1, ..., cn]``: exact for exact roots, a float array otherwise.
+
+    Raises
+    ------
+    ValueError
+        Empty input, NaN/inf, a complex root without a conjugate partner, ``tol`` outside [0, 1).
+    TypeError
+        None, str, bool or non-numeric roots.
+
+    Examples
+    --------
     >>> poly_from_roots([-1, -2, -3])
     [1, 6, 11, 6]
     >>> I = sympy.I

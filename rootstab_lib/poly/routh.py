@@ -202,9 +202,9 @@ def exact_counts(a: list[Fraction]) -> tuple[int, int, int]:
 
 @dataclass(frozen=True)
 class RouthTable:
-    """The Routh array of ``a0 p^n + ... + an``.
+    """The Routh array of ``a0 p^n + ... + an`` (the result of :func:`routh_table`).
 
-    Attributes
+    Parameters
     ----------
     rows : list of list
         ``rows[i]`` belongs to the power ``p^(n-i)`` and has ``(n-i)//2 + 1`` entries.  Exact
@@ -237,6 +237,12 @@ class RouthTable:
         ``f`` has no pair of roots ``z, -z``; ``None`` for symbolic input.  With
         ``sign_changes`` it gives the full picture: ``n - sign_changes - imaginary_axis_roots``
         roots lie in the open left half-plane.
+
+    Examples
+    --------
+    >>> t = routh_table([1, 3, 2])
+    >>> t.first_column, t.sign_changes, t.regular, t.singular
+    ([1, 3, 2], 0, True, False)
     """
 
     rows: list[list[Any]]
@@ -252,7 +258,7 @@ class RouthTable:
 
     @property
     def singular(self) -> bool:
-        """True if a zero pivot or a zero row occurred."""
+        """True if a zero pivot or a zero row occurred (the epsilon / auxiliary cases)."""
         return bool(self.zero_pivots or self.zero_rows or self.limit_zero_rows)
 
     @property
@@ -319,6 +325,23 @@ def routh_table(coeffs: Any) -> RouthTable:
     floats and the epsilon-free entries are returned as floats.  Symbolic coefficients give
     symbolic rows (entries treated as nonzero unless they simplify to zero identically; only
     exact zero rows are detected); signs are then ``None``.
+
+    Parameters
+    ----------
+    coeffs : coefficient sequence, sympy.Poly or expression
+        ``[a0, ..., an]``, highest power first, validated by :func:`as_coeffs`.
+
+    Returns
+    -------
+    RouthTable
+        Rows, first column, its signs and sign changes, and the singular cases met.
+
+    Raises
+    ------
+    ValueError
+        Empty input, NaN/inf, zero leading coefficient.
+    TypeError
+        Wrong coefficient types (None, str, bool, complex).
 
     Examples
     --------
@@ -459,6 +482,25 @@ def hurwitz_matrix(coeffs: Any) -> sympy.Matrix | np.ndarray:
 
     A sympy ``Matrix`` for exact/symbolic input, a float array otherwise.
 
+    Parameters
+    ----------
+    coeffs : coefficient sequence, sympy.Poly or expression
+        ``[a0, ..., an]`` with ``n >= 1``, highest power first.
+
+    Returns
+    -------
+    sympy.Matrix or numpy.ndarray
+        The ``n x n`` Hurwitz matrix.
+
+    Raises
+    ------
+    ValueError
+        Degree 0, empty input, NaN/inf, zero leading coefficient.
+    TypeError
+        Wrong coefficient types.
+
+    Examples
+    --------
     >>> hurwitz_matrix([1, 2, 3, 4])
     Matrix([
     [2, 4, 0],
@@ -520,6 +562,25 @@ def hurwitz_determinants(coeffs: Any) -> list[Any] | np.ndarray:
     Exact (sympy, Bareiss/Berkowitz determinants) for rational and symbolic input; a float
     array (LU determinants) for float input.
 
+    Parameters
+    ----------
+    coeffs : coefficient sequence, sympy.Poly or expression
+        ``[a0, ..., an]`` with ``n >= 1``, highest power first.
+
+    Returns
+    -------
+    list or numpy.ndarray
+        ``[Delta_1, ..., Delta_n]`` (exact sympy values, or floats).
+
+    Raises
+    ------
+    ValueError
+        Degree 0, empty input, NaN/inf, zero leading coefficient.
+    TypeError
+        Wrong coefficient types.
+
+    Examples
+    --------
     >>> hurwitz_determinants([1, 1, 2, 24])
     [1, -22, -528]
     >>> k = sympy.Symbol("k")
