@@ -326,12 +326,13 @@ def poly_from_roots(roots: Any, *, tol: float = 1e-9) -> list[Any] | np.ndarray:
     Returns
     -------
     list of sympy.Expr or numpy.ndarray
-        ``[1, c1, ..., cn]``: exact for exact roots, a float array otherwise.
+        ``[1, c1, ..., cn]``: exact for exact roots, a float array otherwise (``[1]`` for
+        no roots).
 
     Raises
     ------
     ValueError
-        Empty input, NaN/inf, a complex root without a conjugate partner, ``tol`` outside [0, 1).
+        NaN/inf, a complex root without a conjugate partner, ``tol`` outside [0, 1).
     TypeError
         None, str, bool or non-numeric roots.
 

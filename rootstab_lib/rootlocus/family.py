@@ -182,7 +182,30 @@ class RootLocus:
     def coefficients(self, rho: Any) -> list[Any]:
         r"""Coefficients of :math:`F = \Phi + \rho\Psi` (highest first) at one value of ρ.
 
-        Exact (sympy Rationals) for an exact family and exact ρ, floats otherwise.
+        Exact (sympy Rationals) for an exact family and exact ρ, floats otherwise: the
+        coefficients of eq. (1) of Bendrikov & Fonseca Araujo 1971, Ψ left-padded to degree n.
+
+        Parameters
+        ----------
+        rho : int, Fraction, sympy Rational or float
+            The parameter value (finite).
+
+        Returns
+        -------
+        list
+            ``[a0 + ρ b_{m-n}, ..., an + ρ bm]`` (``b_k = 0`` for k < 0), highest power first.
+
+        Raises
+        ------
+        ValueError
+            NaN/inf ``rho``.
+        TypeError
+            Non-numeric ``rho`` (None, str, bool, complex).
+
+        Examples
+        --------
+        >>> RootLocus([1, 3, 2, 0], [1, 5]).coefficients(3)
+        [1, 3, 5, 15]
         """
         r, r_exact = _scalar(rho, "rho")
         n, m = self.degrees
@@ -201,6 +224,11 @@ class RootLocus:
         radiate.  Why: for large |p|, :math:`\Phi/\Psi = (a_0/b_0) p^{n-m}(1 + (a_1/a_0 -
         b_1/b_0)/p + \dots) = -\rho`, i.e. :math:`(p - a^*)^{n-m} \approx -\rho b_0/a_0`.
         The angles follow from the sign of :math:`-\rho b_0/a_0` (see :class:`Asymptotes`).
+
+        Returns
+        -------
+        Asymptotes
+            Centre (``None`` for m = n) and the angles for ρ > 0 and ρ < 0.
 
         Examples
         --------
@@ -231,7 +259,16 @@ class RootLocus:
         :math:`x_k` give the critical frequencies :math:`\omega_k = \sqrt{x_k}` (ω > 0); ω = 0
         is handled by eq. (7), since the imaginary part vanishes there identically.
 
-        Returns ``[]`` if :math:`T \equiv 0` (Φ/Ψ is an even function of p).
+        Parameters
+        ----------
+        monic : bool
+            Divide by the leading coefficient (eq. (16)).
+
+        Returns
+        -------
+        list
+            ``[c_f, ..., c_0]`` of eq. (5), highest power first; ``[]`` if :math:`T \equiv 0`
+            (Φ/Ψ is an even function of p).
 
         Examples
         --------
@@ -253,7 +290,12 @@ class RootLocus:
         r"""For class [n; n]: the ρ at which a root passes through infinity, :math:`-a_0/b_0`.
 
         There the degree of F drops, a real root leaves through infinity and re-enters from the
-        other side of the plane, changing the right-half-plane count; ``None`` for m < n.
+        other side of the plane, changing the right-half-plane count.
+
+        Returns
+        -------
+        InfinityCrossing or None
+            The crossing; ``None`` for m < n (the degree never drops).
 
         Examples
         --------
@@ -298,6 +340,11 @@ class RootLocus:
         exact : bool, optional
             Default: the family's own mode.  ``False`` on an exact family gives the fast float
             path (values only).
+
+        Returns
+        -------
+        list of CriticalPoint
+            Sorted by ω (the aperiodic point ω = 0 first when present).
 
         Raises
         ------
@@ -654,6 +701,29 @@ class RootLocus:
         Exact (Routh–Hurwitz, via :func:`rootstab_lib.poly.count_rhp_roots`) for an
         exact family and exact ρ; float arithmetic otherwise.  At ρ = −a0/b0 (class [n; n])
         the degree drops and the count refers to the lower-degree polynomial.
+
+        Parameters
+        ----------
+        rho : int, Fraction, sympy Rational or float
+            The parameter value (finite).
+
+        Returns
+        -------
+        int
+            Number of roots with Re p > 0, with multiplicity.
+
+        Raises
+        ------
+        ValueError
+            NaN/inf ``rho``.
+        TypeError
+            Non-numeric ``rho``.
+
+        Examples
+        --------
+        >>> rl = RootLocus([1, 3, 2, 0], [1, 5])     # example д): stable for 0 < ρ < 3
+        >>> rl.rhp_count(1), rl.rhp_count(4)
+        (0, 2)
         """
         c = self.coefficients(rho)
         while len(c) > 1 and c[0] == 0:
@@ -669,6 +739,23 @@ class RootLocus:
         float rule of :mod:`rootstab_lib.poly.counts` (exact on the binary values of the
         coefficients, certified float fast path).  False at
         ρ = −a0/b0 of class [n; n] (the system changes order there).
+
+        Parameters
+        ----------
+        rho : int, Fraction, sympy Rational or float
+            The parameter value (finite).
+
+        Returns
+        -------
+        bool
+            True iff all n roots have Re p < 0.
+
+        Raises
+        ------
+        ValueError
+            NaN/inf ``rho``.
+        TypeError
+            Non-numeric ``rho``.
 
         Examples
         --------
@@ -696,6 +783,17 @@ class RootLocus:
         ----------
         rho_values : array_like of float
             A path of ρ values (monotone for a meaningful continuation), finite.
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex array of shape ``(len(rho_values), n)``; row i holds the roots at
+            ``rho_values[i]``.
+
+        Raises
+        ------
+        ValueError
+            Empty or non-finite ``rho_values``, or not 1-D.
 
         Examples
         --------

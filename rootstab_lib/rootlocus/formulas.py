@@ -116,6 +116,23 @@ def critical_parameter_ratios(n: int, m: int) -> tuple[sp.Expr, sp.Expr]:
     :math:`T` the two agree wherever both denominators are nonzero.  For m = 0, :math:`V_b
     \equiv 0` and only the first is defined; the second is then returned as ``sympy.zoo``.
 
+    Parameters
+    ----------
+    n, m : int
+        The class [n; m] of the family: degrees of Φ and Ψ, ``n >= m >= 0``, ``n >= 1``.
+
+    Returns
+    -------
+    tuple of sympy.Expr
+        ``(U_a/U_b, V_a/V_b)`` in the symbols ``a0..an``, ``b0..bm`` and ``x``.
+
+    Raises
+    ------
+    ValueError
+        ``n``, ``m`` not a valid class (negative, ``m > n``).
+    TypeError
+        ``n`` or ``m`` not an integer.
+
     Examples
     --------
     >>> critical_parameter_ratios(3, 1)

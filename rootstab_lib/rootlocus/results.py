@@ -16,7 +16,7 @@ from typing import Any
 class CriticalPoint:
     r"""A point where a root of :math:`F` lies on the imaginary axis: :math:`F(\pm j\omega)=0`.
 
-    Attributes
+    Parameters
     ----------
     omega : float
         Critical frequency :math:`\omega_k \ge 0` (the roots are :math:`\pm j\omega_k`).
@@ -24,6 +24,14 @@ class CriticalPoint:
         Critical parameter :math:`\rho_k` (eqs. (6), (7), (9)).
     omega_exact, rho_exact : sympy.Expr or None
         Exact algebraic values (``Rational``, ``sqrt``, ``CRootOf``) when the family is exact.
+
+    Examples
+    --------
+    >>> from rootstab_lib.rootlocus import RootLocus
+    >>> RootLocus([1, 3, 2, 0], [1, 5]).critical_points()[1]       # example д), eq. (9)
+    CriticalPoint(omega=sqrt(5), rho=3)
+    >>> CriticalPoint(omega=2.0, rho=1.5).x
+    4.0
     """
 
     omega: float
@@ -44,8 +52,24 @@ class CriticalPoint:
 
 @dataclass(frozen=True)
 class InfinityCrossing:
-    r"""Class [n; n]: at :math:`\rho = -a_0/b_0` the degree drops and a real root passes
-    through infinity (it changes the number of right-half-plane roots by one)."""
+    r"""Class [n; n]: at :math:`\rho = -a_0/b_0` the degree drops and a root goes to infinity.
+
+    The real root that passes through infinity changes the number of right-half-plane roots by
+    one (see :meth:`RootLocus.infinity_crossing`).
+
+    Parameters
+    ----------
+    rho : float
+        :math:`-a_0/b_0`.
+    rho_exact : sympy.Rational or None
+        The exact value for an exact family.
+
+    Examples
+    --------
+    >>> from rootstab_lib.rootlocus import RootLocus
+    >>> RootLocus([1, 2], [1, 3]).infinity_crossing()
+    InfinityCrossing(rho=-1.0, rho_exact=-1)
+    """
 
     rho: float
     rho_exact: Any = field(default=None, compare=False)
@@ -55,17 +79,25 @@ class InfinityCrossing:
 class Asymptotes:
     r"""Asymptotes of the root locus (the paper's eqs. (3), (4)).
 
-    Attributes
+    Parameters
     ----------
     centre : float or None
         :math:`a^* = (-a_1/a_0 + b_1/b_0)/(n-m)` (eq. (3)); None for m = n (no asymptotes).
     centre_exact : sympy.Rational or None
+        The exact centre for an exact family.
     angles_positive, angles_negative : tuple of float
         Angles (radians, in :math:`[0, 2\pi)`) of the :math:`n-m` asymptotes for ρ > 0 and for
         ρ < 0.  For large :math:`|p|`, :math:`F = 0` reads :math:`p^{n-m} \approx
         -\rho b_0/a_0`, so the angles are :math:`(2k+1)\pi/(n-m)` when
         :math:`\rho b_0/a_0 > 0` and :math:`2k\pi/(n-m)` when :math:`\rho b_0/a_0 < 0`; the
         paper's eq. (4), :math:`N\pi/(n-m)`, lists both signs together.
+
+    Examples
+    --------
+    >>> from rootstab_lib.rootlocus import RootLocus
+    >>> a = RootLocus([1, 6, 11, 6], [1, 0]).asymptotes()       # class [3; 1]
+    >>> a.centre, a.degrees(1), a.degrees(-1)
+    (-3.0, (90.0, 270.0), (0.0, 180.0))
     """
 
     centre: float | None
@@ -74,7 +106,28 @@ class Asymptotes:
     angles_negative: tuple[float, ...]
 
     def degrees(self, sign: int = 1) -> tuple[float, ...]:
-        """The angles for ρ > 0 (``sign=1``) or ρ < 0 (``sign=-1``) in degrees."""
+        """The asymptote angles in degrees.
+
+        Parameters
+        ----------
+        sign : {1, -1}
+            1 for ρ > 0 (``angles_positive``), -1 for ρ < 0 (``angles_negative``).
+
+        Returns
+        -------
+        tuple of float
+            The angles in degrees, in [0, 360).
+
+        Raises
+        ------
+        ValueError
+            ``sign`` not 1 or -1.
+
+        Examples
+        --------
+        >>> Asymptotes(None, None, (math.pi,), (0.0,)).degrees(1)
+        (180.0,)
+        """
         if sign not in (1, -1):
             raise ValueError(f"sign: must be 1 or -1, got {sign!r}")
         ang = self.angles_positive if sign == 1 else self.angles_negative
@@ -91,6 +144,19 @@ class StabilityInterval:
 
     ``lower``/``upper`` are exact (``sympy`` Rational, algebraic ``CRootOf``, ``±oo``) for an
     exact family, floats otherwise; ``lower_float``/``upper_float`` are float views.
+    ``rho in interval`` tests ``lower < rho < upper``.
+
+    Parameters
+    ----------
+    lower, upper : sympy.Expr or float
+        The open ends (the critical values :math:`\rho_k` of eq. (9), or ±∞).
+
+    Examples
+    --------
+    >>> from rootstab_lib.rootlocus import RootLocus
+    >>> iv = RootLocus([1, 3, 2, 0], [1, 5]).stability_intervals()[0]   # example д)
+    >>> iv, iv.upper_float, 1 in iv, 4 in iv
+    (StabilityInterval(lower=0, upper=3), 3.0, True, False)
     """
 
     lower: Any
@@ -98,10 +164,12 @@ class StabilityInterval:
 
     @property
     def lower_float(self) -> float:
+        """``lower`` as a float (``-inf`` for -∞)."""
         return float(self.lower)
 
     @property
     def upper_float(self) -> float:
+        """``upper`` as a float (``inf`` for +∞)."""
         return float(self.upper)
 
     def __contains__(self, rho: object) -> bool:
