@@ -79,17 +79,53 @@ def _vec(c: Any, name: str) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Line:
-    r"""The straight line :math:`a x + b y + c = 0` of the parameter plane."""
+    r"""The straight line :math:`a x + b y + c = 0` of the parameter plane.
+
+    Parameters
+    ----------
+    a, b, c : float
+        The coefficients of the line (not both ``a`` and ``b`` zero).
+
+    Examples
+    --------
+    >>> dd = DDecomposition([1, 1, 0], [0, 0, 1], [0, 1, 0])     # s^2 + (1 + y) s + x
+    >>> dd.real_root_boundary()                                  # F(0) = x = 0
+    Line(a=1.0, b=0.0, c=0.0)
+    """
 
     a: float
     b: float
     c: float
 
     def y(self, x: Any) -> Any:
-        """y on the line at x (``ValueError`` for a vertical line)."""
+        """The ordinate of the line at abscissa ``x``: :math:`y = -(a x + c)/b`.
+
+        Parameters
+        ----------
+        x : float or array_like of float
+            Abscissae (finite).
+
+        Returns
+        -------
+        numpy.ndarray
+            ``y`` values, the shape of ``x`` (a 0-d array for a scalar).
+
+        Raises
+        ------
+        ValueError
+            A vertical line (``b = 0``); NaN/inf ``x``.
+        TypeError
+            Non-numeric ``x``.
+
+        Examples
+        --------
+        >>> Line(1.0, 2.0, 3.0).y([1.0, -3.0]).tolist()
+        [-2.0, 0.0]
+        """
+        xv = real_array(x, "x", nonempty=False)
         if self.b == 0:
             raise ValueError("x: the line is vertical (b = 0)")
-        return -(self.a * np.asarray(x, dtype=float) + self.c) / self.b
+        return -(self.a * xv + self.c) / self.b
 
 
 class DDecomposition:
@@ -146,7 +182,35 @@ class DDecomposition:
 
     # ------------------------------------------------------------------ evaluation
     def coefficients(self, x: Any, y: Any) -> np.ndarray:
-        """Coefficient rows of F at the points (x, y) (broadcast), shape ``(..., n + 1)``."""
+        """Coefficient rows of :math:`F = P_0 + xP_x + yP_y` (eq. (1)) at the points (x, y).
+
+        Parameters
+        ----------
+        x, y : float or array_like of float
+            Parameter values (finite), broadcast against each other.
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape ``broadcast(x, y).shape + (n + 1,)``, highest power first.
+
+        Raises
+        ------
+        ValueError
+            NaN/inf entries, shapes that do not broadcast.
+        TypeError
+            Non-numeric input.
+
+        Examples
+        --------
+        >>> DDecomposition([1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 0]).coefficients(2.0, 3.0)
+        array([1., 2., 3., 1.])
+        """
+        x = real_array(x, "x", nonempty=False)
+        y = real_array(y, "y", nonempty=False)
+        return self._coefficients(x, y)
+
+    def _coefficients(self, x: Any, y: Any) -> np.ndarray:
         x = np.asarray(x, dtype=float)[..., None]
         y = np.asarray(y, dtype=float)[..., None]
         return self.p0 + x * self.px + y * self.py
@@ -160,15 +224,60 @@ class DDecomposition:
         return P0.real, P0.imag, Px.real, Px.imag, Py.real, Py.imag
 
     def determinant(self, omega: Any) -> np.ndarray:
-        r""":math:`\Delta(\omega) = R_xI_y - R_yI_x` of the system (2)."""
-        w = np.asarray(omega, dtype=float)
+        r"""The determinant :math:`\Delta(\omega) = R_xI_y - R_yI_x` of the system (2).
+
+        Parameters
+        ----------
+        omega : float or array_like of float
+            Frequencies (finite; any sign, Δ is odd in ω).
+
+        Returns
+        -------
+        numpy.ndarray
+            Δ at each ω, the shape of ``omega``.
+
+        Raises
+        ------
+        ValueError
+            NaN/inf entries.
+        TypeError
+            Non-numeric input.
+
+        Examples
+        --------
+        >>> DDecomposition([1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 0]).determinant([1.0, 2.0])
+        array([-1., -8.])
+        """
+        w = real_array(omega, "omega", nonempty=False)
         _, _, Rx, Ix, Ry, Iy = self._system(w)
         return Rx * Iy - Ry * Ix
 
     def complex_boundary(self, omega: Any) -> tuple[np.ndarray, np.ndarray]:
         r"""Points :math:`(x(\omega), y(\omega))` of the complex boundary (Cramer on (2)).
 
-        NaN where :math:`|\Delta(\omega)|` is below ``1e-12`` of its scale (singular frequency).
+        Parameters
+        ----------
+        omega : float or array_like of float
+            Frequencies ω > 0 (finite, 1-D or scalar).
+
+        Returns
+        -------
+        x, y : numpy.ndarray
+            The boundary points; NaN where :math:`|\Delta(\omega)|` is below ``1e-12`` of its
+            scale (a singular frequency).
+
+        Raises
+        ------
+        ValueError
+            Empty, non-finite or non-positive ``omega``, or not 1-D.
+        TypeError
+            Non-numeric input.
+
+        Examples
+        --------
+        >>> x, y = DDecomposition([1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 0]).complex_boundary(2.0)
+        >>> x.tolist(), y.tolist()                        # x = 1/ω², y = ω² (Vyshnegradsky)
+        ([0.25], [4.0])
         """
         w = _omega(omega)
         R0, I0, Rx, Ix, Ry, Iy = self._system(w)
@@ -185,6 +294,19 @@ class DDecomposition:
 
         :math:`\Delta(\omega) = \mathrm{Im}[\overline{P_x(j\omega)}P_y(j\omega)]` is an odd
         polynomial in ω; its positive real roots are returned, sorted.
+
+        Returns
+        -------
+        list of float
+            The singular frequencies, ascending (``[]`` if Δ has no positive root).
+
+        Examples
+        --------
+        >>> dd = DDecomposition([1, 1, 1, 1], [0, 0, 1, 0], [0, 0, 0, 1])  # x s + y
+        >>> dd.singular_frequencies()
+        []
+        >>> DDecomposition([1, 0, 2, 0, 1], [0, 0, 1, 0, 0], [0, 0, 0, 0, 1]).singular_frequencies()
+        []
         """
         # Delta(w) = Im(conj(Px(jw)) Py(jw)); build it as a polynomial in w.
         def poly_jw(c: np.ndarray) -> np.ndarray:       # coefficients in w of c(jw)
@@ -203,7 +325,22 @@ class DDecomposition:
         return pos
 
     def singular_lines(self) -> list[tuple[float, Line]]:
-        r"""At each singular frequency where (2) is consistent, the boundary line it contains."""
+        r"""At each singular frequency where (2) is consistent, the boundary line it contains.
+
+        Where :math:`\Delta(\omega) = 0` the two equations (2) have rank one; if they are
+        consistent, every point of the line ``R_x x + R_y y + R_0 = 0`` puts the roots
+        :math:`\pm j\omega` on the axis, so the whole line belongs to the boundary.
+
+        Returns
+        -------
+        list of (float, Line)
+            ``(omega, line)`` pairs, by ω.
+
+        Examples
+        --------
+        >>> DDecomposition([1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 0]).singular_lines()
+        []
+        """
         out = []
         for w in self.singular_frequencies():
             R0, I0, Rx, Ix, Ry, Iy = (float(v) for v in self._system(np.array(w)))
@@ -221,14 +358,42 @@ class DDecomposition:
         return out
 
     def real_root_boundary(self) -> Line | None:
-        """The line F(0; x, y) = 0 (a real root through zero); None if F(0) never vanishes."""
+        """The real-root boundary: the line F(0; x, y) = 0 (a root through s = 0).
+
+        Returns
+        -------
+        Line or None
+            ``None`` if F(0) does not depend on (x, y) (F(0) is then the constant last
+            coefficient of ``p0``: never zero, or zero everywhere).
+
+        Examples
+        --------
+        >>> DDecomposition([1, 1, 0], [0, 0, 1], [0, 1, 0]).real_root_boundary()
+        Line(a=1.0, b=0.0, c=0.0)
+        """
         a, b, c = self.px[-1], self.py[-1], self.p0[-1]
         if a == 0 and b == 0:
             return None
         return Line(float(a), float(b), float(c))
 
     def infinity_boundary(self) -> Line | None:
-        """The line where the leading coefficient vanishes; None if it is a nonzero constant."""
+        """The infinity boundary: the line where the leading coefficient vanishes.
+
+        Returns
+        -------
+        Line or None
+            ``None`` if the leading coefficient is a nonzero constant.
+
+        Raises
+        ------
+        ValueError
+            The leading coefficient is identically zero.
+
+        Examples
+        --------
+        >>> DDecomposition([0, 1, 1], [1, 0, 0], [0, 0, 1]).infinity_boundary()   # x s^2 + ...
+        Line(a=1.0, b=0.0, c=0.0)
+        """
         a, b, c = self.px[0], self.py[0], self.p0[0]
         if a == 0 and b == 0:
             if c == 0:
@@ -243,11 +408,34 @@ class DDecomposition:
         Moving from the boundary point along this vector sends the pair :math:`\pm j\omega`
         into the right half-plane (two more RHP roots on that side).  From
         :math:`F(s; x, y) = 0`: :math:`\partial s/\partial x = -P_x(s)/F'(s)`.
+
+        Parameters
+        ----------
+        omega : float or array_like of float
+            Frequencies ω > 0 of boundary points (finite, 1-D or scalar).
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape ``(len(omega), 2)``; NaN rows at singular frequencies.
+
+        Raises
+        ------
+        ValueError
+            Empty, non-finite or non-positive ``omega``.
+        TypeError
+            Non-numeric input.
+
+        Examples
+        --------
+        >>> g = DDecomposition([1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 0]).crossing_gradient(1.0)
+        >>> bool(g[0, 0] < 0 and g[0, 1] < 0)     # decreasing x, y leaves the stable side xy > 1
+        True
         """
         w = _omega(omega)
         x, y = self.complex_boundary(w)
         s = 1j * w
-        c = self.coefficients(x, y)
+        c = self._coefficients(x, y)
         dF = np.array([np.polyval(np.polyder(ci), si) for ci, si in zip(c, s, strict=True)])
         gx = -(np.polyval(self.px, s) / dF).real
         gy = -(np.polyval(self.py, s) / dF).real
@@ -258,6 +446,29 @@ class DDecomposition:
 
         The float rule of :mod:`rootstab_lib.poly.counts` (certified, exact escalation);
         points where the degree drops (leading coefficient exactly 0) get -1.
+
+        Parameters
+        ----------
+        x, y : float or array_like of float
+            Parameter values (finite), broadcast against each other.
+
+        Returns
+        -------
+        numpy.ndarray of int
+            The counts, shape ``broadcast(x, y).shape``.
+
+        Raises
+        ------
+        ValueError
+            NaN/inf entries.
+        TypeError
+            Non-numeric input.
+
+        Examples
+        --------
+        >>> dd = DDecomposition([1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 0])
+        >>> dd.rhp_count([2.0, 0.5], [2.0, 0.5]).tolist()
+        [0, 2]
         """
         C = self.coefficients(x, y)
         shape = C.shape[:-1]
@@ -266,9 +477,35 @@ class DDecomposition:
     def regions(self, xs: Any, ys: Any) -> DRegions:
         r"""The regions of the D-decomposition on the grid ``xs × ys``.
 
-        Returns a dict with ``count`` (RHP count on the grid, shape ``(len(ys), len(xs))``),
-        ``label`` (connected components of constant count, 1-based, 4-connectivity),
-        ``region_count`` (label → RHP count) and ``stable`` (count == 0 mask).
+        The grid points are labelled by the connected components (4-connectivity) of constant
+        RHP count; since the count is constant on each region of the D-decomposition and
+        changes across its boundaries, the components approximate the regions (cells cut by a
+        boundary may be misassigned).
+
+        Parameters
+        ----------
+        xs, ys : array_like of float
+            Non-empty 1-D grids of the two parameters (finite).
+
+        Returns
+        -------
+        DRegions
+            ``count`` (RHP count, shape ``(len(ys), len(xs))``), ``label``, ``region_count``
+            (label → RHP count) and ``stable`` (``count == 0`` mask).
+
+        Raises
+        ------
+        ValueError
+            Empty, non-1-D or non-finite grids.
+        TypeError
+            Non-numeric input.
+
+        Examples
+        --------
+        >>> dd = DDecomposition([1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 0])
+        >>> reg = dd.regions([0.25, 2.0], [0.25, 2.0])
+        >>> reg.stable.tolist(), sorted(set(reg.region_count.values()))
+        ([[False, False], [False, True]], [0, 2])
         """
         from scipy import ndimage
 
@@ -331,11 +568,37 @@ def _omega(omega: Any) -> np.ndarray:
 
 
 def hurwitz_scan(phi: Any, psi: Any, K: Any) -> np.ndarray:
-    r"""Brute force: is :math:`\Phi + K\Psi` Hurwitz at each K of a grid (vectorised)?
+    r"""Brute force: whether :math:`\Phi + K\Psi` is Hurwitz at each K of a grid (vectorised).
 
-    ``phi`` and ``psi`` may be single coefficient vectors or stacks (rows = points); the result
-    has shape ``(points, len(K))``.
+    ``phi`` and ``psi`` may be single coefficient vectors or stacks (rows = points); every
+    polynomial is decided by the one float rule of :func:`rootstab_lib.poly.is_hurwitz_batch`
+    (scale invariant; undecided rows escalate to exact arithmetic).  A cross-check of
+    :func:`stable_parameter_set`.
 
+    Parameters
+    ----------
+    phi : array_like of float
+        Coefficients of Φ (highest first), or a 2-D stack of them.
+    psi : array_like of float
+        Coefficients of Ψ (degree <= that of Φ; left-padded), or a 2-D stack.
+    K : array_like of float
+        The grid of K values (finite).
+
+    Returns
+    -------
+    numpy.ndarray of bool
+        Shape ``(points, len(K))``.
+
+    Raises
+    ------
+    ValueError
+        Empty or non-finite input, ``psi`` of higher degree than ``phi``, arrays of more
+        than two dimensions, a zero leading coefficient (named ``K``).
+    TypeError
+        Non-numeric input.
+
+    Examples
+    --------
     >>> hurwitz_scan([1, 3, 2, 0], [1, 5], [1.0, 2.9, 3.1]).tolist()
     [[True, True, False]]
     """
@@ -359,8 +622,31 @@ def stable_parameter_set(phi: Any, psi: Any, *, lower: float = 0,
 
     Uses :meth:`rootstab_lib.rootlocus.RootLocus.stability_intervals` (exact for exact input:
     critical points where a root crosses the imaginary axis split the K-axis; each piece is
-    decided by a Routh test) and clips the intervals to (lower, upper).
+    decided by a Routh test) and clips the intervals to (lower, upper).  The ends are the
+    critical values of eqs. (7) and (9) of Bendrikov & Fonseca Araujo 1971.
 
+    Parameters
+    ----------
+    phi, psi : coefficient sequences
+        Φ and Ψ, highest power first (exact input gives exact interval ends).
+    lower, upper : float
+        The K-range considered (``lower < upper``; ±inf allowed, NaN not).
+
+    Returns
+    -------
+    list of (number, number)
+        The open intervals, ascending; ends are ints, sympy algebraic numbers or floats,
+        ``math.inf`` for an unbounded end.
+
+    Raises
+    ------
+    ValueError
+        NaN bounds, ``lower >= upper``; invalid coefficients (as :class:`RootLocus`).
+    TypeError
+        Non-numeric input.
+
+    Examples
+    --------
     >>> stable_parameter_set([1, 3, 2, 0], [1, 5])
     [(0, 3)]
     >>> stable_parameter_set([1, 3, 2, 0], [1, 5], lower=1, upper=2)
