@@ -159,10 +159,12 @@ class AffinePolynomialFamily:
 
     @property
     def n_params(self) -> int:
+        """Number k of parameters θ (columns of the basis)."""
         return self.basis.shape[1]
 
     @property
     def degree(self) -> int:
+        """Degree n of the polynomials (the leading coefficient is fixed and nonzero)."""
         return self.offset.size - 1
 
     def _theta(self, theta: Any) -> np.ndarray:
@@ -174,12 +176,63 @@ class AffinePolynomialFamily:
         return th
 
     def coeffs(self, theta: Any) -> np.ndarray:
-        """:math:`c_0 + B\\theta` (``theta`` may be a stack, shape (..., k))."""
+        r"""The coefficient vector :math:`c(\theta) = c_0 + B\theta`, highest power first.
+
+        Parameters
+        ----------
+        theta : array_like of float
+            Parameters, shape ``(k,)`` or a stack ``(..., k)`` (finite).
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape ``theta.shape[:-1] + (n + 1,)``.
+
+        Raises
+        ------
+        ValueError
+            Wrong last dimension, NaN/inf.
+        TypeError
+            Non-numeric ``theta``.
+
+        Examples
+        --------
+        >>> fam = AffinePolynomialFamily([1, 0, 1], [[0], [1], [0]])    # s^2 + θ s + 1
+        >>> fam.coeffs([[1.0], [2.0]]).tolist()
+        [[1.0, 1.0, 1.0], [1.0, 2.0, 1.0]]
+        """
         th = self._theta(theta)
         return self.offset + th @ self.basis.T
 
     def abscissa(self, theta: Any) -> Any:
-        """Spectral abscissa of :math:`c(\\theta)` (vectorised over a stack of θ)."""
+        r"""Spectral abscissa :math:`\alpha(c(\theta))`, vectorised over a stack of θ.
+
+        Computed by :func:`rootstab_lib.poly.spectral_abscissa_batch` (batched companion
+        eigenvalues); minus the degree of stability of Koryukin & Voevoda 2014.
+
+        Parameters
+        ----------
+        theta : array_like of float
+            Parameters, shape ``(k,)`` or a stack ``(..., k)`` (finite).
+
+        Returns
+        -------
+        float or numpy.ndarray
+            A float for one θ, an array of shape ``theta.shape[:-1]`` for a stack.
+
+        Raises
+        ------
+        ValueError
+            Wrong last dimension, NaN/inf.
+        TypeError
+            Non-numeric ``theta``.
+
+        Examples
+        --------
+        >>> fam = AffinePolynomialFamily([1, 0, 1], [[0], [1], [0]])    # s^2 + θ s + 1
+        >>> fam.abscissa([1.0]), fam.abscissa([[0.0], [4.0]]).round(6).tolist()
+        (-0.5, [0.0, -0.267949])
+        """
         c = self.coeffs(theta)
         if c.ndim == 1:
             return float(_poly.spectral_abscissa_batch(c[None, :])[0])
@@ -194,7 +247,28 @@ class AffinePolynomialFamily:
         parametrised by :math:`c = c^* + N\theta` with a least-squares particular solution
         :math:`c^*` and an orthonormal null-space basis N of A (SVD), so
         :math:`\theta \in \mathbb R^{n-\operatorname{rank}A}` covers the constraint set
-        exactly once.
+        exactly once.  These are the linear links between the coefficients of eq. (6) of
+        Koryukin & Voevoda 2014.
+
+        Parameters
+        ----------
+        degree : int
+            n >= 1.
+        A : array_like of float
+            Constraint matrix, shape ``(constraints, n)``.
+        rhs : array_like of float
+            Right-hand side r, one entry per constraint.
+
+        Returns
+        -------
+        AffinePolynomialFamily
+            With ``k = n - rank A`` parameters and leading coefficient 1.
+
+        Raises
+        ------
+        ValueError
+            ``degree`` not an integer >= 1, shapes that do not match, NaN/inf, inconsistent
+            constraints.
 
         Examples
         --------
@@ -227,9 +301,25 @@ class AffinePolynomialFamily:
 class MinimizationResult:
     """Result of :func:`minimize_abscissa`.
 
-    ``theta`` and ``abscissa`` are the best point and its (double-precision) abscissa;
-    ``coeffs`` its polynomial; ``runs`` the final abscissa of each start (in start order);
-    ``evaluations`` the total number of objective evaluations.
+    Parameters
+    ----------
+    theta : numpy.ndarray
+        The best point found.
+    abscissa : float
+        Its (double-precision) spectral abscissa — an upper bound of the minimum.
+    runs : numpy.ndarray
+        The final abscissa of each start (in start order, refinements appended).
+    evaluations : int
+        Total number of objective evaluations.
+    coeffs : numpy.ndarray
+        The polynomial :math:`c(\theta)` at the best point.
+
+    Examples
+    --------
+    >>> fam = AffinePolynomialFamily([1, 0, 1], [[0], [1], [0]])   # s^2 + θ s + 1
+    >>> res = minimize_abscissa(fam, n_starts=2, seed=0)
+    >>> res.runs.shape, res.coeffs.shape, res.evaluations > 0
+    ((2,), (3,), True)
     """
 
     theta: np.ndarray
@@ -248,6 +338,27 @@ def abscissa_and_gradient(family: AffinePolynomialFamily, theta: Any
     a conjugate pair gives the same real part, so :math:`\nabla_\theta\alpha =
     \operatorname{Re}(\partial\lambda/\partial c)\,B`.  At a multiple rightmost root
     (:math:`p'(\lambda) = 0`) α is not differentiable; the gradient returned is then NaN.
+
+    Parameters
+    ----------
+    family : AffinePolynomialFamily
+        The family :math:`c(\theta)`.
+    theta : array_like of float
+        One parameter vector, shape ``(k,)`` (finite).
+
+    Returns
+    -------
+    alpha : float
+        The spectral abscissa (double precision, from ``numpy.roots``).
+    grad : numpy.ndarray
+        Shape ``(k,)``; NaN where the rightmost root is multiple.
+
+    Raises
+    ------
+    TypeError
+        ``family`` not an :class:`AffinePolynomialFamily`; non-numeric ``theta``.
+    ValueError
+        Wrong shape or NaN/inf ``theta``.
 
     Examples
     --------
@@ -377,6 +488,19 @@ def minimize_abscissa(
         :math:`\mathcal N(0, \text{refine\_spread}^2)` in u units, each from the best point so
         far (BFGS stalls at kinks; a perturbed restart moves it off them).  Their results
         are appended to ``runs``.
+
+    Returns
+    -------
+    MinimizationResult
+        The best point, its abscissa, each run's result and the number of evaluations.
+
+    Raises
+    ------
+    TypeError
+        ``family`` not an :class:`AffinePolynomialFamily`.
+    ValueError
+        Unknown ``method``, negative or non-integer counts, non-finite or non-positive
+        ``center``/``scale``/``spread``, ``starts`` of the wrong shape.
 
     Examples
     --------

@@ -587,13 +587,13 @@ def hurwitz_scan(phi: Any, psi: Any, K: Any) -> np.ndarray:
     Returns
     -------
     numpy.ndarray of bool
-        Shape ``(points, len(K))``.
+        Shape ``(points, len(K))``; False where the degree drops (zero leading coefficient).
 
     Raises
     ------
     ValueError
         Empty or non-finite input, ``psi`` of higher degree than ``phi``, arrays of more
-        than two dimensions, a zero leading coefficient (named ``K``).
+        than two dimensions.
     TypeError
         Non-numeric input.
 
