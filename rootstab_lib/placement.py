@@ -75,7 +75,7 @@ COND_WARN = 1e10
 
 @dataclass(frozen=True)
 class ClosedLoopCheck:
-    r"""How exactly a closed loop :math:`A - BK` has the prescribed poles (:func:`closed_loop_check`).
+    r"""How exactly a closed loop :math:`A - BK` has its poles (:func:`closed_loop_check`).
 
     Parameters
     ----------
@@ -97,7 +97,21 @@ class ClosedLoopCheck:
 
 
 class PlacementConditioningWarning(UserWarning):
-    """The controllability matrix is ill conditioned: the computed gains are inaccurate."""
+    r"""The controllability matrix is ill conditioned: the computed gains are inaccurate.
+
+    Issued by :func:`place` when the condition number of :math:`\mathcal U` exceeds
+    :data:`COND_WARN`.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> A = [[1.0, 0.0], [0.0, 1.0 + 1e-12]]
+    >>> with warnings.catch_warnings(record=True) as w:
+    ...     warnings.simplefilter("always")
+    ...     _ = place(A, [1.0, 1.0], [-1.0, -2.0])
+    >>> [x.category.__name__ for x in w]
+    ['PlacementConditioningWarning']
+    """
 
 
 def _as_matrices(A: Any, B: Any, *, allow_complex: bool = False) -> tuple[Any, Any, bool]:
@@ -177,6 +191,28 @@ def is_controllable(A: Any, B: Any, *, rtol: float | None = None) -> bool:
     any ``c, d != 0``) must exceed ``rtol`` times the largest; complex ``A``, ``B`` are
     kept complex; the default
     ``rtol = n · eps`` is the usual numerical-rank rule (``numpy.linalg.matrix_rank``).
+    :math:`\mathcal U` is the matrix of eq. (3.1) of Golubev 2003.
+
+    Parameters
+    ----------
+    A : array_like or sympy.Matrix
+        The ``n x n`` system matrix (real or complex, finite).
+    B : array_like or sympy.Matrix
+        The input column, ``n`` entries or ``n x 1``.
+    rtol : float, optional
+        Relative singular-value threshold in (0, 1) for float input (default ``n · eps``).
+
+    Returns
+    -------
+    bool
+        True iff the (numerical) rank of :math:`\mathcal U` is n.
+
+    Raises
+    ------
+    ValueError
+        Wrong shapes, empty or non-finite entries, ``rtol`` outside (0, 1).
+    TypeError
+        Non-numeric input.
 
     Examples
     --------
@@ -300,6 +336,27 @@ def place(A: Any, B: Any, poles: Any, *, cond_warn: float = COND_WARN) -> Any:
 def closed_loop_eigenvalues(A: Any, B: Any, K: Any) -> np.ndarray:
     r"""Eigenvalues of :math:`A - BK`, sorted by real part then imaginary part.
 
+    Parameters
+    ----------
+    A : array_like or sympy.Matrix
+        The ``n x n`` system matrix (finite).
+    B : array_like or sympy.Matrix
+        The input column, ``n`` entries or ``n x 1``.
+    K : array_like of float
+        The gain row, ``n`` entries or ``1 x n`` (finite).
+
+    Returns
+    -------
+    numpy.ndarray of complex
+        The n eigenvalues (``numpy.linalg.eigvals``), sorted.
+
+    Raises
+    ------
+    ValueError
+        Wrong shapes, empty or non-finite entries.
+    TypeError
+        Non-numeric input.
+
     Examples
     --------
     >>> closed_loop_eigenvalues([[0.0, 1.0], [0.0, 0.0]], [0.0, 1.0], [[6.0, 5.0]])
@@ -319,6 +376,17 @@ def closed_loop_eigenvalues(A: Any, B: Any, K: Any) -> np.ndarray:
 def closed_loop_check(A: Any, B: Any, K: Any, poles: Any) -> ClosedLoopCheck:
     r"""How exactly ``A - BK`` has the poles ``poles``.
 
+    Parameters
+    ----------
+    A : array_like or sympy.Matrix
+        The ``n x n`` system matrix (finite).
+    B : array_like or sympy.Matrix
+        The input column, ``n`` entries or ``n x 1``.
+    K : array_like of float
+        The gain row, ``n`` entries or ``1 x n`` (finite).
+    poles : sequence of complex
+        The n prescribed poles (complex ones in conjugate pairs).
+
     Returns
     -------
     ClosedLoopCheck
@@ -328,6 +396,13 @@ def closed_loop_check(A: Any, B: Any, K: Any, poles: Any) -> ClosedLoopCheck:
         ``eig_max_err``: max distance of the eigenvalues from the poles after an optimal
         one-to-one matching (``scipy.optimize.linear_sum_assignment``) — for a pole of
         multiplicity :math:`k` it is only accurate to about :math:`\varepsilon^{1/k}`.
+
+    Raises
+    ------
+    ValueError
+        Wrong shapes, non-finite entries, ``poles`` of the wrong length.
+    TypeError
+        Non-numeric input.
 
     Examples
     --------
