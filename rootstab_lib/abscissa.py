@@ -159,12 +159,24 @@ class AffinePolynomialFamily:
 
     @property
     def n_params(self) -> int:
-        """Number k of parameters θ (columns of the basis)."""
+        """Number k of parameters θ (columns of the basis).
+
+        Examples
+        --------
+        >>> AffinePolynomialFamily.from_constraints(3, [[1.0, 0.0, 0.0]], [3.0]).n_params
+        2
+        """
         return self.basis.shape[1]
 
     @property
     def degree(self) -> int:
-        """Degree n of the polynomials (the leading coefficient is fixed and nonzero)."""
+        """Degree n of the polynomials (the leading coefficient is fixed and nonzero).
+
+        Examples
+        --------
+        >>> AffinePolynomialFamily([1, 0, 1], [[0], [1], [0]]).degree
+        2
+        """
         return self.offset.size - 1
 
     def _theta(self, theta: Any) -> np.ndarray:

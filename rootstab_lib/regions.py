@@ -177,7 +177,13 @@ class DDecomposition:
 
     @property
     def degree(self) -> int:
-        """Formal degree n (length of the coefficient vectors minus one)."""
+        """Formal degree n (length of the coefficient vectors minus one).
+
+        Examples
+        --------
+        >>> DDecomposition([1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 0]).degree
+        3
+        """
         return self.p0.size - 1
 
     # ------------------------------------------------------------------ evaluation

@@ -80,12 +80,24 @@ class Coeffs:
 
     @property
     def exact(self) -> bool:
-        """True for rational and symbolic coefficients (no rounding anywhere)."""
+        """True for rational and symbolic coefficients (no rounding anywhere).
+
+        Examples
+        --------
+        >>> as_coeffs([1, 2]).exact, as_coeffs([1.0, 2]).exact
+        (True, False)
+        """
         return self.kind != "float"
 
     @property
     def degree(self) -> int:
-        """Degree n (the leading coefficient is nonzero by construction)."""
+        """Degree n (the leading coefficient is nonzero by construction).
+
+        Examples
+        --------
+        >>> as_coeffs([3, 0, 0, 1]).degree
+        3
+        """
         return len(self.values) - 1
 
     def __len__(self) -> int:

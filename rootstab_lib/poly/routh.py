@@ -258,17 +258,35 @@ class RouthTable:
 
     @property
     def singular(self) -> bool:
-        """True if a zero pivot or a zero row occurred (the epsilon / auxiliary cases)."""
+        """True if a zero pivot or a zero row occurred (the epsilon / auxiliary cases).
+
+        Examples
+        --------
+        >>> routh_table([1, 1, 1, 1]).singular, routh_table([1, 3, 2]).singular
+        (True, False)
+        """
         return bool(self.zero_pivots or self.zero_rows or self.limit_zero_rows)
 
     @property
     def symmetric_roots(self) -> bool:
-        """True if a zero row occurred: roots symmetric about the origin (possibly on jR)."""
+        """True if a zero row occurred: roots symmetric about the origin (possibly on jR).
+
+        Examples
+        --------
+        >>> routh_table([1, 1, 1, 1]).symmetric_roots       # (p + 1)(p^2 + 1)
+        True
+        """
         return bool(self.zero_rows or self.limit_zero_rows)
 
     @property
     def regular(self) -> bool:
-        """True if no zero pivot and no zero row occurred."""
+        """True if no zero pivot and no zero row occurred.
+
+        Examples
+        --------
+        >>> routh_table([1, 2, 2, 4, 11, 10]).regular       # a zero pivot
+        False
+        """
         return not self.singular
 
 

@@ -157,22 +157,46 @@ class RootLocus:
 
     @property
     def degrees(self) -> tuple[int, int]:
-        """The class ``(n, m)``: degrees of Φ and Ψ."""
+        """The class ``(n, m)``: degrees of Φ and Ψ.
+
+        Examples
+        --------
+        >>> RootLocus([1, 3, 2, 0], [1, 5]).degrees
+        (3, 1)
+        """
         return len(self._a) - 1, len(self._b) - 1
 
     @property
     def exact(self) -> bool:
-        """Whether the family is handled in exact (rational) arithmetic."""
+        """Whether the family is handled in exact (rational) arithmetic.
+
+        Examples
+        --------
+        >>> RootLocus([1, 3, 2, 0], [1, 5]).exact, RootLocus([1.0, 3, 2, 0], [1, 5]).exact
+        (True, False)
+        """
         return self._exact
 
     @property
     def phi(self) -> tuple[Any, ...]:
-        """Coefficients of Φ (sympy Rationals if exact, floats otherwise)."""
+        """Coefficients of Φ (sympy Rationals if exact, floats otherwise).
+
+        Examples
+        --------
+        >>> RootLocus([1, 3, 2, 0], [1, 5]).phi
+        (1, 3, 2, 0)
+        """
         return tuple(self._a)
 
     @property
     def psi(self) -> tuple[Any, ...]:
-        """Coefficients of Ψ (sympy Rationals if exact, floats otherwise)."""
+        """Coefficients of Ψ (sympy Rationals if exact, floats otherwise).
+
+        Examples
+        --------
+        >>> RootLocus([1, 3, 2, 0], [1, 5]).psi
+        (1, 5)
+        """
         return tuple(self._b)
 
     def __repr__(self) -> str:

@@ -41,7 +41,13 @@ class CriticalPoint:
 
     @property
     def x(self) -> float:
-        r""":math:`x = \omega^2`, the root of :math:`T(x)` (0 for the aperiodic crossing)."""
+        r""":math:`x = \omega^2`, the root of :math:`T(x)` (0 for the aperiodic crossing).
+
+        Examples
+        --------
+        >>> CriticalPoint(omega=3.0, rho=1.0).x
+        9.0
+        """
         return self.omega**2
 
     def __repr__(self) -> str:
@@ -164,12 +170,26 @@ class StabilityInterval:
 
     @property
     def lower_float(self) -> float:
-        """``lower`` as a float (``-inf`` for -∞)."""
+        """``lower`` as a float (``-inf`` for -∞).
+
+        Examples
+        --------
+        >>> import sympy
+        >>> StabilityInterval(-sympy.oo, sympy.Integer(3)).lower_float
+        -inf
+        """
         return float(self.lower)
 
     @property
     def upper_float(self) -> float:
-        """``upper`` as a float (``inf`` for +∞)."""
+        """``upper`` as a float (``inf`` for +∞).
+
+        Examples
+        --------
+        >>> import sympy
+        >>> StabilityInterval(sympy.Integer(0), sympy.sqrt(2)).upper_float
+        1.4142135623730951
+        """
         return float(self.upper)
 
     def __contains__(self, rho: object) -> bool:
