@@ -445,6 +445,10 @@ def _rows(C: Any, name: str) -> np.ndarray:
 def root_counts_batch(C: Any, *, name: str = "C") -> RootCountsBatch:
     """Root counts (left, axis, right) of many polynomials of one degree, by the float rule.
 
+    The same decision as :func:`root_counts` for every row (one kernel): batched, exactly
+    scaled companion eigenvalues with inclusion discs prove the side of each root; rows
+    with a disc that meets the axis are decided exactly on their binary values.
+
     Parameters
     ----------
     C : array_like, shape (N, n+1)
@@ -513,6 +517,9 @@ def root_counts_batch(C: Any, *, name: str = "C") -> RootCountsBatch:
 def count_rhp_roots_batch(C: Any, *, name: str = "C") -> np.ndarray:
     """Numbers of roots with ``Re z > 0`` of many polynomials (rows), by the float rule.
 
+    The ``right`` field of :func:`root_counts_batch` (the same kernel, the same verdicts as
+    :func:`count_rhp_roots` row by row).
+
     Parameters
     ----------
     C : array_like, shape (N, n+1)
@@ -546,7 +553,10 @@ def is_hurwitz_batch(C: Any, *, name: str = "C") -> np.ndarray:
     A float Routh table with running error bounds for all rows at once; rows with a pivot
     within its error bound of zero go to the inclusion discs of the float rule (module
     docstring).  ``True`` only if every root is proved to lie in the left half-plane; a zero
-    leading coefficient gives ``False`` (degree drop).
+    leading coefficient gives ``False`` (degree drop).  Why it is correct: by Routh's theorem
+    a row is Hurwitz iff its regular table's first column has one sign; a pivot whose
+    running error bound excludes zero has a proved sign, and rows where some bound does not
+    are decided by the proved root inclusions instead of the rounded pivots.
 
     Parameters
     ----------
@@ -666,6 +676,10 @@ def root_counts(coeffs: Any, *, tol: float | None = None) -> RootCounts:
 def count_rhp_roots(coeffs: Any, *, tol: float | None = None) -> int:
     """Number of roots with ``Re z > 0`` (``> delta`` with a margin), with multiplicity.
 
+    The ``right`` field of :func:`root_counts`, hence correct for the same reasons: Routh's
+    theorem for a regular table, otherwise the gcd of ``f(p)`` and ``f(-p)`` and a Sturm
+    count of the rest (exact for rational input; the float rule for floats).
+
     Parameters
     ----------
     coeffs : coefficient sequence
@@ -694,6 +708,11 @@ def count_rhp_roots(coeffs: Any, *, tol: float | None = None) -> int:
 
 def count_imaginary_axis_roots(coeffs: Any, *, tol: float | None = None) -> int:
     """Number of roots on the imaginary axis (``|Re z| <= delta`` with a margin).
+
+    The ``axis`` field of :func:`root_counts`: every imaginary-axis root ``jw`` is also a
+    root of ``f(-p)``, so they all lie among the roots of ``gcd(f(p), f(-p))``, where they
+    are separated from the pairs ``+-x`` exactly (Sturm).  For float input undecided roots
+    near the axis are included (``root_counts(...).certified`` tells them apart).
 
     Parameters
     ----------
