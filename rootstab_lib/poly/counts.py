@@ -445,9 +445,11 @@ def _rows(C: Any, name: str) -> np.ndarray:
 def root_counts_batch(C: Any, *, name: str = "C") -> RootCountsBatch:
     """Root counts (left, axis, right) of many polynomials of one degree, by the float rule.
 
-    The same decision as :func:`root_counts` for every row (one kernel): batched, exactly
-    scaled companion eigenvalues with inclusion discs prove the side of each root; rows
-    with a disc that meets the axis are decided exactly on their binary values.
+    The same decision as :func:`root_counts` for every row (one kernel, the float rule of
+    the module docstring): a float Routh table with rigorous running error bounds decides
+    the rows whose pivots are all proved nonzero (Routh's theorem); the others are decided
+    by inclusion discs around exactly scaled companion eigenvalues, and roots whose disc
+    component meets the axis are counted as ``axis`` with ``certified`` False.
 
     Parameters
     ----------
@@ -556,7 +558,7 @@ def is_hurwitz_batch(C: Any, *, name: str = "C") -> np.ndarray:
     leading coefficient gives ``False`` (degree drop).  Why it is correct: by Routh's theorem
     a row is Hurwitz iff its regular table's first column has one sign; a pivot whose
     running error bound excludes zero has a proved sign, and rows where some bound does not
-    are decided by the proved root inclusions instead of the rounded pivots.
+    are decided by the proved root inclusion discs instead of the rounded pivots.
 
     Parameters
     ----------
