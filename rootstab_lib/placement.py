@@ -49,6 +49,7 @@ from __future__ import annotations
 
 import numbers
 import warnings
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -65,14 +66,52 @@ __all__ = [
     "place",
     "closed_loop_eigenvalues",
     "closed_loop_check",
+    "ClosedLoopCheck",
 ]
 
 #: Condition number of the controllability matrix above which :func:`place` warns.
 COND_WARN = 1e10
 
 
+@dataclass(frozen=True)
+class ClosedLoopCheck:
+    r"""How exactly a closed loop :math:`A - BK` has its poles (:func:`closed_loop_check`).
+
+    Parameters
+    ----------
+    poly_rel_err : float
+        Max relative difference between the coefficients of :math:`\det(\lambda I - A + BK)`
+        and of :math:`\prod(\lambda - \lambda_i)` — well conditioned even for repeated poles.
+    eig_max_err : float
+        Max distance of the eigenvalues from the poles after an optimal one-to-one matching;
+        for a pole of multiplicity :math:`k` only accurate to about :math:`\varepsilon^{1/k}`.
+
+    Examples
+    --------
+    >>> ClosedLoopCheck(poly_rel_err=0.0, eig_max_err=1e-16).poly_rel_err
+    0.0
+    """
+
+    poly_rel_err: float
+    eig_max_err: float
+
+
 class PlacementConditioningWarning(UserWarning):
-    """The controllability matrix is ill conditioned: the computed gains are inaccurate."""
+    r"""The controllability matrix is ill conditioned: the computed gains are inaccurate.
+
+    Issued by :func:`place` when the condition number of :math:`\mathcal U` exceeds
+    :data:`COND_WARN`.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> A = [[1.0, 0.0], [0.0, 1.0 + 1e-12]]
+    >>> with warnings.catch_warnings(record=True) as w:
+    ...     warnings.simplefilter("always")
+    ...     _ = place(A, [1.0, 1.0], [-1.0, -2.0])
+    >>> [x.category.__name__ for x in w]
+    ['PlacementConditioningWarning']
+    """
 
 
 def _as_matrices(A: Any, B: Any, *, allow_complex: bool = False) -> tuple[Any, Any, bool]:
@@ -152,6 +191,28 @@ def is_controllable(A: Any, B: Any, *, rtol: float | None = None) -> bool:
     any ``c, d != 0``) must exceed ``rtol`` times the largest; complex ``A``, ``B`` are
     kept complex; the default
     ``rtol = n · eps`` is the usual numerical-rank rule (``numpy.linalg.matrix_rank``).
+    :math:`\mathcal U` is the matrix of eq. (3.1) of Golubev 2003.
+
+    Parameters
+    ----------
+    A : array_like or sympy.Matrix
+        The ``n x n`` system matrix (real or complex, finite).
+    B : array_like or sympy.Matrix
+        The input column, ``n`` entries or ``n x 1``.
+    rtol : float, optional
+        Relative singular-value threshold in (0, 1) for float input (default ``n · eps``).
+
+    Returns
+    -------
+    bool
+        True iff the (numerical) rank of :math:`\mathcal U` is n.
+
+    Raises
+    ------
+    ValueError
+        Wrong shapes, empty or non-finite entries, ``rtol`` outside (0, 1).
+    TypeError
+        Non-numeric input.
 
     Examples
     --------
@@ -275,6 +336,27 @@ def place(A: Any, B: Any, poles: Any, *, cond_warn: float = COND_WARN) -> Any:
 def closed_loop_eigenvalues(A: Any, B: Any, K: Any) -> np.ndarray:
     r"""Eigenvalues of :math:`A - BK`, sorted by real part then imaginary part.
 
+    Parameters
+    ----------
+    A : array_like or sympy.Matrix
+        The ``n x n`` system matrix (finite).
+    B : array_like or sympy.Matrix
+        The input column, ``n`` entries or ``n x 1``.
+    K : array_like of float
+        The gain row, ``n`` entries or ``1 x n`` (finite).
+
+    Returns
+    -------
+    numpy.ndarray of complex
+        The n eigenvalues (``numpy.linalg.eigvals``), sorted.
+
+    Raises
+    ------
+    ValueError
+        Wrong shapes, empty or non-finite entries.
+    TypeError
+        Non-numeric input.
+
     Examples
     --------
     >>> closed_loop_eigenvalues([[0.0, 1.0], [0.0, 0.0]], [0.0, 1.0], [[6.0, 5.0]])
@@ -291,23 +373,41 @@ def closed_loop_eigenvalues(A: Any, B: Any, K: Any) -> np.ndarray:
     return ev[np.lexsort((ev.imag, ev.real))]
 
 
-def closed_loop_check(A: Any, B: Any, K: Any, poles: Any) -> dict[str, float]:
+def closed_loop_check(A: Any, B: Any, K: Any, poles: Any) -> ClosedLoopCheck:
     r"""How exactly ``A - BK`` has the poles ``poles``.
+
+    Parameters
+    ----------
+    A : array_like or sympy.Matrix
+        The ``n x n`` system matrix (finite).
+    B : array_like or sympy.Matrix
+        The input column, ``n`` entries or ``n x 1``.
+    K : array_like of float
+        The gain row, ``n`` entries or ``1 x n`` (finite).
+    poles : sequence of complex
+        The n prescribed poles (complex ones in conjugate pairs).
 
     Returns
     -------
-    dict
-        ``"poly_rel_err"``: max relative difference between the coefficients of
+    ClosedLoopCheck
+        ``poly_rel_err``: max relative difference between the coefficients of
         :math:`\det(\lambda I - A + BK)` (from ``numpy.poly`` of the matrix) and of
         :math:`\prod(\lambda - \lambda_i)` — well conditioned even for repeated poles;
-        ``"eig_max_err"``: max distance of the eigenvalues from the poles after an optimal
+        ``eig_max_err``: max distance of the eigenvalues from the poles after an optimal
         one-to-one matching (``scipy.optimize.linear_sum_assignment``) — for a pole of
         multiplicity :math:`k` it is only accurate to about :math:`\varepsilon^{1/k}`.
+
+    Raises
+    ------
+    ValueError
+        Wrong shapes, non-finite entries, ``poles`` of the wrong length.
+    TypeError
+        Non-numeric input.
 
     Examples
     --------
     >>> r = closed_loop_check([[0.0, 1.0], [0.0, 0.0]], [0.0, 1.0], [[6.0, 5.0]], [-2, -3])
-    >>> r["eig_max_err"] < 1e-12 and r["poly_rel_err"] < 1e-12
+    >>> r.eig_max_err < 1e-12 and r.poly_rel_err < 1e-12
     True
     """
     ev = closed_loop_eigenvalues(A, B, K)
@@ -322,5 +422,5 @@ def closed_loop_check(A: Any, B: Any, K: Any, poles: Any) -> dict[str, float]:
     got = np.poly(A_ - B_ @ Kf)
     want = np.real(np.poly(target))
     scale = np.maximum(np.abs(want), 1e-300)
-    return {"poly_rel_err": float(np.max(np.abs(got - want) / scale)),
-            "eig_max_err": float(cost[r, c].max())}
+    return ClosedLoopCheck(poly_rel_err=float(np.max(np.abs(got - want) / scale)),
+                           eig_max_err=float(cost[r, c].max()))

@@ -62,6 +62,12 @@ LINTED_PACKAGES: tuple[str, ...] = (
     "rootstab_lib.chapters",
     "rootstab_lib.models.bendrikov1971",
     "rootstab_lib.models.balancing_robot",
+    "rootstab_lib.poly",
+    "rootstab_lib.validation",
+    "rootstab_lib.rootlocus",
+    "rootstab_lib.regions",
+    "rootstab_lib.abscissa",
+    "rootstab_lib.placement",
 )
 
 #: Package ``__init__`` modules linted on their own (their submodules are listed separately).
@@ -70,12 +76,6 @@ LINTED_INITS: tuple[str, ...] = ("rootstab_lib", "rootstab_lib.models")
 #: Modules (each with its submodules) not linted yet: their docstrings are being rewritten.
 #: An entry may name a module that does not exist (yet, or any more).
 NOT_YET_LINTED: tuple[str, ...] = (
-    "rootstab_lib.poly",
-    "rootstab_lib.validation",
-    "rootstab_lib.rootlocus",
-    "rootstab_lib.regions",
-    "rootstab_lib.abscissa",
-    "rootstab_lib.placement",
     "rootstab_lib.models.manipulator",
     "rootstab_lib.models.three_mass",
 )

@@ -107,14 +107,22 @@ class RootCounts:
     With a margin ``delta > 0`` (``tol > 0``): ``left`` counts ``Re z < -delta``, ``axis``
     counts ``|Re z| <= delta`` and ``right`` counts ``Re z > delta``.
 
-    Attributes
+    Parameters
     ----------
     left, axis, right : int
+        Root counts (with multiplicity); they add up to the degree.
     delta : float
         The half-width of the strip counted as "axis" (0 without a margin).
     certified : bool
         ``False`` if ``axis`` contains float roots that could not be separated from the axis
         at the float precision (see the float rule); not part of the comparison ``==``.
+
+    Examples
+    --------
+    >>> root_counts([1, 1, 2, 24])
+    RootCounts(left=1, axis=0, right=2, delta=0.0)
+    >>> root_counts([1, 0, 1]).axis
+    2
     """
 
     left: int
@@ -128,12 +136,18 @@ class RootCounts:
 class RootCountsBatch:
     """Root counts of many polynomials (one entry per row), see :func:`root_counts_batch`.
 
-    Attributes
+    Parameters
     ----------
     left, axis, right : numpy.ndarray of int
         ``-1`` in every field for a row whose leading coefficient is zero (degree drop).
     certified : numpy.ndarray of bool
         ``False`` for rows whose ``axis`` count holds undecided roots (see the float rule).
+
+    Examples
+    --------
+    >>> b = root_counts_batch([[1.0, 3.0, 2.0], [1.0, -1.0, 2.0]])
+    >>> b.right.tolist(), b.certified.tolist()
+    ([0, 2], [True, True])
     """
 
     left: np.ndarray
@@ -431,6 +445,12 @@ def _rows(C: Any, name: str) -> np.ndarray:
 def root_counts_batch(C: Any, *, name: str = "C") -> RootCountsBatch:
     """Root counts (left, axis, right) of many polynomials of one degree, by the float rule.
 
+    The same decision as :func:`root_counts` for every row (one kernel, the float rule of
+    the module docstring): a float Routh table with rigorous running error bounds decides
+    the rows whose pivots are all proved nonzero (Routh's theorem); the others are decided
+    by inclusion discs around exactly scaled companion eigenvalues, and roots whose disc
+    component meets the axis are counted as ``axis`` with ``certified`` False.
+
     Parameters
     ----------
     C : array_like, shape (N, n+1)
@@ -499,6 +519,9 @@ def root_counts_batch(C: Any, *, name: str = "C") -> RootCountsBatch:
 def count_rhp_roots_batch(C: Any, *, name: str = "C") -> np.ndarray:
     """Numbers of roots with ``Re z > 0`` of many polynomials (rows), by the float rule.
 
+    The ``right`` field of :func:`root_counts_batch` (the same kernel, the same verdicts as
+    :func:`count_rhp_roots` row by row).
+
     Parameters
     ----------
     C : array_like, shape (N, n+1)
@@ -532,7 +555,10 @@ def is_hurwitz_batch(C: Any, *, name: str = "C") -> np.ndarray:
     A float Routh table with running error bounds for all rows at once; rows with a pivot
     within its error bound of zero go to the inclusion discs of the float rule (module
     docstring).  ``True`` only if every root is proved to lie in the left half-plane; a zero
-    leading coefficient gives ``False`` (degree drop).
+    leading coefficient gives ``False`` (degree drop).  Why it is correct: by Routh's theorem
+    a row is Hurwitz iff its regular table's first column has one sign; a pivot whose
+    running error bound excludes zero has a proved sign, and rows where some bound does not
+    are decided by the proved root inclusion discs instead of the rounded pivots.
 
     Parameters
     ----------
@@ -652,6 +678,10 @@ def root_counts(coeffs: Any, *, tol: float | None = None) -> RootCounts:
 def count_rhp_roots(coeffs: Any, *, tol: float | None = None) -> int:
     """Number of roots with ``Re z > 0`` (``> delta`` with a margin), with multiplicity.
 
+    The ``right`` field of :func:`root_counts`, hence correct for the same reasons: Routh's
+    theorem for a regular table, otherwise the gcd of ``f(p)`` and ``f(-p)`` and a Sturm
+    count of the rest (exact for rational input; the float rule for floats).
+
     Parameters
     ----------
     coeffs : coefficient sequence
@@ -680,6 +710,11 @@ def count_rhp_roots(coeffs: Any, *, tol: float | None = None) -> int:
 
 def count_imaginary_axis_roots(coeffs: Any, *, tol: float | None = None) -> int:
     """Number of roots on the imaginary axis (``|Re z| <= delta`` with a margin).
+
+    The ``axis`` field of :func:`root_counts`: every imaginary-axis root ``jw`` is also a
+    root of ``f(-p)``, so they all lie among the roots of ``gcd(f(p), f(-p))``, where they
+    are separated from the pairs ``+-x`` exactly (Sturm).  For float input undecided roots
+    near the axis are included (``root_counts(...).certified`` tells them apart).
 
     Parameters
     ----------

@@ -19,15 +19,13 @@ from rootstab_lib.poly import (
     is_hurwitz,
     is_hurwitz_batch,
 )
+from rootstab_lib.rootlocus import _crossings
 from rootstab_lib.rootlocus._common import (
     _DPS,
     _P,
     _X,
-    _Y,
     _coeff_list,
     _even_odd,
-    _identify,
-    _mp,
     _mpf_to_fraction,
     _scalar,
     _simplest_between,
@@ -141,6 +139,18 @@ class RootLocus:
             python-control stores floats; ``exact=True`` converts them to the exact binary
             rationals they are (integer-valued coefficients become integers).
 
+        Returns
+        -------
+        RootLocus
+            The family with Φ = den and Ψ = num.
+
+        Raises
+        ------
+        TypeError
+            If ``G`` is not a python-control ``TransferFunction``.
+        ValueError
+            If ``G`` is not SISO, not continuous-time or not proper.
+
         Examples
         --------
         >>> import control
@@ -157,22 +167,46 @@ class RootLocus:
 
     @property
     def degrees(self) -> tuple[int, int]:
-        """The class ``(n, m)``: degrees of Φ and Ψ."""
+        """The class ``(n, m)``: degrees of Φ and Ψ.
+
+        Examples
+        --------
+        >>> RootLocus([1, 3, 2, 0], [1, 5]).degrees
+        (3, 1)
+        """
         return len(self._a) - 1, len(self._b) - 1
 
     @property
     def exact(self) -> bool:
-        """Whether the family is handled in exact (rational) arithmetic."""
+        """Whether the family is handled in exact (rational) arithmetic.
+
+        Examples
+        --------
+        >>> RootLocus([1, 3, 2, 0], [1, 5]).exact, RootLocus([1.0, 3, 2, 0], [1, 5]).exact
+        (True, False)
+        """
         return self._exact
 
     @property
     def phi(self) -> tuple[Any, ...]:
-        """Coefficients of Φ (sympy Rationals if exact, floats otherwise)."""
+        """Coefficients of Φ (sympy Rationals if exact, floats otherwise).
+
+        Examples
+        --------
+        >>> RootLocus([1, 3, 2, 0], [1, 5]).phi
+        (1, 3, 2, 0)
+        """
         return tuple(self._a)
 
     @property
     def psi(self) -> tuple[Any, ...]:
-        """Coefficients of Ψ (sympy Rationals if exact, floats otherwise)."""
+        """Coefficients of Ψ (sympy Rationals if exact, floats otherwise).
+
+        Examples
+        --------
+        >>> RootLocus([1, 3, 2, 0], [1, 5]).psi
+        (1, 5)
+        """
         return tuple(self._b)
 
     def __repr__(self) -> str:
@@ -182,7 +216,30 @@ class RootLocus:
     def coefficients(self, rho: Any) -> list[Any]:
         r"""Coefficients of :math:`F = \Phi + \rho\Psi` (highest first) at one value of ρ.
 
-        Exact (sympy Rationals) for an exact family and exact ρ, floats otherwise.
+        Exact (sympy Rationals) for an exact family and exact ρ, floats otherwise: the
+        coefficients of eq. (1) of Bendrikov & Fonseca Araujo 1971, Ψ left-padded to degree n.
+
+        Parameters
+        ----------
+        rho : int, Fraction, sympy Rational or float
+            The parameter value (finite).
+
+        Returns
+        -------
+        list
+            ``[a0 + ρ b_{m-n}, ..., an + ρ bm]`` (``b_k = 0`` for k < 0), highest power first.
+
+        Raises
+        ------
+        ValueError
+            NaN/inf ``rho``.
+        TypeError
+            Non-numeric ``rho`` (None, str, bool, complex).
+
+        Examples
+        --------
+        >>> RootLocus([1, 3, 2, 0], [1, 5]).coefficients(3)
+        [1, 3, 5, 15]
         """
         r, r_exact = _scalar(rho, "rho")
         n, m = self.degrees
@@ -201,6 +258,11 @@ class RootLocus:
         radiate.  Why: for large |p|, :math:`\Phi/\Psi = (a_0/b_0) p^{n-m}(1 + (a_1/a_0 -
         b_1/b_0)/p + \dots) = -\rho`, i.e. :math:`(p - a^*)^{n-m} \approx -\rho b_0/a_0`.
         The angles follow from the sign of :math:`-\rho b_0/a_0` (see :class:`Asymptotes`).
+
+        Returns
+        -------
+        Asymptotes
+            Centre (``None`` for m = n) and the angles for ρ > 0 and ρ < 0.
 
         Examples
         --------
@@ -231,7 +293,21 @@ class RootLocus:
         :math:`x_k` give the critical frequencies :math:`\omega_k = \sqrt{x_k}` (ω > 0); ω = 0
         is handled by eq. (7), since the imaginary part vanishes there identically.
 
-        Returns ``[]`` if :math:`T \equiv 0` (Φ/Ψ is an even function of p).
+        Parameters
+        ----------
+        monic : bool
+            Divide by the leading coefficient (eq. (16)).
+
+        Returns
+        -------
+        list
+            ``[c_f, ..., c_0]`` of eq. (5), highest power first; ``[]`` if :math:`T \equiv 0`
+            (Φ/Ψ is an even function of p).
+
+        Raises
+        ------
+        TypeError
+            If ``monic`` is not a bool.
 
         Examples
         --------
@@ -253,7 +329,12 @@ class RootLocus:
         r"""For class [n; n]: the ρ at which a root passes through infinity, :math:`-a_0/b_0`.
 
         There the degree of F drops, a real root leaves through infinity and re-enters from the
-        other side of the plane, changing the right-half-plane count; ``None`` for m < n.
+        other side of the plane, changing the right-half-plane count.
+
+        Returns
+        -------
+        InfinityCrossing or None
+            The crossing; ``None`` for m < n (the degree never drops).
 
         Examples
         --------
@@ -299,6 +380,11 @@ class RootLocus:
             Default: the family's own mode.  ``False`` on an exact family gives the fast float
             path (values only).
 
+        Returns
+        -------
+        list of CriticalPoint
+            Sorted by ω (the aperiodic point ω = 0 first when present).
+
         Raises
         ------
         ValueError
@@ -314,7 +400,8 @@ class RootLocus:
         use_exact = self._use_exact(exact)
         key = f"cp{use_exact}"
         if key not in self._cache:
-            self._cache[key] = self._critical_exact() if use_exact else self._critical_float()
+            self._cache[key] = (_crossings.critical_exact(self) if use_exact
+                               else _crossings.critical_float(self))
         return list(self._cache[key])
 
     def _use_exact(self, exact: Any) -> bool:
@@ -360,154 +447,6 @@ class RootLocus:
                     )
             self._cache["fixed"] = sorted(set(out))
         return list(self._cache["fixed"])
-
-    def _critical_exact(self) -> list[CriticalPoint]:
-        a, b = self._a, self._b
-        n, m = self.degrees
-        pts: list[CriticalPoint] = []
-        numeric: dict[Any, mpmath.mpf] = self._cache.setdefault("numeric", {})
-        if b[-1] != 0:
-            r0 = -a[-1] / b[-1]
-            pts.append(CriticalPoint(0.0, float(r0), sp.Integer(0), r0))
-        t = _t_ascending(a, b)
-        if not t:
-            raise ValueError(
-                "phi, psi: T(x) vanishes identically (Phi/Psi is an even function of p); the "
-                "crossings of the imaginary axis form a continuum"
-            )
-        T = sp.Poly(t[::-1], _X, domain=sp.QQ)
-        Ua, Va = _even_odd(a)
-        Ub, Vb = _even_odd(b)
-        PUa, PVa, PUb, PVb = (
-            sp.Poly(c[::-1] if c else [0], _X, domain=sp.QQ) for c in (Ua, Va, Ub, Vb)
-        )
-        for q, _mult in T.factor_list()[1]:
-            if q.degree() < 1 or q.count_roots(0, None) - (1 if q.eval(0) == 0 else 0) == 0:
-                continue
-            if not PUb.rem(q).is_zero:
-                A, B = PUa, PUb
-            elif not PVb.rem(q).is_zero:
-                A, B = PVa, PVb
-            else:  # Ψ(jω) = 0 on the roots of q: no finite ρ (or a root common to all ρ,
-                continue  # see fixed_axis_frequencies)
-            xs = [r for r in q.real_roots() if r.is_positive]
-            if not xs:
-                continue
-            if q.degree() == 1:
-                for r in xs:
-                    rho = -A.eval(r) / B.eval(r)
-                    pts.append(CriticalPoint(float(mpmath.sqrt(mpmath.mpf(r.p) / r.q)), float(rho),
-                                             sp.sqrt(r), rho))
-                continue
-            # minimal polynomial of rho = -A(x)/B(x) over the roots x of q
-            R = sp.Poly(sp.resultant(q.as_expr(), A.as_expr() + _Y * B.as_expr(), _X), _Y)
-            M = sp.Poly(sp.sqf_part(R), _Y)
-            if M.degree() == 1:
-                rho_vals = [(-M.nth(0) / M.nth(1), None)]
-            else:
-                mroots = M.real_roots()
-                rho_vals = [(c, mpmath.mpf(str(sp.N(c, 20)))) for c in mroots]
-            with mpmath.workdps(_DPS):
-                for r in xs:
-                    xv = mpmath.mpf(str(sp.N(r, _DPS)))
-                    Av = mpmath.polyval([_mp(c) for c in A.all_coeffs()], xv)
-                    Bv = mpmath.polyval([_mp(c) for c in B.all_coeffs()], xv)
-                    rv = -Av / Bv
-                    rho_exact = rho_vals[0][0] if len(rho_vals) == 1 else _identify(rho_vals, rv)
-                    numeric[rho_exact] = rv
-                    # a rational ρ (0 included: Φ(jω) = 0) is converted exactly; the 60-digit
-                    # value of an exact 0 is ~1e-62, not 0
-                    rho_f = float(rho_exact) if rho_exact.is_Rational else float(rv)
-                    pts.append(
-                        CriticalPoint(float(mpmath.sqrt(xv)), rho_f, sp.sqrt(r), rho_exact)
-                    )
-        pts.sort(key=lambda pt: pt.omega)
-        return pts
-
-    def _uv_float(self) -> tuple[np.ndarray, ...]:
-        """Ascending float coefficients of U_a, V_a, U_b, V_b (module docstring), cached."""
-        if "uv" not in self._cache:
-
-            def uv(c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-                r = c[::-1]  # ascending powers of p
-                u = r[0::2].copy()
-                u[1::2] *= -1
-                v = r[1::2].copy()
-                v[1::2] *= -1
-                return u, (v if v.size else np.zeros(1))
-
-            self._cache["uv"] = (*uv(self._af), *uv(self._bf))
-        return self._cache["uv"]
-
-    def _t_float(self) -> np.ndarray:
-        """Ascending float coefficients of T (from the exact T if the family is exact)."""
-        if self._exact:
-            return np.array([float(v) for v in _t_ascending(self._a, self._b)], dtype=float)
-        Ua, Va, Ub, Vb = self._uv_float()
-        t1, t2 = np.convolve(Ua, Vb), np.convolve(Ub, Va)
-        L = max(t1.size, t2.size)
-        t = np.zeros(L)
-        t[: t1.size] += t1
-        t[: t2.size] -= t2
-        nz = np.nonzero(t)[0]
-        return t[: nz[-1] + 1] if nz.size else t[:0]
-
-    def _critical_float(self) -> list[CriticalPoint]:
-        a, b = self._af, self._bf
-        pts: list[CriticalPoint] = []
-        if b[-1] != 0:
-            pts.append(CriticalPoint(0.0, float(-a[-1] / b[-1]) + 0.0))
-        t = self._t_float()
-        if t.size == 0:
-            raise ValueError(
-                "phi, psi: T(x) vanishes identically (Phi/Psi is an even function of p); the "
-                "crossings of the imaginary axis form a continuum"
-            )
-        if t.size < 2:
-            return pts
-        f = t.size - 1
-        comp = np.zeros((f, f))
-        comp[0, :] = -t[-2::-1] / t[-1]
-        comp[np.arange(1, f), np.arange(f - 1)] = 1.0
-        z = np.linalg.eigvals(comp)
-        x = z.real[(np.abs(z.imag) <= 1e-7 * np.abs(z)) & (z.real > 0)]
-        if not x.size:
-            return pts
-        Ua, Va, Ub, Vb = self._uv_float()
-        K = max(t.size, Ua.size, Va.size, Ub.size, Vb.size)
-        # one Newton step on T polishes the eigenvalue roots (quadratic convergence)
-        P = x[:, None] ** np.arange(K)
-        dt = t[1:] * np.arange(1, t.size)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            xn = x - (P[:, : t.size] @ t) / (P[:, : dt.size] @ dt)
-        x = np.where((xn > 0) & np.isfinite(xn), xn, x)
-        x.sort()
-        # a double root of T (a tangency) comes out as two nearly equal roots
-        x = x[np.concatenate(([True], np.diff(x) > 1e-9 * x[1:]))]
-        P = x[:, None] ** np.arange(K)
-        w = np.sqrt(x)
-        ua, va = P[:, : Ua.size] @ Ua, P[:, : Va.size] @ Va
-        ub, vb = P[:, : Ub.size] @ Ub, P[:, : Vb.size] @ Vb
-        psi2 = ub * ub + x * vb * vb  # |Ψ(jω)|²
-        sa = P[:, : Ua.size] @ np.abs(Ua) + w * (P[:, : Va.size] @ np.abs(Va))
-        sb = P[:, : Ub.size] @ np.abs(Ub) + w * (P[:, : Vb.size] @ np.abs(Vb))
-        phi_abs = np.sqrt(ua * ua + x * va * va)
-        psi_abs = np.sqrt(psi2)
-        ok = psi_abs > 1e-13 * sb
-        # Φ(jω) ≈ Ψ(jω) ≈ 0: a root common to the whole family (a double root of T,
-        # found only to ~sqrt(eps)); it belongs to no particular ρ
-        ok &= ~((psi_abs <= 1e-6 * sb) & (phi_abs <= 1e-6 * sa))
-        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-            rho = -(ua * ub + x * va * vb) / psi2  # −Re(Φ conj Ψ)/|Ψ|²
-            # safety net: F(jω) must vanish to rounding (real and imaginary part)
-            resid = np.hypot(ua + rho * ub, w * (va + rho * vb))
-            ok &= np.isfinite(rho) & (resid <= 1e-8 * (sa + np.abs(rho) * sb))
-        pts.extend(
-            CriticalPoint(wi, ri)
-            for wi, ri, oi in zip(w.tolist(), rho.tolist(), ok.tolist(), strict=True)
-            if oi
-        )
-        return pts
 
     # ---------------------------------------------------------------- stability
     def _split_points(self, use_exact: bool) -> list[Any]:
@@ -654,6 +593,29 @@ class RootLocus:
         Exact (Routh–Hurwitz, via :func:`rootstab_lib.poly.count_rhp_roots`) for an
         exact family and exact ρ; float arithmetic otherwise.  At ρ = −a0/b0 (class [n; n])
         the degree drops and the count refers to the lower-degree polynomial.
+
+        Parameters
+        ----------
+        rho : int, Fraction, sympy Rational or float
+            The parameter value (finite).
+
+        Returns
+        -------
+        int
+            Number of roots with Re p > 0, with multiplicity.
+
+        Raises
+        ------
+        ValueError
+            NaN/inf ``rho``.
+        TypeError
+            Non-numeric ``rho``.
+
+        Examples
+        --------
+        >>> rl = RootLocus([1, 3, 2, 0], [1, 5])     # example д): stable for 0 < ρ < 3
+        >>> rl.rhp_count(1), rl.rhp_count(4)
+        (0, 2)
         """
         c = self.coefficients(rho)
         while len(c) > 1 and c[0] == 0:
@@ -669,6 +631,23 @@ class RootLocus:
         float rule of :mod:`rootstab_lib.poly.counts` (exact on the binary values of the
         coefficients, certified float fast path).  False at
         ρ = −a0/b0 of class [n; n] (the system changes order there).
+
+        Parameters
+        ----------
+        rho : int, Fraction, sympy Rational or float
+            The parameter value (finite).
+
+        Returns
+        -------
+        bool
+            True iff all n roots have Re p < 0.
+
+        Raises
+        ------
+        ValueError
+            NaN/inf ``rho``.
+        TypeError
+            Non-numeric ``rho``.
 
         Examples
         --------
@@ -696,6 +675,17 @@ class RootLocus:
         ----------
         rho_values : array_like of float
             A path of ρ values (monotone for a meaningful continuation), finite.
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex array of shape ``(len(rho_values), n)``; row i holds the roots at
+            ``rho_values[i]``.
+
+        Raises
+        ------
+        ValueError
+            Empty or non-finite ``rho_values``, or not 1-D.
 
         Examples
         --------
