@@ -25,9 +25,9 @@ import numpy as np
 from rootstab_lib.models.manipulator import (
     LABELS,
     Plant,
-    _ab,
-    _classify_by_rootlocus,
+    ab_coefficients,
     classify,
+    classify_by_rootlocus,
     slopes,
 )
 from rootstab_lib.regions import hurwitz_batch
@@ -65,7 +65,7 @@ def run_labels(mask: np.ndarray) -> np.ndarray:
 def brute_force(pl: Plant, G3: np.ndarray, R: np.ndarray, Ks: np.ndarray,
                 chunk: int = 2000) -> np.ndarray:
     g3, r = G3.ravel(), R.ravel()
-    a1, a2, a3, b1, b2, b3 = _ab(pl, np.ones_like(r), r, g3)
+    a1, a2, a3, b1, b2, b3 = ab_coefficients(pl, np.ones_like(r), r, g3)
     a1 = np.broadcast_to(a1, r.shape)
     mask = np.zeros((r.size, Ks.size), bool)
     for s in range(0, r.size, chunk):
@@ -142,7 +142,7 @@ def main() -> None:
     rng = np.random.default_rng(0)
     idx = rng.choice(R.size, size=min(args.subset, R.size), replace=False)
     t0 = time.perf_counter()
-    ref = [_classify_by_rootlocus(pl, 1.0, float(R.ravel()[i]), float(G3.ravel()[i]))[0]
+    ref = [classify_by_rootlocus(pl, 1.0, float(R.ravel()[i]), float(G3.ravel()[i]))[0]
            for i in idx]
     tr = (time.perf_counter() - t0) / idx.size
     agree = int(np.sum(np.array(ref) == c["code"].ravel()[idx]))

@@ -355,7 +355,7 @@ def test_borovoy_atlas_line_l5_exact_kinds() -> None:
     pl = Plant(2, 1, 1, 1, 1)                      # L1 = 1/6, L2 = 1/3
     for g3, kinds in ((Fraction(1, 13), 2), (Fraction(4, 13), 1)):
         l5 = Fraction(str(sp.nsimplify(float(slopes(pl, float(g3))["l5"]))))
-        a1, a2, a3, b1, b2, b3 = M._ab(pl, Fraction(1), l5, g3)
+        a1, a2, a3, b1, b2, b3 = M.ab_coefficients(pl, Fraction(1), l5, g3)
         A, Bq = a1 - b1, a3 + a1 * b2 - a2 * b1 - b3
         assert Bq * Bq == 4 * A * (a3 * b2 - a2 * b3)          # exactly D = 0
         iv = stable_K_intervals(pl, 1, l5, g3)

@@ -345,7 +345,7 @@ def test_classification_matches_brute_force_eigenvalue_scan() -> None:
     R = R * 1.3 * slopes(pl, G3)["l8"]
     c = classify(pl, np.ones_like(R), R, G3)
     Ks = np.geomspace(1e-3, 1e3, 200)
-    a1, a2, a3, b1, b2, b3 = M._ab(pl, np.ones(R.size), R.ravel(), G3.ravel())
+    a1, a2, a3, b1, b2, b3 = M.ab_coefficients(pl, np.ones(R.size), R.ravel(), G3.ravel())
     C = np.zeros((R.size, Ks.size, 6))
     C[..., 0] = 1
     C[..., 1] = a1

@@ -25,8 +25,8 @@ import numpy as np
 
 from rootstab_lib.models.three_mass import (
     NormalisedOptimum,
-    _check_t,
     abscissa_curve,
+    check_t,
     max_stability_degree,
     optimal_normalised,
     oval_functions,
@@ -98,7 +98,7 @@ def oval_curves(t: float, *, X_max: float = 0.2, q_max: float = 0.6, n: int = 24
     """
     import contourpy
 
-    tv = _check_t(t)
+    tv = check_t(t)
     if not (X_max > 0 and q_max > 0 and n >= 10):
         raise ValueError("X_max, q_max, n: must be positive (n >= 10)")
     fns = oval_functions()
@@ -172,7 +172,7 @@ def t_widget_frame(t: float) -> Frame:
     >>> t_widget_frame(0.1).data["case"]
     1
     """
-    tv = _check_t(t)
+    tv = check_t(t)
     opt = optimal_normalised(tv)
     ts, xs, _ = abscissa_curve()
     t0 = float(threshold_t0())

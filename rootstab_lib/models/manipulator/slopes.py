@@ -1,0 +1,92 @@
+"""The boundary slopes :math:`l_1,\\dots,l_8` (§§2–5) and thresholds :math:`L_0,\\dots,L_3`
+(§7) of Borovoy 1990.
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+from typing import Any
+
+import numpy as np
+
+from rootstab_lib.models.manipulator.params import ManipulatorParams, Plant, _plant
+
+__all__ = [
+    "slopes",
+    "thresholds",
+]
+
+
+
+# --------------------------------------------------------------------------------------------
+# slopes l1..l8 and thresholds L0..L3
+# --------------------------------------------------------------------------------------------
+def slopes(params: ManipulatorParams | Plant, gamma3: Any) -> dict[str, Any]:
+    r"""The slopes :math:`l_1, \dots, l_8` of the boundary lines :math:`\gamma_2 = l_i\gamma_1`.
+
+    With :math:`E = J_1 - J_2 + J_1\gamma_3`, :math:`d = J_1 - J_2` (Borovoy 1990):
+
+    * :math:`l_1 = \sigma/J_2 + 1/\tau` — (2.1) has an imaginary pair (initial points);
+    * :math:`l_2 = (1+\gamma_3)(\sigma/J_1 + 1/\tau)` — :math:`\Psi_3` has an imaginary pair;
+    * :math:`l_3 = (1+\gamma_3)d/(E\tau)` — :math:`B = 0`, eq. (3.3);
+    * :math:`l_{4,5} = (1+\gamma_3)d[E/\tau + 2\sigma\gamma_3 \mp 2\sqrt{D_1}]/E^2`,
+      :math:`D_1 = \sigma\gamma_3(\sigma\gamma_3 + E/\tau)` — :math:`D = 0`, eq. (3.4);
+    * :math:`l_6 = (1+\gamma_3)d(2\sigma/J_2 + 1/\tau)/E` — :math:`2Aa_2 = B`, eq. (5.1);
+    * :math:`l_7 = (1+\gamma_3)d(2\sigma/J_1 + 1/\tau)/E` — :math:`2Ab_2 = B`, eq. (5.2);
+    * :math:`l_8 = (1+\gamma_3)(\sigma/J_2 + 1/\tau)` — :math:`K_+ = K_-`, eq. (5.5) (printed
+      there under the name :math:`l_3`), equivalently :math:`b_3 = a_1b_2`, eq. (6.8).
+
+    Vectorised over ``gamma3``; units 1/s.  ``gamma3`` must be > 0.
+
+    >>> s = slopes(Plant(2, 1, 1, 1, 1), 1.0)
+    >>> [round(float(s[f"l{i}"]), 4) for i in range(1, 9)]
+    [2.0, 3.0, 0.6667, 0.2222, 2.0, 2.0, 1.3333, 4.0]
+    """
+    pl = _plant(params)
+    g3 = np.asarray(gamma3, dtype=float)
+    if not np.all(np.isfinite(g3)) or np.any(g3 <= 0):
+        raise ValueError("gamma3: must be finite and > 0")
+    J1, J2, s, t = float(pl.J1), float(pl.J2), float(pl.sigma), float(pl.tau)
+    d = J1 - J2
+    E = d + J1 * g3
+    D1 = s * g3 * (s * g3 + E / t)
+    q = np.sqrt(D1)
+    return {
+        "l1": np.broadcast_to(s / J2 + 1 / t, g3.shape) * 1.0,
+        "l2": (1 + g3) * (s / J1 + 1 / t),
+        "l3": (1 + g3) * d / (E * t),
+        "l4": (1 + g3) * d * (E / t + 2 * s * g3 - 2 * q) / E**2,
+        "l5": (1 + g3) * d * (E / t + 2 * s * g3 + 2 * q) / E**2,
+        "l6": (1 + g3) * d * (2 * s / J2 + 1 / t) / E,
+        "l7": (1 + g3) * d * (2 * s / J1 + 1 / t) / E,
+        "l8": (1 + g3) * (s / J2 + 1 / t),
+    }
+
+
+def thresholds(params: ManipulatorParams | Plant) -> dict[str, Any]:
+    r"""The thresholds :math:`L_0, \dots, L_3` of :math:`\gamma_3` and the number :math:`T` (§7).
+
+    * :math:`L_0 = -(1 - J_2/J_1)` and :math:`L_1 = (1 - J_2/J_1)/(1 + J_1/(\sigma\tau))`:
+      :math:`l_2 = l_5 = l_7` (eq. (7.2));
+    * :math:`L_2 = (J_1/J_2 - 1)/(1 + J_1/(\sigma\tau))`: :math:`l_1 = l_2` (**corrected**; the
+      paper prints :math:`(1 - J_2/J_1)/(1 + J_2/(\sigma\tau))`);
+    * :math:`L_3 = (1 - J_2/J_1)J_1\sigma/(J_2^2T)`, :math:`T = 1/\tau + (2 - J_1/J_2)\sigma/J_2`:
+      :math:`l_1 = l_5 = l_6` (eq. (7.4)); only for :math:`T > 0` (else ``L3`` is ``inf``).
+
+    Exact (Fractions) for an exact plant.
+
+    >>> {k: str(v) for k, v in thresholds(Plant(2, 1, 1, 1, 1)).items()}
+    {'L0': '-1/2', 'L1': '1/6', 'L2': '1/3', 'L3': '1', 'T': '1'}
+    """
+    pl = _plant(params)
+    F = Fraction if pl.exact else float
+    J1, J2, s, t = F(pl.J1), F(pl.J2), F(pl.sigma), F(pl.tau)
+    L0 = -(1 - J2 / J1)
+    L1 = (1 - J2 / J1) / (1 + J1 / (s * t))
+    L2 = (J1 / J2 - 1) / (1 + J1 / (s * t))
+    T = 1 / t + (2 - J1 / J2) * s / J2
+    L3 = (1 - J2 / J1) * J1 * s / (J2**2 * T) if T > 0 else math.inf
+    return {"L0": L0, "L1": L1, "L2": L2, "L3": L3, "T": T}
+
+

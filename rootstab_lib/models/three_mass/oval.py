@@ -1,0 +1,368 @@
+"""The oval O(X, q) = 0 and its rightmost admissible point (Koryukin & Voevoda 2014, (11)–(16),
+Theorem 2).
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import sympy as sp
+
+from rootstab_lib.models.three_mass.symbolic import quadruple_pair_derivation
+
+__all__ = [
+    "oval_functions",
+    "Candidate",
+    "check_t",
+    "candidates",
+    "NormalisedOptimum",
+    "optimal_normalised",
+    "refine_optimum",
+    "threshold_t0",
+]
+
+
+
+def _poly2(expr: sp.Expr, X: sp.Symbol, t: sp.Symbol) -> np.ndarray:
+    """Coefficients c[i, j] of X^i t^j (float)."""
+    P = sp.Poly(expr, X, t)
+    dx, dt = P.degree(X), P.degree(t)
+    out = np.zeros((dx + 1, dt + 1))
+    for (i, j), c in P.terms():
+        out[i, j] = float(c)
+    return out
+
+
+@functools.lru_cache(maxsize=1)
+def oval_functions() -> dict[str, Any]:
+    """Vectorised numpy versions of O, Oq, g2, h1, z(9) and their derivatives (cached).
+
+    Keys: ``"O", "Oq", "g2", "h1", "g1", "z"`` — callables ``f(X, q, t)`` (broadcasting);
+    ``"jac_A"`` / ``"jac_B"`` — the Jacobians of (O, Oq) and (O, g2) with respect to (X, q);
+    ``"RA", "RB"`` — coefficient arrays ``c[i, j]`` of :math:`X^i t^j` of the eliminants.
+    """
+    d = quadruple_pair_derivation()
+    _, x, q, z, t, X = d["symbols"]
+    z_X = d["eq9"].subs(x, -sp.sqrt(X))
+    fns: dict[str, Any] = {}
+    for name, ex in (("O", d["O"]), ("Oq", d["Oq"]), ("g2", d["g2"]), ("h1", d["h1"]),
+                     ("g1", d["g1"]), ("z", z_X)):
+        fns[name] = sp.lambdify((X, q, t), ex, "numpy")
+    for name, (e1, e2) in (("jac_A", (d["O"], d["Oq"])), ("jac_B", (d["O"], d["g2"]))):
+        J = sp.Matrix([[sp.diff(e1, X), sp.diff(e1, q)], [sp.diff(e2, X), sp.diff(e2, q)]])
+        fns[name] = sp.lambdify((X, q, t), J, "numpy")
+    fns["RA"] = _poly2(d["RA"], X, t)
+    fns["RB"] = _poly2(d["RB"], X, t)
+    fns["q_polys"] = {
+        "A": _poly_q(d["Oq"], X, q, t),
+        "B": _poly_q(d["g2"], X, q, t),
+    }
+    return fns
+
+
+def _poly_q(expr: sp.Expr, X: sp.Symbol, q: sp.Symbol, t: sp.Symbol) -> list[np.ndarray]:
+    """[c_k[i, j]] with expr = sum_k q^k sum_{ij} c_k[i,j] X^i t^j (k descending)."""
+    P = sp.Poly(expr, q)
+    return [_poly2(c, X, t) if c.free_symbols else np.array([[float(c)]])
+            for c in P.all_coeffs()]
+
+
+def _eval2(c: np.ndarray, Xv: float, tv: float) -> float:
+    return float(np.polynomial.polynomial.polyval2d(Xv, tv, c))
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """A point of the oval O(X, q) = 0 that may be the optimum.
+
+    ``kind`` is ``"A"`` (vertical tangent, O = Oq = 0: the paper's (16), case 2) or ``"B"``
+    (O = g2 = 0: all 9 roots on one vertical, (15), case 1).  ``feasible`` says whether it
+    is an admissible quadruple pair: q > X > 0 (a complex pair with x < 0), h1 > 0 and
+    z ≤ x (the ninth root not to the right).
+    """
+
+    kind: str
+    X: float
+    q: float
+    z: float
+    g2: float
+    h1: float
+    feasible: bool
+
+
+def check_t(t: Any) -> float:
+    if isinstance(t, bool) or not isinstance(t, int | float | np.integer | np.floating):
+        raise TypeError(f"t: must be a real number, got {type(t).__name__}")
+    tv = float(t)
+    if not math.isfinite(tv):
+        raise ValueError(f"t: must be finite, got {t!r}")
+    if not 0 <= tv < 1 / 3:
+        raise ValueError(f"t: a three-mass system has 0 < t < 1/3, got {t!r}")
+    return tv
+
+
+def _newton(kind: str, Xv: float, qv: float, tv: float, fns: dict[str, Any]
+            ) -> tuple[float, float]:
+    g = fns["Oq"] if kind == "A" else fns["g2"]
+    jac = fns["jac_A"] if kind == "A" else fns["jac_B"]
+    for _ in range(8):
+        r = np.array([fns["O"](Xv, qv, tv), g(Xv, qv, tv)], dtype=float)
+        J = np.array(jac(Xv, qv, tv), dtype=float)
+        try:
+            step = np.linalg.solve(J, r)
+        except np.linalg.LinAlgError:
+            break
+        Xv, qv = Xv - step[0], qv - step[1]
+        if abs(step[0]) + abs(step[1]) < 1e-15 * (1 + abs(Xv) + abs(qv)):
+            break
+    return float(Xv), float(qv)
+
+
+def candidates(t: float) -> list[Candidate]:
+    """All candidate optima of the normalised problem for this t (both kinds).
+
+    X runs over the real positive roots of the eliminants RA (kind A) and RB (kind B); for
+    each, q is the common real root in q of O and Oq (resp. g2), found among the roots of
+    the lower-degree polynomial as the one where |O| is smallest, then both are polished by
+    Newton's method on the 2×2 system.  Correct because every point with O = Oq = 0
+    (resp. O = g2 = 0) has X a root of the resultant in q.
+
+    Examples
+    --------
+    >>> [(c.kind, round(c.X, 5)) for c in candidates(0.24) if c.feasible]
+    [('A', 0.02315), ('B', 0.02285)]
+    """
+    tv = check_t(t)
+    if 1 / 3 - tv < 1e-3:
+        return _candidates_mp(tv)
+    fns = oval_functions()
+    out: list[Candidate] = []
+    for kind, RX in (("A", fns["RA"]), ("B", fns["RB"])):
+        cX = np.polynomial.polynomial.polyval(tv, RX.T)  # coefficient of X^i
+        roots = np.roots(cX[::-1]) if np.any(cX[1:] != 0) else np.array([])
+        # Close real roots (near t = 1/3 the two vertical tangents merge) may come out as a
+        # complex pair with a small imaginary part: start Newton from re ± |im| as well.
+        starts: list[float] = []
+        for r in roots:
+            if r.real <= 0 or abs(r.imag) > 0.5 * abs(r.real):
+                continue
+            starts += [r.real] if abs(r.imag) < 1e-12 * abs(r.real) else [
+                r.real - abs(r.imag), r.real, r.real + abs(r.imag)]
+        found: list[tuple[float, float]] = []
+        for X0 in starts:
+            qc = [_eval2(c, X0, tv) for c in fns["q_polys"][kind]]
+            qs = [w.real for w in np.roots(qc) if abs(w.imag) < 1e-3 * max(1.0, abs(w))]
+            if not qs:
+                continue
+            q0 = min(qs, key=lambda w: abs(fns["O"](X0, w, tv)))
+            Xv, qv = _newton(kind, X0, q0, tv, fns)
+            g = fns["Oq"] if kind == "A" else fns["g2"]
+            res = abs(float(fns["O"](Xv, qv, tv))) + abs(float(g(Xv, qv, tv)))
+            if not (Xv > 0 and res < 1e-11):
+                continue
+            if any(abs(Xv - X1) <= 1e-12 * max(Xv, 1e-300) + 1e-15 and abs(qv - q1) < 1e-9
+                   for X1, q1 in found):
+                continue
+            found.append((Xv, qv))
+            h1 = float(fns["h1"](Xv, qv, tv))
+            g2 = float(fns["g2"](Xv, qv, tv))
+            zv = float(fns["z"](Xv, qv, tv)) if abs(h1) > 1e-300 else -math.inf
+            tol = 1e-13
+            feasible = qv > Xv and h1 > 0 and (g2 <= tol if kind == "A" else True)
+            out.append(Candidate(kind, Xv, qv, zv, g2, h1, bool(feasible)))
+    return out
+
+
+@functools.lru_cache(maxsize=1)
+def _mp_functions() -> dict[str, Any]:
+    d = quadruple_pair_derivation()
+    _, x, q, z, t, X = d["symbols"]
+    out: dict[str, Any] = {}
+    for name in ("O", "Oq", "g2", "h1"):
+        out[name] = sp.lambdify((X, q, t), d[name], "mpmath")
+    out["z"] = sp.lambdify((X, q, t), d["eq9"].subs(x, -sp.sqrt(X)), "mpmath")
+    return out
+
+
+def _candidates_mp(tv: float) -> list[Candidate]:
+    """:func:`candidates` in 60-digit arithmetic, for t close to 1/3.
+
+    There the optimum has X = O(1/3 − t) and the two vertical tangents of the shrinking
+    oval nearly coincide, so evaluating the eliminants' coefficients at t in double
+    precision loses all digits to cancellation.  Here t is taken as the exact rational
+    value of the double, the eliminants are specialised exactly (sympy), their roots found
+    by ``mpmath.polyroots`` and each point polished by ``mpmath.findroot``.
+    """
+    import mpmath as mp
+
+    d = quadruple_pair_derivation()
+    _, _, q, _, t, X = d["symbols"]
+    tr = sp.Rational(tv)
+    f = _mp_functions()
+    out: list[Candidate] = []
+    with mp.workdps(60):
+        tm_ = mp.mpf(tr.p) / tr.q
+        for kind, R, G in (("A", d["RA"], "Oq"), ("B", d["RB"], "g2")):
+            coeffs = [mp.mpf(c.p) / c.q for c in sp.Poly(R.subs(t, tr), X).all_coeffs()]
+            try:
+                roots = mp.polyroots(coeffs, maxsteps=400, extraprec=400)
+            except mp.libmp.NoConvergence:  # pragma: no cover - not seen in practice
+                continue
+            found: list[Any] = []
+            for r in roots:
+                if mp.re(r) <= 0 or abs(mp.im(r)) > mp.mpf(10) ** -30 * abs(r):
+                    continue
+                Xr = mp.re(r)
+                qpoly = sp.Poly(d[G].subs({t: tr}), q)
+                qc = [sp.lambdify(X, c, "mpmath")(Xr) if c.free_symbols else mp.mpf(
+                    sp.Rational(c).p) / sp.Rational(c).q for c in qpoly.all_coeffs()]
+                qs = [mp.re(w) for w in mp.polyroots(qc, maxsteps=200, extraprec=200)
+                      if abs(mp.im(w)) < mp.mpf(10) ** -20]
+                if not qs:
+                    continue
+                q0 = min(qs, key=lambda w: abs(f["O"](Xr, w, tm_)))
+                try:
+                    gG = f[G]
+                    Xs, qs_ = mp.findroot(
+                        lambda a, b, gG=gG: (f["O"](a, b, tm_), gG(a, b, tm_)), (Xr, q0))
+                except (ValueError, ZeroDivisionError):
+                    Xs, qs_ = Xr, q0
+                if any(abs(Xs - X1) < mp.mpf(10) ** -40 for X1 in found):
+                    continue
+                found.append(Xs)
+                h1 = f["h1"](Xs, qs_, tm_)
+                g2 = f["g2"](Xs, qs_, tm_)
+                zv = f["z"](Xs, qs_, tm_) if h1 != 0 else -mp.inf
+                feasible = qs_ > Xs and h1 > 0 and (g2 <= 0 if kind == "A" else True)
+                out.append(Candidate(kind, float(Xs), float(qs_), float(zv), float(g2),
+                                     float(h1), bool(feasible)))
+    return out
+
+
+@dataclass(frozen=True)
+class NormalisedOptimum:
+    """The optimal quadruple-pair polynomial :math:`F(S) = (S-z)(S^2-2xS+q)^4` for one t."""
+
+    t: float
+    case: int
+    X: float
+    q: float
+    x: float
+    y: float
+    z: float
+    F: np.ndarray = field(repr=False)
+    candidates: tuple[Candidate, ...] = field(repr=False, default=())
+
+
+def _F_coeffs(x: float, q: float, z: float) -> np.ndarray:
+    quad = np.array([1.0, -2 * x, q])
+    F = np.array([1.0, -z])
+    for _ in range(4):
+        F = np.polymul(F, quad)
+    return F
+
+
+def optimal_normalised(t: float) -> NormalisedOptimum:
+    """The most stable polynomial with the links (6) and a quadruple pair (Theorem 2).
+
+    The admissible set is the part of the oval O(X, q) = 0 with q > X, h1 > 0, g2 ≤ 0; the
+    degree of stability is :math:`-x = \\sqrt X`, so we want its largest X.  A maximum of X
+    on this piece of curve is either a vertical tangent (O = Oq = 0, kind A) satisfying
+    g2 ≤ 0, or an end point on g2 = 0 (kind B, where z = x).  Both sets are computed by
+    :func:`candidates` and the admissible point with the largest X is taken — without
+    assuming which case of Theorem 2 applies (so the theorem is checked, not used).
+    ``case`` is 1 for kind B, 2 for kind A.
+
+    Examples
+    --------
+    >>> o = optimal_normalised(0.24)
+    >>> o.case, round(o.X, 5), round(o.q, 4), round(o.z, 4)
+    (2, 0.02315, 0.3591, -0.2453)
+    >>> optimal_normalised(0.1).case
+    1
+    """
+    tv = check_t(t)
+    cands = candidates(tv)
+    feas = [c for c in cands if c.feasible]
+    if not feas:
+        raise ArithmeticError(f"t: no admissible quadruple-pair point found for t={tv!r}")
+    best = max(feas, key=lambda c: c.X)
+    x = -math.sqrt(best.X)
+    y = math.sqrt(best.q - best.X)
+    z = x if best.kind == "B" else best.z
+    return NormalisedOptimum(tv, 1 if best.kind == "B" else 2, best.X, best.q, x, y, z,
+                             _F_coeffs(x, best.q, z), tuple(cands))
+
+
+def refine_optimum(t: Any, dps: int = 50) -> dict[str, Any]:
+    """The optimum of :func:`optimal_normalised` to ``dps`` digits (mpmath).
+
+    ``t`` may be a float or an exact rational (``sympy.Rational``/``Fraction``).  Newton's
+    method (``mpmath.findroot``) on O = Oq = 0 (case 2) or O = g2 = 0 (case 1) from the
+    double-precision point; returns mpf values ``X, q, x, y, z`` and the coefficient list
+    ``F`` of :math:`(S-z)(S^2-2xS+q)^4` (highest first), and ``case``.
+
+    Examples
+    --------
+    >>> r = refine_optimum(sp.Rational(6, 25), dps=30)
+    >>> r["case"], str(r["x"])[:14]
+    (2, '-0.15215812773')
+    """
+    import mpmath as mp
+
+    if not isinstance(dps, int) or dps < 15:
+        raise ValueError("dps: must be an integer >= 15")
+    tr = sp.Rational(t)
+    opt = optimal_normalised(float(tr))
+    f = _mp_functions()
+    G = f["Oq"] if opt.case == 2 else f["g2"]
+    with mp.workdps(dps + 10):
+        tm_ = mp.mpf(tr.p) / tr.q
+        Xs, qs = mp.findroot(lambda a, b: (f["O"](a, b, tm_), G(a, b, tm_)), (opt.X, opt.q))
+        x = -mp.sqrt(Xs)
+        y = mp.sqrt(qs - Xs)
+        z = x if opt.case == 1 else f["z"](Xs, qs, tm_)
+        F = [mp.mpf(1), -z]
+        quad = [mp.mpf(1), -2 * x, qs]
+        for _ in range(4):
+            F = [sum(F[i] * quad[k - i] for i in range(len(F)) if 0 <= k - i < 3)
+                 for k in range(len(F) + 2)]
+    with mp.workdps(dps):
+        return {"case": opt.case, "X": +Xs, "q": +qs, "x": +x, "y": +y, "z": +z,
+                "F": [+c for c in F], "t": tr}
+
+
+@functools.lru_cache(maxsize=4)
+def threshold_t0(dps: int = 30) -> Any:
+    """The threshold t0 of Theorem 2 (≈ 0.201), as an ``mpmath.mpf`` with ``dps`` digits.
+
+    At t0 the hyperbola g2 = 0 passes through the vertical-tangent point of the oval: the
+    solution of O = Oq = g2 = 0 in (X, q, t), found by ``mpmath.findroot`` (Newton) from the
+    double-precision crossing of the two candidates; its quadratic convergence gives the
+    requested digits.
+
+    Examples
+    --------
+    >>> print(str(threshold_t0())[:12])
+    0.2012637170
+    """
+    import mpmath as mp
+
+    if not isinstance(dps, int) or dps < 15:
+        raise ValueError("dps: must be an integer >= 15")
+    d = quadruple_pair_derivation()
+    _, _, q, _, t, X = d["symbols"]
+    fs = sp.lambdify((X, q, t), [d["O"], d["Oq"], d["g2"]], "mpmath")
+    # start: the kind-A point at t = 0.2 (close to the crossing)
+    A = [c for c in candidates(0.2) if c.kind == "A" and c.feasible]
+    start = max(A, key=lambda c: c.X) if A else Candidate("A", 0.0366, 0.367, 0, 0, 0, True)
+    with mp.workdps(dps + 10):
+        sol = mp.findroot(lambda a, b, c: fs(a, b, c), (start.X, start.q, 0.2))
+        t0 = sol[2]
+    with mp.workdps(dps):
+        return +t0
+

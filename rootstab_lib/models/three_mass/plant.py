@@ -1,0 +1,191 @@
+"""The three-mass plant and the controller formulas (5) (Koryukin & Voevoda 2014, eqs. (1)–(5)).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+__all__ = [
+    "ThreeMassPlant",
+    "recover_controller",
+    "links_residual",
+]
+
+
+
+def _check_triple(value: Any, name: str) -> tuple[float, float, float]:
+    if isinstance(value, (str, bytes)) or not isinstance(value, Sequence | np.ndarray):
+        raise TypeError(f"{name}: must be a sequence of 3 positive numbers, got "
+                        f"{type(value).__name__}")
+    vals = list(value)
+    if len(vals) != 3:
+        raise ValueError(f"{name}: must have exactly 3 entries (mass 1 nearest the base), "
+                         f"got {len(vals)}")
+    out = []
+    for v in vals:
+        if isinstance(v, bool) or not isinstance(v, int | float | np.integer | np.floating):
+            raise TypeError(f"{name}: entries must be real numbers, got {type(v).__name__}")
+        fv = float(v)
+        if not math.isfinite(fv):
+            raise ValueError(f"{name}: entries must be finite, got {v!r}")
+        if fv <= 0:
+            raise ValueError(f"{name}: entries must be positive (physical), got {v!r}")
+        out.append(fv)
+    return out[0], out[1], out[2]
+
+
+@dataclass(frozen=True)
+class ThreeMassPlant:
+    """A three-mass plant, force on mass 1, output mass 3 (eqs. (1)–(3) of the paper).
+
+    Parameters
+    ----------
+    masses, stiffnesses : sequence of 3 positive floats
+        :math:`m_1, m_2, m_3` and :math:`k_1, k_2, k_3`, mass 1 nearest the base.
+
+    Examples
+    --------
+    >>> pl = ThreeMassPlant([1, 1, 1], [1, 1, 1])
+    >>> pl.p, pl.a, pl.b, pl.t
+    ((1.0, 1.0, 1.0, 1.0, 1.0), 5.0, 6.0, 0.24)
+    >>> pl.denominator.tolist(), pl.gain
+    ([1.0, 0.0, 5.0, 0.0, 6.0, 0.0, 1.0], 1.0)
+    """
+
+    masses: tuple[float, float, float]
+    stiffnesses: tuple[float, float, float]
+
+    def __init__(self, masses: Sequence[float], stiffnesses: Sequence[float]) -> None:
+        object.__setattr__(self, "masses", _check_triple(masses, "masses"))
+        object.__setattr__(self, "stiffnesses", _check_triple(stiffnesses, "stiffnesses"))
+
+    @property
+    def n(self) -> tuple[float, float, float]:
+        """Inverse masses :math:`n_i = 1/m_i`."""
+        m1, m2, m3 = self.masses
+        return 1 / m1, 1 / m2, 1 / m3
+
+    @property
+    def p(self) -> tuple[float, float, float, float, float]:
+        """:math:`(p_0, \\dots, p_4) = (n_2k_2, n_1k_1, n_3k_3, n_2k_3, n_1k_2)`."""
+        n1, n2, n3 = self.n
+        k1, k2, k3 = self.stiffnesses
+        return n2 * k2, n1 * k1, n3 * k3, n2 * k3, n1 * k2
+
+    @property
+    def a(self) -> float:
+        return float(sum(self.p))
+
+    @property
+    def b(self) -> float:
+        p0, p1, p2, p3, p4 = self.p
+        return p0 * p1 + p0 * p2 + p2 * p4 + p3 * p1 + p3 * p4 + p2 * p1
+
+    @property
+    def t(self) -> float:
+        """The one shape parameter :math:`t = b/a^2 \\in (0, 1/3)`."""
+        return self.b / self.a**2
+
+    @property
+    def gain(self) -> float:
+        """:math:`N_{ob} = p_2p_0n_1`."""
+        p0, _, p2, _, _ = self.p
+        return p2 * p0 * self.n[0]
+
+    @property
+    def denominator(self) -> np.ndarray:
+        """:math:`D_{ob} = s^6 + as^4 + bs^2 + p_0p_1p_2` (highest power first)."""
+        p0, p1, p2, _, _ = self.p
+        return np.array([1.0, 0.0, self.a, 0.0, self.b, 0.0, p0 * p1 * p2])
+
+    @property
+    def numerator(self) -> np.ndarray:
+        return np.array([self.gain])
+
+    @classmethod
+    def from_p(cls, p: Sequence[float], n1: float) -> ThreeMassPlant:
+        """The plant with given :math:`p_0, \\dots, p_4` and :math:`n_1`, by eq. (3)."""
+        p0, p1, p2, p3, p4 = (float(v) for v in p)
+        if not all(math.isfinite(v) and v > 0 for v in (p0, p1, p2, p3, p4, n1)):
+            raise ValueError("p, n1: must be finite positive numbers")
+        k1, k2, k3 = p1 / n1, p4 / n1, p3 * p4 / (p0 * n1)
+        n2, n3 = p0 * n1 / p4, p2 * p0 * n1 / (p3 * p4)
+        return cls([1 / n1, 1 / n2, 1 / n3], [k1, k2, k3])
+
+    def closed_loop(self, controller_num: Sequence[float],
+                    controller_den: Sequence[float]) -> np.ndarray:
+        """:math:`f = D_{ob}D_c + N_{ob}N_c` for :math:`N_c = [b_3, b_2, b_1, b_0]`,
+        :math:`D_c = [1, c_2, c_1, c_0]` (the polynomial printed before (5)).
+        """
+        num = np.asarray(controller_num, dtype=float)
+        den = np.asarray(controller_den, dtype=float)
+        if num.shape != (4,) or den.shape != (4,):
+            raise ValueError("controller_num, controller_den: need 4 coefficients each "
+                             "(b3, b2, b1, b0) and (1, c2, c1, c0)")
+        if not (np.all(np.isfinite(num)) and np.all(np.isfinite(den))):
+            raise ValueError("controller_num, controller_den: coefficients must be finite")
+        if den[0] != 1.0:
+            raise ValueError("controller_den: must be monic (c3 = 1)")
+        return np.polyadd(np.polymul(self.denominator, den), self.gain * num)
+
+    def family(self) -> Any:
+        """The closed-loop polynomials as an affine family of the controller parameters
+        :math:`\\theta = (b_3, b_2, b_1, b_0, c_2, c_1, c_0)`
+        (:class:`rootstab_lib.abscissa.AffinePolynomialFamily`)."""
+        from rootstab_lib.abscissa import AffinePolynomialFamily
+
+        offset = self.closed_loop([0, 0, 0, 0], [1, 0, 0, 0])
+        cols = []
+        for k in range(4):
+            e = np.zeros(4)
+            e[k] = 1.0
+            cols.append(self.closed_loop(e, [1, 0, 0, 0]) - offset)
+        for k in range(1, 4):
+            e = np.zeros(4)
+            e[0] = 1.0
+            e[k] = 1.0
+            cols.append(self.closed_loop([0, 0, 0, 0], e) - offset)
+        return AffinePolynomialFamily(offset, np.column_stack(cols),
+                                      names=("b3", "b2", "b1", "b0", "c2", "c1", "c0"))
+
+
+def recover_controller(plant: ThreeMassPlant, f: Sequence[float]
+                       ) -> tuple[np.ndarray, np.ndarray]:
+    """The controller whose closed loop with ``plant`` is ``f``: formulas (5) of the paper.
+
+    ``f = [1, K8, ..., K0]``.  Returns ``(num, den)`` = ``([b3, b2, b1, b0], [1, c2, c1, c0])``.
+    Correct because the 9 coefficient equations are linear and triangular in
+    :math:`c_2, c_1, c_0, b_3, \\dots, b_0`; the two remaining equations are the links
+    (:func:`links_residual`), which ``f`` must satisfy for the controller to reproduce it.
+    """
+    f = np.asarray(f, dtype=float)
+    if f.shape != (10,) or not np.all(np.isfinite(f)):
+        raise ValueError("f: need 10 finite coefficients [1, K8, ..., K0]")
+    if f[0] != 1.0:
+        raise ValueError("f: must be monic")
+    K = f[::-1]  # K[m] is the coefficient of s^m
+    a, b = plant.a, plant.b
+    p0, p1, p2, _, _ = plant.p
+    P, N = p0 * p1 * p2, plant.gain
+    c2 = K[8]
+    c1 = -a + K[7]
+    c0 = -a * K[8] + K[6]
+    b3 = (-P + a * b - b * K[7] + K[3]) / N
+    b2 = (-K[8] * P + a * b * K[8] - b * K[6] + K[2]) / N
+    b1 = (a * P - K[7] * P + K[1]) / N
+    b0 = (a * K[8] * P - K[6] * P + K[0]) / N
+    return np.array([b3, b2, b1, b0]), np.array([1.0, c2, c1, c0])
+
+
+def links_residual(plant: ThreeMassPlant, f: Sequence[float]) -> tuple[float, float]:
+    """The two links of the paper, :math:`a^2-b-aK_7+K_5` and :math:`(a^2-b)K_8-aK_6+K_4`."""
+    K = np.asarray(f, dtype=float)[::-1]
+    a, b = plant.a, plant.b
+    return (a * a - b - a * K[7] + K[5], (a * a - b) * K[8] - a * K[6] + K[4])
+
+
