@@ -36,7 +36,7 @@ from rootstab_lib.regions import hurwitz_batch
 def grid(n: int, pl: Plant) -> tuple[np.ndarray, np.ndarray]:
     g3 = np.geomspace(1e-2, 1e2, n)
     G3, U = np.meshgrid(g3, np.linspace(0.005, 1.0, n))
-    R = U * 1.25 * slopes(pl, G3)["l8"]
+    R = U * 1.25 * slopes(pl, G3).l8
     return G3, R
 
 
@@ -83,8 +83,8 @@ def brute_force(pl: Plant, G3: np.ndarray, R: np.ndarray, Ks: np.ndarray,
 
 
 def analytic_on_grid(c: dict, Ks: np.ndarray) -> np.ndarray:
-    code = c["code"].ravel()
-    Km, Kp = c["K_minus"].ravel()[:, None], c["K_plus"].ravel()[:, None]
+    code = c.code.ravel()
+    Km, Kp = c.K_minus.ravel()[:, None], c.K_plus.ravel()[:, None]
     K = Ks[None, :]
     with np.errstate(invalid="ignore"):
         m = np.zeros((code.size, Ks.size), bool)
@@ -125,7 +125,7 @@ def main() -> None:
         e = c[key].ravel()
         ok = np.isfinite(e)
         near[ok] |= np.min(np.abs(np.log(Ks[None, :] / e[ok, None])), axis=1) < 1e-9
-    direct = int(np.sum(c["code"].ravel() == lab_b))
+    direct = int(np.sum(c.code.ravel() == lab_b))
     print(f"atlas {args.n} x {args.n} = {R.size} points; brute force: {Ks.size} values of K "
           f"in [1e-5, 1e5] per point ({R.size * Ks.size:.3g} Routh tests)")
     print(f"analytic (closed-form crossings, vectorised): {ta * 1e3:8.1f} ms")
@@ -145,7 +145,7 @@ def main() -> None:
     ref = [classify_by_rootlocus(pl, 1.0, float(R.ravel()[i]), float(G3.ravel()[i]))[0]
            for i in idx]
     tr = (time.perf_counter() - t0) / idx.size
-    agree = int(np.sum(np.array(ref) == c["code"].ravel()[idx]))
+    agree = int(np.sum(np.array(ref) == c.code.ravel()[idx]))
     print(f"generic root-locus route on {idx.size} random points: {agree}/{idx.size} identical "
           f"kinds; {tr * 1e3:.2f} ms/point (~{tr * R.size:.0f} s for the whole atlas, "
           f"{tr * R.size / ta:.0f}x the analytic time)")

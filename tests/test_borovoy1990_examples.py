@@ -56,10 +56,10 @@ def test_borovoy_errata_are_referenced_and_unique() -> None:
 # ------------------------------------------------------------------ §1
 def test_borovoy_section1_stationary_solution_needs_constant_velocity(checks: dict) -> None:
     d = M.derive_characteristic_equation()
-    st = {str(k): v for k, v in d["stationary"].items()}
-    V = d["symbols"]["V"]
+    st = {str(k): v for k, v in d.stationary.items()}
+    V = d.symbols["V"]
     assert st["e_0"] == 0
-    assert sp.simplify(st["u_0"] - d["sigma"] * V / d["beta"]) == 0
+    assert sp.simplify(st["u_0"] - d.sigma * V / d.beta) == 0
     # with x_* = const (V = 0) the stationary voltage is 0, not sigma x_*/beta
     assert st["u_0"].subs(V, 0) == 0
     assert checks["1-program"].verdict == "misprint" and checks["1-stationary"].verdict == \
@@ -67,7 +67,7 @@ def test_borovoy_section1_stationary_solution_needs_constant_velocity(checks: di
 
 
 def test_borovoy_eq1_7_characteristic_equation(checks: dict) -> None:
-    assert M.derive_characteristic_equation()["residual"] == 0
+    assert M.derive_characteristic_equation().residual == 0
     assert checks["1.7"].verdict == "verified"
 
 
@@ -108,11 +108,11 @@ def test_borovoy_eq3_2_crossing_equation_B_misprint(checks: dict) -> None:
     corrected B and not with the printed one."""
     pl = Plant(2, 1, 1, 1, 1)
     c = crossings(pl, 1.0, 2.05, 0.1)
-    K = float(c["K_minus"])
+    K = float(c.K_minus)
     r = np.roots(characteristic_coefficients(pl, 1.0, 2.05, 0.1, K))
     w2 = float(np.max(np.abs(r[np.argsort(np.abs(r.real))[:2]].imag))) ** 2
-    A, Bc, C = float(c["A"]), float(c["B"]), float(c["C"])
-    Bp = float(c["a2"] + c["a1"] * c["b2"] - c["a2"] * c["b1"] - c["b3"])
+    A, Bc, C = float(c.A), float(c.B), float(c.C)
+    Bp = float(c.a2 + c.a1 * c.b2 - c.a2 * c.b1 - c.b3)
     assert abs(A * w2**2 - Bc * w2 + C) < 1e-9 * (A * w2**2 + abs(Bc) * w2 + C)
     assert abs(A * w2**2 - Bp * w2 + C) > 1e-2 * (A * w2**2 + abs(Bp) * w2 + C)
     assert checks["3.2-B"].verdict == "misprint"
@@ -124,7 +124,7 @@ def test_borovoy_eq4_2_direction_of_crossing_numeric() -> None:
     g = (1.0, 2.05, 0.1)
     c = crossings(pl, *g)
     for key, sign in (("K_minus", +1), ("K_plus", -1)):
-        K = float(c[key])
+        K = float(getattr(c, key))
         before = count_rhp_roots(characteristic_coefficients(pl, *g, K * (1 - 1e-6)))
         after = count_rhp_roots(characteristic_coefficients(pl, *g, K * (1 + 1e-6)))
         assert after - before == 2 * sign
@@ -136,12 +136,12 @@ def test_borovoy_eq5_5_difference_of_crossings_slope_is_l8(checks: dict) -> None
         pl = PLANTS[int(rng.integers(len(PLANTS)))]
         g3 = float(rng.uniform(0.05, 5))
         s = slopes(pl, g3)
-        r = float(rng.uniform(float(s["l5"]) * 1.01, 2 * float(s["l8"])))
+        r = float(rng.uniform(float(s.l5) * 1.01, 2 * float(s.l8)))
         c = crossings(pl, 1.0, r, g3)
-        lhs = float(c["K_plus"] - c["K_minus"])
-        rhs = math.sqrt(float(c["D"])) * (r - float(s["l8"])) / (float(c["A"]) *
-                                                                (r - float(s["l2"])))
-        assert lhs == pytest.approx(rhs, rel=1e-7, abs=1e-9 * abs(float(c["K_plus"])))
+        lhs = float(c.K_plus - c.K_minus)
+        rhs = math.sqrt(float(c.D)) * (r - float(s.l8)) / (float(c.A) *
+                                                                (r - float(s.l2)))
+        assert lhs == pytest.approx(rhs, rel=1e-7, abs=1e-9 * abs(float(c.K_plus)))
     assert checks["5.5"].verdict == "verified" and checks["5.5-name"].verdict == "misprint"
 
 
@@ -181,23 +181,23 @@ def test_borovoy_section6_double_root_needs_l8_and_D_zero() -> None:
     for pl in PLANTS:
         g3 = np.geomspace(1e-3, 1e3, 200)
         s = slopes(pl, g3)
-        assert np.all(s["l8"] > s["l5"]) and np.all(s["l5"] > s["l4"])
-        D = crossings(pl, 1.0, s["l8"], g3)["D"]
+        assert np.all(s.l8 > s.l5) and np.all(s.l5 > s.l4)
+        D = crossings(pl, 1.0, s.l8, g3).D
         assert np.all(D > 0)
 
 
 # ------------------------------------------------------------------ §7
 def test_borovoy_section7_threshold_L2_misprint(checks: dict) -> None:
     pl = Plant(2, 1, 1, 1, 1)
-    L2 = thresholds(pl)["L2"]
+    L2 = thresholds(pl).L2
     assert L2 == Fraction(1, 3)
     J1, J2, sig, tau = sp.symbols("J1 J2 sigma tau")
     L2_printed = parse(B.FORMULAS["7-L2"], {"J1": J1, "J2": J2, "sigma": sig, "tau": tau})
     assert L2_printed.subs({J1: 2, J2: 1, sig: 1, tau: 1}) == sp.Rational(1, 4)
     s = slopes(pl, float(L2))
-    assert float(s["l1"]) == pytest.approx(float(s["l2"]), rel=1e-14)
+    assert float(s.l1) == pytest.approx(float(s.l2), rel=1e-14)
     s = slopes(pl, 0.25)
-    assert float(s["l1"]) > float(s["l2"])            # the printed L2 is not the crossing
+    assert float(s.l1) > float(s.l2)            # the printed L2 is not the crossing
     assert checks["7-L2"].verdict == "misprint"
 
 
@@ -209,9 +209,9 @@ def test_borovoy_eq7_5_ordering_of_thresholds() -> None:
         pl = Plant(J1, J1 * rng.uniform(0.05, 0.95), rng.uniform(0.01, 10), 1.0,
                    rng.uniform(0.1, 10))
         th = thresholds(pl)
-        if th["T"] > 0:
+        if th.T > 0:
             n += 1
-            assert 0 < th["L1"] < th["L2"] < th["L3"]
+            assert 0 < th.L1 < th.L2 < th.L3
     assert n > 20
 
 
@@ -234,23 +234,23 @@ def test_borovoy_section8_unstable_if_gamma1_or_gamma2_nonpositive() -> None:
 def test_borovoy_section9_stable_below_l5_unstable_above_l8(pl: Plant) -> None:
     for g3 in (0.01, 0.1, 1.0, 10.0):
         s = slopes(pl, g3)
-        r = np.linspace(1e-3, 0.999, 30) * float(s["l5"])
-        assert np.all(classify(pl, 1.0, r, g3)["code"] == 1)
-        r = np.linspace(1.0001, 5, 30) * float(s["l8"])
-        assert np.all(classify(pl, 1.0, r, g3)["code"] == 0)
+        r = np.linspace(1e-3, 0.999, 30) * float(s.l5)
+        assert np.all(classify(pl, 1.0, r, g3).code == 1)
+        r = np.linspace(1.0001, 5, 30) * float(s.l8)
+        assert np.all(classify(pl, 1.0, r, g3).code == 0)
 
 
 def test_borovoy_section9_case_l5_to_l2_two_intervals() -> None:
     """0 < gamma3 < L1, l5 < r < l2: stable for K in (0, K-) u (K+, inf), checked with exact
     Hurwitz at rational K inside and between the intervals."""
     for pl in PLANTS:
-        L1 = float(thresholds(pl)["L1"])
+        L1 = float(thresholds(pl).L1)
         plx = Plant(*(Fraction(float(getattr(pl, f))) for f in ("J1", "J2", "sigma", "beta",
                                                                   "tau")))
         for g3 in (0.2 * L1, 0.7 * L1):
             s = slopes(pl, g3)
             for u in (0.2, 0.8):
-                r = float(s["l5"]) + u * (float(s["l2"]) - float(s["l5"]))
+                r = float(s.l5) + u * (float(s.l2) - float(s.l5))
                 iv = stable_K_intervals(pl, 1.0, r, g3)
                 assert len(iv) == 2 and iv[0].lower == 0 and iv[1].upper == math.inf
                 Km, Kp = iv[0].upper, iv[1].lower
@@ -268,20 +268,20 @@ def test_borovoy_section9_case_gamma2_equals_l2_and_l2_to_l1() -> None:
     assert len(iv) == 1 and iv[0].lower == 0 and iv[0].upper.is_finite
     r = Fraction(19, 10)                               # between l2 = 1.65 and l1 = 2
     c = crossings(pl, 1.0, float(r), float(g3))
-    assert float(c["K_plus"]) < 0 < float(c["K_minus"])
+    assert float(c.K_plus) < 0 < float(c.K_minus)
     iv = stable_K_intervals(pl, 1, r, g3)
     assert len(iv) == 1 and iv[0].lower == 0
 
 
 def test_borovoy_section9_K_minus_positive_below_L1() -> None:
     for pl in PLANTS:
-        L1 = float(thresholds(pl)["L1"])
+        L1 = float(thresholds(pl).L1)
         g3 = np.linspace(0.02, 0.98, 20)[:, None] * L1
         s = slopes(pl, g3)
-        r = s["l5"] + np.linspace(0.01, 0.99, 30)[None, :] * (s["l8"] - s["l5"])
+        r = s.l5 + np.linspace(0.01, 0.99, 30)[None, :] * (s.l8 - s.l5)
         c = crossings(pl, 1.0, r, g3)
-        assert np.all(c["K_minus"] > 0)
-        assert np.all(c["z_minus"] < c["b2"])
+        assert np.all(c.K_minus > 0)
+        assert np.all(c.z_minus < c.b2)
 
 
 def test_borovoy_section9_band_beyond_the_paper() -> None:
@@ -290,7 +290,7 @@ def test_borovoy_section9_band_beyond_the_paper() -> None:
     pl = Plant(2, 1, 1, 1, 1)
     for g3 in (Fraction(1, 10), Fraction(1, 2), Fraction(3)):
         s = slopes(pl, float(g3))
-        r = Fraction(0.5 * (max(float(s["l1"]), float(s["l2"])) + float(s["l8"])))
+        r = Fraction(0.5 * (max(float(s.l1), float(s.l2)) + float(s.l8)))
         iv = stable_K_intervals(pl, 1, r, g3)
         assert len(iv) == 1 and 0 < iv[0].lower < iv[0].upper < sp.oo
         lo, hi = float(iv[0].lower), float(iv[0].upper)
@@ -303,17 +303,17 @@ def test_borovoy_atlas_thresholds_are_L1_L2_L3() -> None:
     for pl in PLANTS:
         th = thresholds(pl)
         rows = atlas_table(pl, 1e-4, 1e4)
-        cuts = [r["gamma3"][1] for r in rows[:-1]]
-        expect = [float(th["L1"]), float(th["L2"])] + ([float(th["L3"])] if th["T"] > 0
+        cuts = [r.gamma3[1] for r in rows[:-1]]
+        expect = [float(th.L1), float(th.L2)] + ([float(th.L3)] if th.T > 0
                                                         else [])
         # found by bisection on float kinds: near L1 (l5 -> l2) and L3 (l1 - l5 ~ (g3 - L3)^2)
         # a segment shrinks to zero width, so the cut is located to ~sqrt(eps) only
         assert cuts == pytest.approx(expect, rel=1e-6)
-        kinds = [[k for _, _, k in r["segments"]] for r in rows]
+        kinds = [[k for _, _, k in r.segments] for r in rows]
         assert kinds[0] == ["all", "two", "low", "band", "none"]
         assert kinds[1] == ["all", "all", "low", "band", "none"]
         assert kinds[2] == ["all", "all", "high", "band", "none"]
-        if th["T"] > 0:
+        if th.T > 0:
             assert kinds[3] == ["all", "two", "high", "band", "none"]
 
 
@@ -321,17 +321,17 @@ def test_borovoy_atlas_cells_against_rootlocus_exact() -> None:
     """One rational point in every cell of the atlas: analytic kind == RootLocus exact."""
     pl = Plant(2, 1, 1, 1, 1)
     for row in atlas_table(pl):
-        lo, hi = row["gamma3"]
+        lo, hi = row.gamma3
         g3 = Fraction(math.sqrt(lo * hi)).limit_denominator(1000)
-        s = {k: float(v) for k, v in slopes(pl, float(g3)).items()}
+        s = {k: float(v) for k, v in slopes(pl, float(g3)).as_dict().items()}
         s["0"], s["inf"] = 0.0, 3 * s["l8"]
-        for a, b, kind in row["segments"]:
+        for a, b, kind in row.segments:
             r = Fraction(0.5 * (s[a] + s[b])).limit_denominator(10**6)
             phi, psi = phi_psi(pl, 1, r, g3)
             ref = [i for i in RootLocus(phi, psi).stability_intervals() if i.upper > 0]
             got = stable_K_intervals(pl, 1, r, g3)
             assert len(got) == len(ref)
-            assert M.LABELS[int(classify(pl, 1.0, float(r), float(g3))["code"])] == kind
+            assert M.LABELS[int(classify(pl, 1.0, float(r), float(g3)).code)] == kind
 
 
 def test_borovoy_atlas_crossings_at_negative_K_between_L1_and_L3() -> None:
@@ -339,14 +339,14 @@ def test_borovoy_atlas_crossings_at_negative_K_between_L1_and_L3() -> None:
     are at K < 0 — stable for every K > 0 (a case the paper does not treat)."""
     for pl in PLANTS:
         th = thresholds(pl)
-        hi = float(th["L3"]) if th["T"] > 0 else 10 * float(th["L2"])
-        for g3 in np.geomspace(float(th["L1"]) * 1.01, hi * 0.99, 6):
+        hi = float(th.L3) if th.T > 0 else 10 * float(th.L2)
+        for g3 in np.geomspace(float(th.L1) * 1.01, hi * 0.99, 6):
             s = slopes(pl, g3)
-            lo, up = float(s["l5"]), float(min(s["l1"], s["l2"]))
+            lo, up = float(s.l5), float(min(s.l1, s.l2))
             r = lo + np.linspace(0.05, 0.95, 7) * (up - lo)
             c = crossings(pl, 1.0, r, g3)
-            assert np.all(c["D"] > 0) and np.all(c["z_minus"] > 0)
-            assert np.all(c["K_minus"] < 0) and np.all(c["K_plus"] < 0)
+            assert np.all(c.D > 0) and np.all(c.z_minus > 0)
+            assert np.all(c.K_minus < 0) and np.all(c.K_plus < 0)
 
 
 def test_borovoy_atlas_line_l5_exact_kinds() -> None:
@@ -354,7 +354,7 @@ def test_borovoy_atlas_line_l5_exact_kinds() -> None:
     stable for all K > 0 between L1 and L2 (the tangency is at K* < 0)."""
     pl = Plant(2, 1, 1, 1, 1)                      # L1 = 1/6, L2 = 1/3
     for g3, kinds in ((Fraction(1, 13), 2), (Fraction(4, 13), 1)):
-        l5 = Fraction(str(sp.nsimplify(float(slopes(pl, float(g3))["l5"]))))
+        l5 = Fraction(str(sp.nsimplify(float(slopes(pl, float(g3)).l5))))
         a1, a2, a3, b1, b2, b3 = M.ab_coefficients(pl, Fraction(1), l5, g3)
         A, Bq = a1 - b1, a3 + a1 * b2 - a2 * b1 - b3
         assert Bq * Bq == 4 * A * (a3 * b2 - a2 * b3)          # exactly D = 0
@@ -377,13 +377,13 @@ def test_borovoy_section4_roots_cross_at_most_twice(checks: dict) -> None:
     """
     pl = Plant(2, 1, 1, 1, 1)
     g3 = 0.1
-    s = {k: float(v) for k, v in slopes(pl, g3).items()}
+    s = {k: float(v) for k, v in slopes(pl, g3).as_dict().items()}
     Kpos = np.geomspace(1e-4, 1e4, 1500)
     for g2, n_cross in ((0.5 * s["l4"], 0), (s["l3"], 0), (-1.0, 1), (0.5 * (s["l5"] + s["l2"]),
                                                                    2)):
         g = (1.0, g2, g3)
         c = crossings(pl, *g)
-        A, Bc, C = float(c["A"]), float(c["B"]), float(c["C"])
+        A, Bc, C = float(c.A), float(c.B), float(c.C)
         z = np.roots([A, -Bc, C])
         zpos = [x.real for x in z if abs(x.imag) < 1e-12 and x.real > 0]
         assert len(zpos) == n_cross
@@ -399,7 +399,7 @@ def test_borovoy_sections2_to_5_slope_conditions_need_gamma1_positive(checks: di
     """For γ1 < 0 the slope conditions of §2, (3.4), (5.1) as printed are false."""
     pl = Plant(2, 1, 1, 1, 1)
     g3 = 0.1
-    s = {k: float(v) for k, v in slopes(pl, g3).items()}
+    s = {k: float(v) for k, v in slopes(pl, g3).as_dict().items()}
     # §2: on gamma2 = l1 gamma1 with gamma1 = -1 the roots of (2.1) are real (not imaginary)
     phi, _ = phi_psi(pl, -1.0, -s["l1"], g3)
     r = np.roots([float(x) for x in phi[:4]])
@@ -414,17 +414,17 @@ def test_borovoy_sections2_to_5_slope_conditions_need_gamma1_positive(checks: di
     # l4 gamma1 <= gamma2 <= l5 gamma1 is empty
     g1 = -1.0
     g2 = 0.5 * (s["l4"] + s["l5"]) * g1
-    assert float(crossings(pl, g1, g2, g3)["D"]) < 0
+    assert float(crossings(pl, g1, g2, g3).D) < 0
     assert not (s["l4"] * g1 <= g2 <= s["l5"] * g1)
-    assert float(crossings(pl, 1.0, -g2, g3)["D"]) < 0          # D is a quadratic form
+    assert float(crossings(pl, 1.0, -g2, g3).D) < 0          # D is a quadratic form
     # (5.1): at (gamma1, gamma2) = (-1, -3) printed (5.1) holds, but a2 = -1 < z+ = -0.127
     g1, g2 = -1.0, -3.0
     c = crossings(pl, g1, g2, g3)
     assert g2 < s["l1"] * g1 and g2 < s["l6"] * g1
-    assert float(c["D"]) > 0 and float(c["a2"]) < float(c["z_plus"])
+    assert float(c.D) > 0 and float(c.a2) < float(c.z_plus)
     # for gamma1 > 0 the printed (5.1) is right on a grid
     for rr in np.linspace(0.05, 4, 80):
         c = crossings(pl, 1.0, rr, g3)
-        if float(c["D"]) > 0:
-            assert (float(c["a2"]) > float(c["z_plus"])) == (rr < s["l1"] and rr < s["l6"])
+        if float(c.D) > 0:
+            assert (float(c.a2) > float(c.z_plus)) == (rr < s["l1"] and rr < s["l6"])
     assert checks["2-5-gamma1"].verdict == "misprint"

@@ -51,7 +51,7 @@ def test_fig3_frame_extremes_and_singular(g3: float) -> None:
     # K8 (K+ = K- on l8, eq. (5.5)) is the common rho of two critical points of RootLocus
     pl = Plant.dimensionless(0.5, 1.0)
     s = slopes(pl, g3)
-    phi, psi = phi_psi(pl, 1.0, float(s["l8"]), g3)
+    phi, psi = phi_psi(pl, 1.0, float(s.l8), g3)
     crit = [pt for pt in RootLocus(phi, psi, exact=False).critical_points() if pt.omega > 0]
     assert len(crit) == 2 and crit[0].omega != pytest.approx(crit[1].omega)
     for pt in crit:
@@ -64,9 +64,9 @@ def test_root_locus_frame_crossings_on_axis() -> None:
     p = ManipulatorParams(M=1, m=1, J=1, rho=1, theta=0, c1=1, c2=1, tau=1, k=1)
     # choose gains with a "two" stable set: gamma3 < L1, r between l5 and l2
     pl = p.plant()
-    g3 = float(thresholds(pl)["L1"]) / 2
+    g3 = float(thresholds(pl).L1) / 2
     s = slopes(pl, g3)
-    r = 0.5 * (s["l5"] + s["l2"])
+    r = 0.5 * (s.l5 + s.l2)
     g1 = 2.0
     k1, k2, k3 = M.gammas_to_gains(p, g1, r * g1, g3)
     fr = ch2.root_locus_frame(p, k1, k2, k3)
@@ -87,7 +87,7 @@ def test_root_locus_frame_singular_gains() -> None:
     for g3 in (0.02, 0.1, 3.0):
         s = slopes(pl, g3)
         for key in ("l1", "l2", "l5", "l8"):
-            k1, k2, k3 = M.gammas_to_gains(p, 1.0, float(s[key]), g3)
+            k1, k2, k3 = M.gammas_to_gains(p, 1.0, float(getattr(s, key)), g3)
             fr = safe_compute(ch2.root_locus_frame, params=p, kappa1=k1, kappa2=k2, kappa3=k3)
             assert fr.traces and not fr.message.startswith("⚠")
     fr = ch2.root_locus_frame(p, -1.0, 0.5, 0.1)            # kappa1 < 0: gamma2 < 0, unstable

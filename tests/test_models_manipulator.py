@@ -115,11 +115,11 @@ def test_gamma_validation() -> None:
 # ------------------------------------------------------------------ the model
 def test_symbolic_derivation_equals_eq_1_7() -> None:
     d = M.derive_characteristic_equation()
-    assert d["residual"] == 0
-    lam = d["symbols"]["lambda"]
+    assert d.residual == 0
+    lam = d.symbols["lambda"]
     # the leading coefficient of the determinant is m tau J2, and Phi5 has the factor lambda^2
-    assert sp.simplify(d["leading"] - d["symbols"]["m"] * d["symbols"]["tau"] * d["J2"]) == 0
-    assert sp.simplify(d["Phi5"] / lam**2).is_polynomial(lam)
+    assert sp.simplify(d.leading - d.symbols["m"] * d.symbols["tau"] * d.J2) == 0
+    assert sp.simplify(d.Phi5 / lam**2).is_polynomial(lam)
 
 
 def test_state_matrix_charpoly_equals_eq_1_7_numerically() -> None:
@@ -163,23 +163,23 @@ def test_slopes_are_the_loci_they_name() -> None:
         pl = _rand_plant(rng)
         g3 = float(rng.uniform(0.01, 10))
         s = slopes(pl, g3)
-        c = {k: crossings(pl, 1.0, float(s[k]), g3) for k in s}
-        sc = max(abs(float(c["l5"]["B"])) ** 2, 1e-300)
-        assert abs(float(c["l3"]["B"])) < 1e-9 * abs(float(c["l5"]["B"]))       # B = 0
-        assert abs(float(c["l4"]["D"])) < 1e-8 * sc and abs(float(c["l5"]["D"])) < 1e-8 * sc
+        c = {k: crossings(pl, 1.0, float(v), g3) for k, v in s.as_dict().items()}
+        sc = max(abs(float(c["l5"].B)) ** 2, 1e-300)
+        assert abs(float(c["l3"].B)) < 1e-9 * abs(float(c["l5"].B))       # B = 0
+        assert abs(float(c["l4"].D)) < 1e-8 * sc and abs(float(c["l5"].D)) < 1e-8 * sc
         x = c["l1"]
-        assert float(x["a3"]) == pytest.approx(float(x["a1"] * x["a2"]), rel=1e-12)
+        assert float(x.a3) == pytest.approx(float(x.a1 * x.a2), rel=1e-12)
         x = c["l2"]
-        assert float(x["b3"]) == pytest.approx(float(x["b1"] * x["b2"]), rel=1e-12)
+        assert float(x.b3) == pytest.approx(float(x.b1 * x.b2), rel=1e-12)
         x = c["l6"]
-        assert float(2 * x["A"] * x["a2"]) == pytest.approx(float(x["B"]), rel=1e-9)
+        assert float(2 * x.A * x.a2) == pytest.approx(float(x.B), rel=1e-9)
         x = c["l7"]
-        assert float(2 * x["A"] * x["b2"]) == pytest.approx(float(x["B"]), rel=1e-9)
+        assert float(2 * x.A * x.b2) == pytest.approx(float(x.B), rel=1e-9)
         x = c["l8"]
-        assert float(x["b3"]) == pytest.approx(float(x["a1"] * x["b2"]), rel=1e-12)
+        assert float(x.b3) == pytest.approx(float(x.a1 * x.b2), rel=1e-12)
         # (3.5), (7.1), (7.3), §8: 0 < l4 < l3 < l5 <= min(l1, l2), l8 > max(l1, l2)
-        assert 0 < s["l4"] < s["l3"] < s["l5"] <= min(s["l1"], s["l2"]) * (1 + 1e-12)
-        assert s["l8"] > max(s["l1"], s["l2"])
+        assert 0 < s.l4 < s.l3 < s.l5 <= min(s.l1, s.l2) * (1 + 1e-12)
+        assert s.l8 > max(s.l1, s.l2)
 
 
 def test_thresholds_are_where_slopes_meet() -> None:
@@ -188,20 +188,20 @@ def test_thresholds_are_where_slopes_meet() -> None:
     for _ in range(40):
         pl = _rand_plant(rng)
         th = thresholds(pl)
-        s1 = slopes(pl, th["L1"])
-        assert s1["l2"] == pytest.approx(s1["l5"], rel=1e-9)
-        assert s1["l7"] == pytest.approx(s1["l5"], rel=1e-9)
-        s2 = slopes(pl, th["L2"])
-        assert s2["l1"] == pytest.approx(s2["l2"], rel=1e-12)
-        assert th["L0"] < 0 < th["L1"] < th["L2"]
-        if th["T"] > 0:
+        s1 = slopes(pl, th.L1)
+        assert s1.l2 == pytest.approx(s1.l5, rel=1e-9)
+        assert s1.l7 == pytest.approx(s1.l5, rel=1e-9)
+        s2 = slopes(pl, th.L2)
+        assert s2.l1 == pytest.approx(s2.l2, rel=1e-12)
+        assert th.L0 < 0 < th.L1 < th.L2
+        if th.T > 0:
             n_T += 1
-            s3 = slopes(pl, th["L3"])
-            assert s3["l1"] == pytest.approx(s3["l5"], rel=1e-7)
-            assert s3["l1"] == pytest.approx(s3["l6"], rel=1e-9)
-            assert th["L2"] < th["L3"]
+            s3 = slopes(pl, th.L3)
+            assert s3.l1 == pytest.approx(s3.l5, rel=1e-7)
+            assert s3.l1 == pytest.approx(s3.l6, rel=1e-9)
+            assert th.L2 < th.L3
         else:
-            assert th["L3"] == math.inf
+            assert th.L3 == math.inf
     assert 0 < n_T < 40      # both signs of T were exercised
 
 
@@ -231,16 +231,16 @@ def _check_points(pl: Plant, triples: list[tuple], rng: np.random.Generator) -> 
     c = classify(plf, g1, g2, g3)
     n = bad = 0
     for i, tr in enumerate(triples):
-        lab = LABELS[int(c["code"][i])]
-        ends = [float(v) for v in (c["K_minus"][i], c["K_plus"][i]) if np.isfinite(v)]
+        lab = LABELS[int(c.code[i])]
+        ends = [float(v) for v in (c.K_minus[i], c.K_plus[i]) if np.isfinite(v)]
         Ks = [float(10 ** rng.uniform(-3, 3)) * max(ends + [1.0])]
         for e in ends:
             Ks += [e * (1 - 1e-4), e * (1 + 1e-4)]
-        ivs = {"none": [], "all": [(0, math.inf)], "low": [(0, c["K_minus"][i])],
-               "all_but_point": [(0, c["K_minus"][i]), (c["K_minus"][i], math.inf)],
-               "two": [(0, c["K_minus"][i]), (c["K_plus"][i], math.inf)],
-               "high": [(c["K_plus"][i], math.inf)],
-               "band": [(c["K_plus"][i], c["K_minus"][i])]}[lab]
+        ivs = {"none": [], "all": [(0, math.inf)], "low": [(0, c.K_minus[i])],
+               "all_but_point": [(0, c.K_minus[i]), (c.K_minus[i], math.inf)],
+               "two": [(0, c.K_minus[i]), (c.K_plus[i], math.inf)],
+               "high": [(c.K_plus[i], math.inf)],
+               "band": [(c.K_plus[i], c.K_minus[i])]}[lab]
         pred = [any(lo < K < hi for lo, hi in ivs) for K in Ks]
         ex = _exact_hurwitz_mask(pl, tr, Ks)
         n += len(Ks)
@@ -254,7 +254,7 @@ def _triples(pl: Plant, rng: np.random.Generator, count: int) -> list[tuple]:
         g3 = _rand_rational(rng, 0.01, 6.0)
         s = slopes(Plant(*(float(getattr(pl, f)) for f in ("J1", "J2", "sigma", "beta",
                                                            "tau"))), float(g3))
-        top = 1.3 * float(s["l8"])
+        top = 1.3 * float(s.l8)
         g1 = _rand_rational(rng, 0.05, 3.0)
         if rng.random() < 0.1:                 # some points with gamma1 <= 0 or gamma2 <= 0
             g1 = -g1 if rng.random() < 0.5 else g1
@@ -296,7 +296,7 @@ def test_exact_path_matches_rootlocus_exact_intervals() -> None:
     pl = Plant(2, 1, 1, 1, 1)
     pts = []
     for g3 in (Fraction(1, 10), Fraction(1, 4), Fraction(1, 2), Fraction(2), Fraction(5)):
-        sl = {k: sp.nsimplify(float(v)) for k, v in slopes(pl, float(g3)).items()}
+        sl = {k: sp.nsimplify(float(v)) for k, v in slopes(pl, float(g3)).as_dict().items()}
         for key in ("l1", "l2", "l6", "l7", "l8"):
             r = Fraction(str(sl[key])) if sl[key].is_Rational else None
             if r is not None:
@@ -322,9 +322,9 @@ def test_exact_tangency_on_l5_is_a_removed_point() -> None:
     pl = Plant(2, 1, 1, 1, 1)
     g3 = Fraction(1, 13)
     sl = slopes(pl, float(g3))
-    l5 = Fraction(str(sp.nsimplify(float(sl["l5"]))))
+    l5 = Fraction(str(sp.nsimplify(float(sl.l5))))
     c = crossings(pl, 1.0, float(l5), float(g3))
-    assert abs(float(c["D"])) < 1e-12
+    assert abs(float(c.D)) < 1e-12
     iv = stable_K_intervals(pl, 1, l5, g3)
     assert len(iv) == 2 and iv[0].lower == 0 and iv[1].upper == sp.oo
     Kstar = iv[0].upper
@@ -342,7 +342,7 @@ def test_classification_matches_brute_force_eigenvalue_scan() -> None:
     pl = Plant.dimensionless(0.5, 1.0)
     g3 = np.geomspace(0.02, 20, 25)
     G3, R = np.meshgrid(g3, np.linspace(0.02, 1.0, 25))
-    R = R * 1.3 * slopes(pl, G3)["l8"]
+    R = R * 1.3 * slopes(pl, G3).l8
     c = classify(pl, np.ones_like(R), R, G3)
     Ks = np.geomspace(1e-3, 1e3, 200)
     a1, a2, a3, b1, b2, b3 = M.ab_coefficients(pl, np.ones(R.size), R.ravel(), G3.ravel())
@@ -355,8 +355,8 @@ def test_classification_matches_brute_force_eigenvalue_scan() -> None:
     C[..., 5] = Ks * b3[:, None]
     from rootstab_lib.regions import rhp_count_batch
     stable = (rhp_count_batch(C.reshape(-1, 6)) == 0).reshape(R.size, Ks.size)
-    code = c["code"].ravel()
-    Km, Kp = c["K_minus"].ravel(), c["K_plus"].ravel()
+    code = c.code.ravel()
+    Km, Kp = c.K_minus.ravel(), c.K_plus.ravel()
     bad = 0
     for i in range(R.size):
         lab = LABELS[int(code[i])]

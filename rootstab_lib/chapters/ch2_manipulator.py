@@ -90,7 +90,7 @@ def stability_map_frame(gamma3: float, j2_over_j1: float = 0.5,
     if not gamma3 > 0:
         raise ValueError("gamma3: must be > 0 (condition (1.3))")
     pl = Plant.dimensionless(float(j2_over_j1), float(sigma_tau_over_j1))
-    sl = {k: float(v) for k, v in slopes(pl, gamma3).items()}
+    sl = {k: float(v) for k, v in slopes(pl, gamma3).as_dict().items()}
     rmax = ratio_max or 1.3 * max(sl["l8"], sl["l6"], sl["l5"], 1e-9)
     traces: list[dict[str, Any]] = []
     kinds: list[str] = []
@@ -170,14 +170,14 @@ def fig3_frame(gamma3: float, j2_over_j1: float = 0.5, sigma_tau_over_j1: float 
     if not isinstance(normalised, bool):
         raise TypeError("normalised: must be a bool")
     pl = Plant.dimensionless(float(j2_over_j1), float(sigma_tau_over_j1))
-    sl = {k: float(v) for k, v in slopes(pl, gamma3).items()}
-    K8 = float(crossings(pl, gamma1, sl["l8"] * gamma1, gamma3)["K_plus"])
+    sl = {k: float(v) for k, v in slopes(pl, gamma3).as_dict().items()}
+    K8 = float(crossings(pl, gamma1, sl["l8"] * gamma1, gamma3).K_plus)
     g2max = 1.25 * max(sl["l8"], sl["l1"], sl["l2"]) * gamma1
     g2 = np.linspace(1e-6, g2max, n)
     c = crossings(pl, gamma1, g2, gamma3)
-    ok = (c["D"] > 0) & (c["B"] > 0)
-    Kp = np.where(ok, c["K_plus"], np.nan)
-    Km = np.where(ok, c["K_minus"], np.nan)
+    ok = (c.D > 0) & (c.B > 0)
+    Kp = np.where(ok, c.K_plus, np.nan)
+    Km = np.where(ok, c.K_minus, np.nan)
     xs, ys = (1.0 / (sl["l8"] * gamma1), 1.0 / K8) if normalised else (1.0, 1.0)
     top = 3.0 / ys
     yp, ym = Kp.copy(), Km.copy()
@@ -248,7 +248,7 @@ def root_locus_frame(params: ManipulatorParams, kappa1: float, kappa2: float, ka
     phi, psi = phi_psi(pl, float(g1), float(g2), float(g3))
     iv = stable_K_intervals(pl, float(g1), float(g2), float(g3))
     c = classify(pl, float(g1), float(g2), float(g3))
-    ends = [float(v) for v in (c["K_minus"], c["K_plus"]) if np.isfinite(v)]
+    ends = [float(v) for v in (c.K_minus, c.K_plus) if np.isfinite(v)]
     Kmax = K_max or 3 * max(ends + [float(np.max(np.abs(phi))) ** 0.5, 1.0])
     Ks = np.concatenate([[0.0], np.geomspace(Kmax * 1e-6, Kmax, n)])
     br = RootLocus(phi, psi, exact=False).branches(Ks)
@@ -259,7 +259,7 @@ def root_locus_frame(params: ManipulatorParams, kappa1: float, kappa2: float, ka
     zr = np.roots(psi)
     traces.append(markers(zr.real, zr.imag, name="limit points (roots of Ψ3)",
                           marker={"symbol": "circle-open", "size": 9}))
-    for lab, Kk in (("K₋", c["K_minus"]), ("K₊", c["K_plus"])):
+    for lab, Kk in (("K₋", c.K_minus), ("K₊", c.K_plus)):
         if np.isfinite(Kk):
             rts = np.roots(characteristic_coefficients(pl, float(g1), float(g2), float(g3),
                                                        float(Kk)))

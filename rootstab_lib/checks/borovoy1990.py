@@ -106,18 +106,18 @@ def _check_all() -> dict[str, tuple[str, str]]:  # noqa: C901  (one check per fo
 
     # §1 ----------------------------------------------------------------------------------
     der = derive_characteristic_equation()
-    st = der["stationary"]
-    sy = der["symbols"]
+    st = der.stationary
+    sy = der.symbols
     e0 = [v for k, v in st.items() if str(k) == "e_0"][0]
     u0 = [v for k, v in st.items() if str(k) == "u_0"][0]
-    u_ok = _zero(u0 - der["sigma"] * sy["V"] / der["beta"]) and e0 == 0
+    u_ok = _zero(u0 - der.sigma * sy["V"] / der.beta) and e0 == 0
     out["1-program"] = (M if u_ok else V,
                         "a stationary solution x = Vt + x0 exists for every constant V = ẋ*; "
                         "with x* = const it has u = 0")
     out["1-stationary"] = (M if u_ok else V, f"solve(): u0 = {sp.simplify(u0)}, e0 = {e0}")
-    out["1.6"] = (V if _zero(der["J1"] - der["J2"] - sy["rho"] ** 2 * sy["m"]) else M,
+    out["1.6"] = (V if _zero(der.J1 - der.J2 - sy["rho"] ** 2 * sy["m"]) else M,
                   "J1 − J2 = ρ²m > 0")
-    out["1.7"] = (V if der["residual"] == 0 else M,
+    out["1.7"] = (V if der.residual == 0 else M,
                   "det of the deviation system / (mτJ2) − (1.7) = 0")
     # §2 ----------------------------------------------------------------------------------
     h1 = a1 * a2 - a3

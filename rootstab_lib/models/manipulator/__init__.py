@@ -62,20 +62,28 @@ from __future__ import annotations
 from fractions import Fraction  # noqa: F401  (the examples above use it)
 
 from rootstab_lib.models.manipulator.atlas import (
+    AtlasRow,
+    AtlasSegment,
+    RayKind,
     atlas_table,
     ray_kinds,
 )
 from rootstab_lib.models.manipulator.crossings import (
     LABEL_TEXT,
     LABELS,
+    Classification,
+    Crossings,
     classify,
     classify_by_rootlocus,
     crossings,
     stable_K_intervals,
 )
 from rootstab_lib.models.manipulator.equation import (
+    ABCoefficients,
+    CharacteristicDerivation,
     ab_coefficients,
     characteristic_coefficients,
+    characteristic_coefficients_batch,
     check_gammas,
     derive_characteristic_equation,
     phi_psi,
@@ -92,24 +100,40 @@ from rootstab_lib.models.manipulator.params import (
     gammas_to_gains,
     nu_from_K,
 )
+from rootstab_lib.models.manipulator.scans import (
+    ClassificationCheck,
+    check_classification_eig,
+    check_classification_exact,
+    rhp_count_changes,
+)
 from rootstab_lib.models.manipulator.slopes import (
+    Slopes,
+    Thresholds,
     slopes,
     thresholds,
 )
 
 __all__ = [
+    "RayKind",
+    "AtlasSegment",
+    "AtlasRow",
     "ray_kinds",
     "atlas_table",
+    "Crossings",
+    "Classification",
     "LABELS",
     "LABEL_TEXT",
     "crossings",
     "classify",
     "classify_by_rootlocus",
     "stable_K_intervals",
+    "ABCoefficients",
     "ab_coefficients",
     "check_gammas",
+    "characteristic_coefficients_batch",
     "phi_psi",
     "characteristic_coefficients",
+    "CharacteristicDerivation",
     "derive_characteristic_equation",
     "state_matrix",
     "time_response",
@@ -119,6 +143,12 @@ __all__ = [
     "gammas_to_gains",
     "K_from_nu",
     "nu_from_K",
+    "ClassificationCheck",
+    "check_classification_exact",
+    "check_classification_eig",
+    "rhp_count_changes",
+    "Slopes",
+    "Thresholds",
     "slopes",
     "thresholds",
 ]

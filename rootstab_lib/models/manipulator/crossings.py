@@ -4,7 +4,8 @@
 from __future__ import annotations
 
 import math
-from dataclasses import fields
+import numbers
+from dataclasses import dataclass, fields
 from fractions import Fraction
 from typing import Any
 
@@ -16,6 +17,8 @@ from rootstab_lib.models.manipulator.params import Plant, _all_exact, _plant
 from rootstab_lib.rootlocus import StabilityInterval
 
 __all__ = [
+    "Crossings",
+    "Classification",
     "LABELS",
     "LABEL_TEXT",
     "crossings",
@@ -24,6 +27,174 @@ __all__ = [
     "classify_by_rootlocus",
 ]
 
+
+
+@dataclass(frozen=True)
+class Crossings:
+    r"""The quantities of §§3–5 of Borovoy 1990 returned by :func:`crossings` (float arrays).
+
+    Attributes
+    ----------
+    a1, a2, a3, b1, b2, b3 : ndarray
+        The coefficients of eq. (1.8).
+    A, B, C, D : ndarray
+        The coefficients of the crossing equation (3.2) :math:`Az^2 - Bz + C = 0` (corrected
+        B) and its discriminant :math:`D = B^2 - 4AC`.
+    z_plus, z_minus : ndarray
+        Its roots :math:`z_\pm = \omega^2` (NaN where D < 0).
+    K_plus, K_minus : ndarray
+        :math:`K_\pm = z_\pm(a_2 - z_\pm)/(b_2 - z_\pm)` (second equation of (3.1)).
+
+    Examples
+    --------
+    >>> c = crossings(Plant(2, 1, 1, 1, 1), 1.0, 2.75, 1.0)
+    >>> round(float(c.A), 4), round(float(c.K_minus), 4)
+    (0.5, -8.3508)
+    """
+
+    a1: Any
+    a2: Any
+    a3: Any
+    b1: Any
+    b2: Any
+    b3: Any
+    A: Any
+    B: Any
+    C: Any
+    D: Any
+    z_plus: Any
+    z_minus: Any
+    K_plus: Any
+    K_minus: Any
+
+
+@dataclass(frozen=True)
+class Classification:
+    r"""The kind of stable set of K > 0 at each point, returned by :func:`classify`.
+
+    Attributes
+    ----------
+    code : ndarray of int8
+        Index into :data:`LABELS`.
+    K_minus, K_plus : ndarray
+        The endpoints :math:`K_-` (loss of stability, eq. (4.2)) and :math:`K_+` (regain); NaN
+        when the kind does not use them.  For ``"all_but_point"`` ``K_minus`` is the tangency.
+    N0 : ndarray
+        Number of right-half-plane roots for small K > 0 (0 or 2, §2).
+    D, B : ndarray
+        Discriminant and middle coefficient of (3.2).
+
+    Examples
+    --------
+    >>> c = classify(Plant(2, 1, 1, 1, 1), 1.0, 2.75, 1.0)
+    >>> LABELS[int(c.code)], round(float(c.K_plus), 4)
+    ('high', 1.9758)
+    """
+
+    code: Any
+    K_minus: Any
+    K_plus: Any
+    N0: Any
+    D: Any
+    B: Any
+
+    def _expand(self, K: Any) -> tuple[np.ndarray, ...]:
+        try:
+            Ka = np.asarray(K, dtype=float)
+        except (TypeError, ValueError) as exc:
+            raise TypeError(f"K: must be real numbers, got {type(K).__name__}") from exc
+        if np.any(np.isnan(Ka)):
+            raise ValueError("K: must not be NaN")
+        shape = np.shape(self.code) + (1,) * Ka.ndim
+        return (Ka, np.reshape(self.code, shape), np.reshape(self.K_minus, shape),
+                np.reshape(self.K_plus, shape))
+
+    def contains(self, K: Any) -> np.ndarray:
+        r"""Whether each K lies in the stable set of each point (vectorised, float).
+
+        The stable sets are the open intervals of the kinds of :data:`LABEL_TEXT`:
+        ``none`` ∅, ``all`` (0, ∞), ``all_but_point`` K ≠ K*, ``low`` (0, K₋),
+        ``two`` (0, K₋) ∪ (K₊, ∞), ``high`` (K₊, ∞), ``band`` (K₊, K₋).
+
+        Parameters
+        ----------
+        K : float or array_like
+            Values of :math:`K = \nu J_1/(mJ_2)` (eq. (1.8)); K ≤ 0 is never stable here.
+
+        Returns
+        -------
+        ndarray of bool
+            Shape ``code.shape + np.shape(K)``: entry ``[i, j]`` says whether (1.7) is Hurwitz
+            at point i for ``K[j]`` by this classification.
+
+        Raises
+        ------
+        TypeError
+            If ``K`` is not numeric.
+        ValueError
+            If ``K`` contains NaN.
+
+        Examples
+        --------
+        >>> c = classify(Plant(2, 1, 1, 1, 1), [1.0, 1.0], [0.5, 2.75], 1.0)
+        >>> c.contains([1.0, 3.0]).tolist()
+        [[True, True], [False, True]]
+        """
+        Ka, code, Km, Kp = self._expand(K)
+        with np.errstate(invalid="ignore"):
+            kinds = {
+                "none": np.zeros(np.broadcast(code, Ka).shape, bool),
+                "all": np.ones(np.broadcast(code, Ka).shape, bool),
+                "all_but_point": Ka != Km,
+                "low": Ka < Km,
+                "two": (Ka < Km) | (Ka > Kp),
+                "high": Ka > Kp,
+                "band": (Kp < Ka) & (Ka < Km),
+            }
+            out = np.zeros(np.broadcast(code, Ka).shape, bool)
+            for i, lab in enumerate(LABELS):
+                out |= (code == i) & kinds[lab]
+            return out & (Ka > 0)
+
+    def near_endpoint(self, K: Any, rtol: float = 1e-3) -> np.ndarray:
+        """Whether each K is within relative distance ``rtol`` of a finite K₋ or K₊.
+
+        Parameters
+        ----------
+        K : float or array_like
+            Values of K.
+        rtol : float
+            Relative distance, > 0.
+
+        Returns
+        -------
+        ndarray of bool
+            Shape ``code.shape + np.shape(K)``.
+
+        Raises
+        ------
+        TypeError
+            If ``K`` or ``rtol`` is not numeric.
+        ValueError
+            If ``K`` contains NaN or ``rtol`` is not finite and > 0.
+
+        Examples
+        --------
+        >>> c = classify(Plant(2, 1, 1, 1, 1), 1.0, 2.75, 1.0)
+        >>> K = float(c.K_plus)
+        >>> c.near_endpoint([K * 1.0001, 2 * K]).tolist()
+        [True, False]
+        """
+        if isinstance(rtol, bool) or not isinstance(rtol, numbers.Real):
+            raise TypeError(f"rtol: must be a real number, got {type(rtol).__name__}")
+        if not (math.isfinite(rtol) and rtol > 0):
+            raise ValueError(f"rtol: must be finite and > 0, got {rtol!r}")
+        Ka, code, Km, Kp = self._expand(K)
+        out = np.zeros(np.broadcast(code, Ka).shape, bool)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            for e in (Km, Kp):
+                out |= np.isfinite(e) & (np.abs(Ka / e - 1) < rtol)
+        return out
 
 
 # --------------------------------------------------------------------------------------------
@@ -43,7 +214,7 @@ LABEL_TEXT = {
 }
 
 
-def crossings(params: Any, gamma1: Any, gamma2: Any, gamma3: Any) -> dict[str, np.ndarray]:
+def crossings(params: Any, gamma1: Any, gamma2: Any, gamma3: Any) -> Crossings:
     r"""The quantities of §§3–5 (float, vectorised over the gammas).
 
     :math:`A, B, C` of eq. (3.2) (corrected B), :math:`D = B^2 - 4AC`, the roots
@@ -51,7 +222,7 @@ def crossings(params: Any, gamma1: Any, gamma2: Any, gamma3: Any) -> dict[str, n
     :math:`K_\mp = z_\mp(a_2 - z_\mp)/(b_2 - z_\mp)` (NaN where :math:`D < 0`).
 
     >>> c = crossings(Plant(2, 1, 1, 1, 1), 1.0, 2.75, 1.0)
-    >>> round(float(c["z_minus"]), 4), round(float(c["K_plus"]), 4)
+    >>> round(float(c.z_minus), 4), round(float(c.K_plus), 4)
     (0.5298, 1.9758)
     """
     pl = _plant(params)
@@ -69,11 +240,10 @@ def crossings(params: Any, gamma1: Any, gamma2: Any, gamma3: Any) -> dict[str, n
         zm = np.where(B >= 0, 2 * C / qq, qq / (2 * A))
         Kp = zp * (a2 - zp) / (b2 - zp)
         Km = zm * (a2 - zm) / (b2 - zm)
-    return {"a1": a1, "a2": a2, "a3": a3, "b1": b1, "b2": b2, "b3": b3, "A": A, "B": B, "C": C,
-            "D": D, "z_plus": zp, "z_minus": zm, "K_plus": Kp, "K_minus": Km}
+    return Crossings(a1, a2, a3, b1, b2, b3, A, B, C, D, zp, zm, Kp, Km)
 
 
-def classify(params: Any, gamma1: Any, gamma2: Any, gamma3: Any) -> dict[str, np.ndarray]:
+def classify(params: Any, gamma1: Any, gamma2: Any, gamma3: Any) -> Classification:
     r"""Vectorised analytic classification of the stable set of K > 0 (float).
 
     For each point returns ``code`` (index into :data:`LABELS`) and the endpoints ``K_minus``,
@@ -97,7 +267,7 @@ def classify(params: Any, gamma1: Any, gamma2: Any, gamma3: Any) -> dict[str, np
     (``RootLocus.stability_intervals``).
 
     >>> c = classify(Plant(2, 1, 1, 1, 1), [1.0, 1.0, 1.0], [0.5, 2.75, 5.0], 1.0)
-    >>> [LABELS[i] for i in c["code"]]
+    >>> [LABELS[i] for i in c.code]
     ['all', 'high', 'none']
     """
     pl = _plant(params)
@@ -109,13 +279,13 @@ def classify(params: Any, gamma1: Any, gamma2: Any, gamma3: Any) -> dict[str, np
         raise ValueError("gamma3: must be > 0 (condition (1.3))")
     c = crossings(pl, g1, g2, g3)
     ok = (g1 > 0) & (g2 > 0)
-    N0 = np.where(c["a3"] > c["a1"] * c["a2"], 2, 0)
-    cross = (c["D"] > 0) & (c["B"] > 0)
+    N0 = np.where(c.a3 > c.a1 * c.a2, 2, 0)
+    cross = (c.D > 0) & (c.B > 0)
     with np.errstate(invalid="ignore", divide="ignore"):
-        vr = cross & np.isfinite(c["K_minus"]) & (c["K_minus"] > 0)
-        vl = cross & np.isfinite(c["K_plus"]) & (c["K_plus"] > 0)
-        tang = (c["D"] == 0) & (c["B"] > 0)
-        Kt = np.where(tang, c["z_plus"] * (c["a2"] - c["z_plus"]) / (c["b2"] - c["z_plus"]),
+        vr = cross & np.isfinite(c.K_minus) & (c.K_minus > 0)
+        vl = cross & np.isfinite(c.K_plus) & (c.K_plus > 0)
+        tang = (c.D == 0) & (c.B > 0)
+        Kt = np.where(tang, c.z_plus * (c.a2 - c.z_plus) / (c.b2 - c.z_plus),
                       np.nan)
     code = np.zeros(g1.shape, dtype=np.int8)
     n0 = ok & (N0 == 0)
@@ -124,13 +294,13 @@ def classify(params: Any, gamma1: Any, gamma2: Any, gamma3: Any) -> dict[str, np
     code[n0 & ~vr & ~vl & tang & (Kt > 0) & np.isfinite(Kt)] = LABELS.index("all_but_point")
     code[n0 & vr & ~vl] = LABELS.index("low")
     with np.errstate(invalid="ignore"):
-        code[n0 & vr & vl & (c["K_minus"] <= c["K_plus"])] = LABELS.index("two")
+        code[n0 & vr & vl & (c.K_minus <= c.K_plus)] = LABELS.index("two")
         code[n2 & vl & ~vr] = LABELS.index("high")
-        code[n2 & vl & vr & (c["K_plus"] < c["K_minus"])] = LABELS.index("band")
+        code[n2 & vl & vr & (c.K_plus < c.K_minus)] = LABELS.index("band")
     with np.errstate(invalid="ignore"):
-        bad = n0 & ((vl & ~vr) | (vl & vr & (c["K_minus"] > c["K_plus"])))
-    Km = np.where(vr, c["K_minus"], np.where(code == 2, Kt, np.nan))
-    Kp = np.where(vl, c["K_plus"], np.nan)
+        bad = n0 & ((vl & ~vr) | (vl & vr & (c.K_minus > c.K_plus)))
+    Km = np.where(vr, c.K_minus, np.where(code == 2, Kt, np.nan))
+    Kp = np.where(vl, c.K_plus, np.nan)
     # Inconsistent bookkeeping (it would mean a negative RHP count) happens only within
     # rounding of a boundary line; such points are decided by the root-locus route.
     for i in np.ndindex(bad.shape):
@@ -138,7 +308,7 @@ def classify(params: Any, gamma1: Any, gamma2: Any, gamma3: Any) -> dict[str, np
             continue
         code[i], Km[i], Kp[i] = classify_by_rootlocus(pl, float(g1[i]), float(g2[i]),
                                                        float(g3[i]))
-    return {"code": code, "K_minus": Km, "K_plus": Kp, "N0": N0, **{k: c[k] for k in ("D", "B")}}
+    return Classification(code, Km, Kp, N0, c.D, c.B)
 
 
 def classify_by_rootlocus(pl: Plant, g1: float, g2: float, g3: float
@@ -294,8 +464,8 @@ def stable_K_intervals(params: Any, gamma1: float, gamma2: float, gamma3: float
         return []
     if not exact:
         c = classify(pl, float(gamma1), float(gamma2), float(gamma3))
-        lab = LABELS[int(c["code"])]
-        Km, Kp = float(c["K_minus"]), float(c["K_plus"])
+        lab = LABELS[int(c.code)]
+        Km, Kp = float(c.K_minus), float(c.K_plus)
         iv = {"none": [], "all": [(0.0, math.inf)], "all_but_point": [(0.0, Km), (Km, math.inf)],
               "low": [(0.0, Km)], "two": [(0.0, Km), (Kp, math.inf)], "high": [(Kp, math.inf)],
               "band": [(Kp, Km)]}[lab]

@@ -5,17 +5,27 @@ from __future__ import annotations
 
 import math
 import numbers
+from dataclasses import dataclass
 from fractions import Fraction
 from functools import lru_cache
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 import sympy as sp
 
-from rootstab_lib.models.manipulator.params import Plant, _all_exact, _check_real, _plant
+from rootstab_lib.models.manipulator.params import (
+    ManipulatorParams,
+    Plant,
+    _all_exact,
+    _check_real,
+    _plant,
+)
 
 __all__ = [
+    "ABCoefficients",
+    "CharacteristicDerivation",
     "ab_coefficients",
+    "characteristic_coefficients_batch",
     "check_gammas",
     "phi_psi",
     "characteristic_coefficients",
@@ -23,45 +33,204 @@ __all__ = [
 ]
 
 
+class ABCoefficients(NamedTuple):
+    r"""The coefficients :math:`a_1, a_2, a_3, b_1, b_2, b_3` of eq. (1.8) of Borovoy 1990.
+
+    A NamedTuple: ``a1, a2, a3, b1, b2, b3 = ab_coefficients(...)`` unpacks it.
+
+    Attributes
+    ----------
+    a1, a2, a3 : Fraction or ndarray
+        :math:`\Phi_5 = \lambda^5 + a_1\lambda^4 + a_2\lambda^3 + a_3\lambda^2`.
+    b1, b2, b3 : Fraction or ndarray
+        :math:`\Psi_3 = \lambda^3 + b_1\lambda^2 + b_2\lambda + b_3`.
+    """
+
+    a1: Any
+    a2: Any
+    a3: Any
+    b1: Any
+    b2: Any
+    b3: Any
+
 
 # --------------------------------------------------------------------------------------------
 # characteristic polynomial
 # --------------------------------------------------------------------------------------------
-def ab_coefficients(pl: Plant, g1: Any, g2: Any, g3: Any) -> tuple[Any, ...]:
-    """a1, a2, a3, b1, b2, b3 of (1.8) (exact Fractions for exact input; numpy otherwise)."""
+def ab_coefficients(params: ManipulatorParams | Plant, gamma1: Any, gamma2: Any,
+                    gamma3: Any) -> ABCoefficients:
+    r"""The coefficients :math:`a_1, \dots, b_3` of eq. (1.8) (vectorised over the gammas).
+
+    :math:`a_1 = \sigma/J_2 + 1/\tau`, :math:`a_2 = \beta\gamma_1/(J_2\tau)`,
+    :math:`a_3 = \beta\gamma_2/(J_2\tau)`, :math:`b_1 = \sigma/J_1 + 1/\tau`,
+    :math:`b_2 = \beta\gamma_1/(J_1\tau)`, :math:`b_3 = \beta\gamma_2/(J_1\tau(1+\gamma_3))`.
+
+    Parameters
+    ----------
+    params : ManipulatorParams or Plant
+        The plant.
+    gamma1, gamma2, gamma3 : real or array_like
+        The parameters of eq. (1.5) (broadcast together).  If the plant and the three gammas are
+        all ints/Fractions the result is exact (Fractions).
+
+    Returns
+    -------
+    ABCoefficients
+        ``(a1, a2, a3, b1, b2, b3)``: Fractions (exact input) or float arrays.
+
+    Raises
+    ------
+    TypeError
+        If ``params`` is not a plant.
+    ValueError
+        If a gamma is not finite or ``gamma3 == -1`` (b3 undefined).
+
+    Examples
+    --------
+    >>> ab = ab_coefficients(Plant(2, 1, 1, 1, 1), 1, 1, 1)
+    >>> [str(v) for v in ab]
+    ['2', '1', '1', '3/2', '1/2', '1/4']
+    >>> ab_coefficients(Plant(2, 1, 1, 1, 1), [1.0, 2.0], 1.0, 1.0).b2.tolist()
+    [0.5, 1.0]
+    """
+    pl = _plant(params)
+    g1, g2, g3 = gamma1, gamma2, gamma3
     if _all_exact(pl.J1, pl.J2, pl.sigma, pl.beta, pl.tau, g1, g2, g3):
         J1, J2, s, b, t = (Fraction(v) for v in (pl.J1, pl.J2, pl.sigma, pl.beta, pl.tau))
         g1, g2, g3 = Fraction(g1), Fraction(g2), Fraction(g3)
+        if g3 == -1:
+            raise ValueError("gamma3: must differ from -1 (b3 of (1.8) is undefined)")
     else:
         J1, J2, s, b, t = (float(v) for v in (pl.J1, pl.J2, pl.sigma, pl.beta, pl.tau))
-        g1, g2, g3 = (np.asarray(g, dtype=float) for g in (g1, g2, g3))
+        arrs = []
+        for name, g in (("gamma1", g1), ("gamma2", g2), ("gamma3", g3)):
+            try:
+                a = np.asarray(g, dtype=float)
+            except (TypeError, ValueError) as exc:
+                raise TypeError(f"{name}: must be real numbers, got {type(g).__name__}") from exc
+            if not np.all(np.isfinite(a)):
+                raise ValueError(f"{name}: must be finite")
+            arrs.append(a)
+        g1, g2, g3 = arrs
+        if np.any(g3 == -1):
+            raise ValueError("gamma3: must differ from -1 (b3 of (1.8) is undefined)")
     a1 = s / J2 + 1 / t
     a2 = b * g1 / (J2 * t)
     a3 = b * g2 / (J2 * t)
     b1 = s / J1 + 1 / t
     b2 = b * g1 / (J1 * t)
     b3 = b * g2 / (J1 * t * (1 + g3))
-    return a1, a2, a3, b1, b2, b3
+    return ABCoefficients(a1, a2, a3, b1, b2, b3)
 
 
-def check_gammas(g1: Any, g2: Any, g3: Any) -> None:
-    for n, v in (("gamma1", g1), ("gamma2", g2), ("gamma3", g3)):
+def check_gammas(gamma1: Any, gamma2: Any, gamma3: Any) -> None:
+    r"""Validate scalar gammas of eq. (1.5): real, finite, and :math:`\gamma_3 > 0` (1.3).
+
+    Parameters
+    ----------
+    gamma1, gamma2, gamma3 : real
+        The parameters of eq. (1.5).
+
+    Raises
+    ------
+    TypeError
+        If one is not a real number (bool included).
+    ValueError
+        If one is not finite, or ``gamma3 <= 0`` (condition (1.3): :math:`\kappa_3 > 0`).
+
+    Examples
+    --------
+    >>> check_gammas(1, 2.0, Fraction(1, 10))
+    >>> check_gammas(1, 2, 0)
+    Traceback (most recent call last):
+    ...
+    ValueError: gamma3: must be > 0 (gamma3 = kappa3 > 0, condition (1.3)), got 0
+    """
+    for n, v in (("gamma1", gamma1), ("gamma2", gamma2), ("gamma3", gamma3)):
         if isinstance(v, bool) or not isinstance(v, numbers.Real):
             raise TypeError(f"{n}: must be a real number, got {type(v).__name__}")
         if isinstance(v, float) and not math.isfinite(v):
             raise ValueError(f"{n}: must be finite, got {v!r}")
-    if not g3 > 0:
-        raise ValueError(f"gamma3: must be > 0 (gamma3 = kappa3 > 0, condition (1.3)), got {g3!r}")
+    if not gamma3 > 0:
+        raise ValueError(f"gamma3: must be > 0 (gamma3 = kappa3 > 0, condition (1.3)), "
+                         f"got {gamma3!r}")
 
 
-def phi_psi(params: Any, gamma1: float, gamma2: float, gamma3: float
+def characteristic_coefficients_batch(params: ManipulatorParams | Plant, gamma1: Any,
+                                      gamma2: Any, gamma3: Any, K: Any) -> np.ndarray:
+    r"""Coefficients of :math:`\Phi_5 + K\Psi_3` (eq. (1.7)) for arrays of points (float).
+
+    The vectorised form of :func:`characteristic_coefficients`:
+    ``[1, a1, a2 + K, a3 + K b1, K b2, K b3]`` (the constant :math:`\lambda^0` coefficient of
+    (1.7) is :math:`Kb_3`; the factor :math:`\lambda^2` of :math:`\Phi_5` is absorbed).
+
+    Parameters
+    ----------
+    params : ManipulatorParams or Plant
+        The plant.
+    gamma1, gamma2, gamma3, K : array_like
+        Broadcast together to a shape ``S``.
+
+    Returns
+    -------
+    ndarray, shape ``S + (6,)``
+        Highest power first, float.
+
+    Raises
+    ------
+    TypeError
+        If ``params`` is not a plant or an argument is not numeric.
+    ValueError
+        If an argument is not finite.
+
+    Examples
+    --------
+    >>> c = characteristic_coefficients_batch(Plant(2, 1, 1, 1, 1), 1.0, 1.0, 1.0, [4.0, 0.0])
+    >>> c.tolist()
+    [[1.0, 2.0, 5.0, 7.0, 2.0, 1.0], [1.0, 2.0, 1.0, 1.0, 0.0, 0.0]]
+    """
+    try:
+        Ka = np.asarray(K, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"K: must be real numbers, got {type(K).__name__}") from exc
+    if not np.all(np.isfinite(Ka)):
+        raise ValueError("K: must be finite")
+    a1, a2, a3, b1, b2, b3 = ab_coefficients(params, gamma1, gamma2, gamma3)
+    a2, a3, b2, b3, Ka = np.broadcast_arrays(a2, a3, b2, b3, Ka)
+    out = np.empty(Ka.shape + (6,))
+    out[..., 0], out[..., 1] = 1.0, a1
+    out[..., 2], out[..., 3] = a2 + Ka, a3 + Ka * b1
+    out[..., 4], out[..., 5] = Ka * b2, Ka * b3
+    return out
+
+
+def phi_psi(params: ManipulatorParams | Plant, gamma1: float, gamma2: float, gamma3: float
             ) -> tuple[list[Any], list[Any]]:
     r"""Coefficients of :math:`\Phi_5` and :math:`\Psi_3` of eq. (1.8), highest power first.
 
-    Returns ``([1, a1, a2, a3, 0, 0], [1, b1, b2, b3])``; exact Fractions if every input is
-    exact.  The two trailing zeros of :math:`\Phi_5` are its factor :math:`\lambda^2`: at
-    :math:`\nu = 0` the end effector is a free mass.
+    Parameters
+    ----------
+    params : ManipulatorParams or Plant
+        The plant.
+    gamma1, gamma2, gamma3 : real
+        The parameters of eq. (1.5), ``gamma3 > 0``.
 
+    Returns
+    -------
+    phi, psi : list
+        ``[1, a1, a2, a3, 0, 0]`` and ``[1, b1, b2, b3]``; exact Fractions if every input is
+        exact.  The two trailing zeros of :math:`\Phi_5` are its factor :math:`\lambda^2`: at
+        :math:`\nu = 0` the end effector is a free mass.
+
+    Raises
+    ------
+    TypeError
+        If ``params`` is not a plant or a gamma is not a real number.
+    ValueError
+        If a gamma is not finite or ``gamma3 <= 0``.
+
+    Examples
+    --------
     >>> phi, psi = phi_psi(Plant(2, 1, 1, 1, 1), 1, 1, 1)
     >>> [str(c) for c in phi], [str(c) for c in psi]
     (['1', '2', '1', '1', '0', '0'], ['1', '3/2', '1/2', '1/4'])
@@ -73,10 +242,33 @@ def phi_psi(params: Any, gamma1: float, gamma2: float, gamma3: float
     return [1, conv(a1), conv(a2), conv(a3), 0, 0], [1, conv(b1), conv(b2), conv(b3)]
 
 
-def characteristic_coefficients(params: Any, gamma1: float, gamma2: float, gamma3: float,
-                                K: float) -> list[Any]:
+def characteristic_coefficients(params: ManipulatorParams | Plant, gamma1: float,
+                                gamma2: float, gamma3: float, K: float) -> list[Any]:
     r"""Coefficients of :math:`\Phi_5 + K\Psi_3` (eq. (1.7)), highest power first.
 
+    Parameters
+    ----------
+    params : ManipulatorParams or Plant
+        The plant.
+    gamma1, gamma2, gamma3 : real
+        The parameters of eq. (1.5), ``gamma3 > 0``.
+    K : real
+        :math:`K = \nu J_1/(mJ_2)` (eq. (1.8)), 1/s²; any real value (K < 0 is allowed, for
+        the locus of the whole real line).
+
+    Returns
+    -------
+    list
+        Six coefficients, exact if every input is exact
+        (:func:`characteristic_coefficients_batch` is the vectorised float form).
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`phi_psi`, and for a non-real or non-finite ``K``.
+
+    Examples
+    --------
     >>> characteristic_coefficients(Plant(2, 1, 1, 1, 1), 1, 1, 1, 4)
     [1, Fraction(2, 1), Fraction(5, 1), Fraction(7, 1), Fraction(2, 1), Fraction(1, 1)]
     """
@@ -85,8 +277,53 @@ def characteristic_coefficients(params: Any, gamma1: float, gamma2: float, gamma
     return [phi[0], phi[1]] + [phi[i + 2] + K * psi[i] for i in range(4)]
 
 
+@dataclass(frozen=True)
+class CharacteristicDerivation:
+    r"""The steps of :func:`derive_characteristic_equation` (sympy objects).
+
+    Attributes
+    ----------
+    symbols : dict of str to sympy.Symbol
+        The symbols by name: ``t M m J rho theta c1 c2 tau k nu kappa1 kappa2 kappa3 lambda V
+        varepsilon_*``.
+    F : sympy.Expr
+        The gear force solved from the motor equation of (1.1).
+    rod : sympy.Eq
+        ``0 = rho^2 (rod equation)`` with F eliminated.
+    stationary : dict
+        The stationary motion ``{e_0, u_0, delta}``.
+    matrix, det, leading, charpoly : sympy objects
+        The Laplace-domain matrix of the deviations, its determinant, the leading coefficient
+        and the monic characteristic polynomial.
+    paper, residual : sympy.Expr
+        (1.7) written with (1.4), (1.5), (1.8), and ``charpoly - paper`` (zero).
+    K, Phi5, Psi3 : sympy.Expr
+        :math:`K = \nu J_1/(mJ_2)`, :math:`\Phi_5`, :math:`\Psi_3` of (1.8).
+    J1, J2, sigma, beta : sympy.Expr
+        The reduced constants of (1.4) and :math:`\beta = \rho c_1`.
+    """
+
+    symbols: dict[str, Any]
+    F: Any
+    rod: Any
+    stationary: dict[Any, Any]
+    matrix: Any
+    det: Any
+    leading: Any
+    charpoly: Any
+    paper: Any
+    residual: Any
+    K: Any
+    Phi5: Any
+    Psi3: Any
+    J1: Any
+    J2: Any
+    sigma: Any
+    beta: Any
+
+
 @lru_cache(maxsize=1)
-def derive_characteristic_equation() -> dict[str, Any]:
+def derive_characteristic_equation() -> CharacteristicDerivation:
     r"""The sympy derivation of (1.7)–(1.8) from the equations of motion (1.1) and law (1.2).
 
     Steps (each returned, for display):
@@ -103,20 +340,21 @@ def derive_characteristic_equation() -> dict[str, Any]:
        coefficient :math:`m\tau J_2` is ``charpoly``;
     4. ``residual`` = ``charpoly`` minus (1.7) written with (1.4), (1.5), (1.8) — it is 0.
 
-    The result is cached (sympy objects are immutable; do not modify the dict).
+    The result is cached (sympy objects are immutable; do not modify ``symbols``).  Why it is
+    correct: every step is an exact sympy identity from (1.1)–(1.2); nothing of (1.7) is
+    assumed, it is compared at the end (``residual``).
 
     Returns
     -------
-    dict
-        sympy objects: ``symbols``, ``F``, ``rod``, ``stationary``, ``matrix``, ``det``,
-        ``leading``, ``charpoly``, ``paper``, ``residual``, ``K``, ``Phi5``, ``Psi3``.
+    CharacteristicDerivation
+        The sympy objects of every step.
 
     Examples
     --------
     >>> d = derive_characteristic_equation()
-    >>> d["residual"]
+    >>> d.residual
     0
-    >>> sp.factor(d["Phi5"].subs(d["symbols"]["lambda"], 0))
+    >>> sp.factor(d.Phi5.subs(d.symbols["lambda"], 0))
     0
     """
     t = sp.Symbol("t", real=True)
@@ -165,13 +403,13 @@ def derive_characteristic_equation() -> dict[str, Any]:
     Psi3 = lam**3 + b1 * lam**2 + b2 * lam + b3
     paper = Phi5 + K * Psi3
     residual = sp.simplify(charpoly - sp.expand(paper))
-    return {
-        "symbols": {"t": t, "M": M, "m": m, "J": J, "rho": rho, "theta": th, "c1": c1, "c2": c2,
+    return CharacteristicDerivation(
+        symbols={"t": t, "M": M, "m": m, "J": J, "rho": rho, "theta": th, "c1": c1, "c2": c2,
                     "tau": tau, "k": k, "nu": nu, "kappa1": k1, "kappa2": k2, "kappa3": k3,
                     "lambda": lam, "V": V, "varepsilon_*": es},
-        "F": Fsol, "rod": sp.Eq(0, rod), "stationary": stat, "matrix": mat, "det": det,
-        "leading": lead, "charpoly": charpoly, "paper": paper, "residual": residual, "K": K,
-        "Phi5": Phi5, "Psi3": Psi3, "J1": J1, "J2": J2, "sigma": sigma, "beta": beta,
-    }
+        F=Fsol, rod=sp.Eq(0, rod), stationary=stat, matrix=mat, det=det,
+        leading=lead, charpoly=charpoly, paper=paper, residual=residual, K=K,
+        Phi5=Phi5, Psi3=Psi3, J1=J1, J2=J2, sigma=sigma, beta=beta,
+    )
 
 

@@ -5,6 +5,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import asdict, dataclass
 from fractions import Fraction
 from typing import Any
 
@@ -13,16 +14,78 @@ import numpy as np
 from rootstab_lib.models.manipulator.params import ManipulatorParams, Plant, _plant
 
 __all__ = [
+    "Slopes",
+    "Thresholds",
     "slopes",
     "thresholds",
 ]
+
+
+@dataclass(frozen=True)
+class Slopes:
+    r"""The slopes :math:`l_1, \dots, l_8` of :func:`slopes` (1/s; arrays shaped like ``gamma3``).
+
+    Attributes
+    ----------
+    l1, l2, l3, l4, l5, l6, l7, l8 : float or ndarray
+        The slopes of the lines :math:`\gamma_2 = l_i\gamma_1` (see :func:`slopes` for the
+        equation each one comes from).
+
+    Examples
+    --------
+    >>> s = slopes(Plant(2, 1, 1, 1, 1), 1.0)
+    >>> float(s.l8), sorted(s.as_dict())[:2]
+    (4.0, ['l1', 'l2'])
+    """
+
+    l1: Any
+    l2: Any
+    l3: Any
+    l4: Any
+    l5: Any
+    l6: Any
+    l7: Any
+    l8: Any
+
+    def as_dict(self) -> dict[str, Any]:
+        """The slopes as a ``{"l1": ..., ..., "l8": ...}`` dict (a new dict; for tables)."""
+        return asdict(self)
+
+
+@dataclass(frozen=True)
+class Thresholds:
+    r"""The thresholds of :func:`thresholds` (§7 of Borovoy 1990).
+
+    Attributes
+    ----------
+    L0, L1, L2, L3 : Fraction or float
+        Thresholds of :math:`\gamma_3`; ``L3`` is ``inf`` when :math:`T \le 0`.
+    T : Fraction or float
+        :math:`T = 1/\tau + (2 - J_1/J_2)\sigma/J_2`, 1/s.
+
+    Examples
+    --------
+    >>> th = thresholds(Plant(2, 1, 1, 1, 1))
+    >>> str(th.L1), list(th.as_dict())
+    ('1/6', ['L0', 'L1', 'L2', 'L3', 'T'])
+    """
+
+    L0: Any
+    L1: Any
+    L2: Any
+    L3: Any
+    T: Any
+
+    def as_dict(self) -> dict[str, Any]:
+        """The thresholds as a ``{"L0": ..., "L1": ..., "L2": ..., "L3": ..., "T": ...}`` dict."""
+        return asdict(self)
 
 
 
 # --------------------------------------------------------------------------------------------
 # slopes l1..l8 and thresholds L0..L3
 # --------------------------------------------------------------------------------------------
-def slopes(params: ManipulatorParams | Plant, gamma3: Any) -> dict[str, Any]:
+def slopes(params: ManipulatorParams | Plant, gamma3: Any) -> Slopes:
     r"""The slopes :math:`l_1, \dots, l_8` of the boundary lines :math:`\gamma_2 = l_i\gamma_1`.
 
     With :math:`E = J_1 - J_2 + J_1\gamma_3`, :math:`d = J_1 - J_2` (Borovoy 1990):
@@ -40,7 +103,7 @@ def slopes(params: ManipulatorParams | Plant, gamma3: Any) -> dict[str, Any]:
     Vectorised over ``gamma3``; units 1/s.  ``gamma3`` must be > 0.
 
     >>> s = slopes(Plant(2, 1, 1, 1, 1), 1.0)
-    >>> [round(float(s[f"l{i}"]), 4) for i in range(1, 9)]
+    >>> [round(float(v), 4) for v in s.as_dict().values()]
     [2.0, 3.0, 0.6667, 0.2222, 2.0, 2.0, 1.3333, 4.0]
     """
     pl = _plant(params)
@@ -52,19 +115,19 @@ def slopes(params: ManipulatorParams | Plant, gamma3: Any) -> dict[str, Any]:
     E = d + J1 * g3
     D1 = s * g3 * (s * g3 + E / t)
     q = np.sqrt(D1)
-    return {
-        "l1": np.broadcast_to(s / J2 + 1 / t, g3.shape) * 1.0,
-        "l2": (1 + g3) * (s / J1 + 1 / t),
-        "l3": (1 + g3) * d / (E * t),
-        "l4": (1 + g3) * d * (E / t + 2 * s * g3 - 2 * q) / E**2,
-        "l5": (1 + g3) * d * (E / t + 2 * s * g3 + 2 * q) / E**2,
-        "l6": (1 + g3) * d * (2 * s / J2 + 1 / t) / E,
-        "l7": (1 + g3) * d * (2 * s / J1 + 1 / t) / E,
-        "l8": (1 + g3) * (s / J2 + 1 / t),
-    }
+    return Slopes(
+        l1=np.broadcast_to(s / J2 + 1 / t, g3.shape) * 1.0,
+        l2=(1 + g3) * (s / J1 + 1 / t),
+        l3=(1 + g3) * d / (E * t),
+        l4=(1 + g3) * d * (E / t + 2 * s * g3 - 2 * q) / E**2,
+        l5=(1 + g3) * d * (E / t + 2 * s * g3 + 2 * q) / E**2,
+        l6=(1 + g3) * d * (2 * s / J2 + 1 / t) / E,
+        l7=(1 + g3) * d * (2 * s / J1 + 1 / t) / E,
+        l8=(1 + g3) * (s / J2 + 1 / t),
+    )
 
 
-def thresholds(params: ManipulatorParams | Plant) -> dict[str, Any]:
+def thresholds(params: ManipulatorParams | Plant) -> Thresholds:
     r"""The thresholds :math:`L_0, \dots, L_3` of :math:`\gamma_3` and the number :math:`T` (§7).
 
     * :math:`L_0 = -(1 - J_2/J_1)` and :math:`L_1 = (1 - J_2/J_1)/(1 + J_1/(\sigma\tau))`:
@@ -76,7 +139,7 @@ def thresholds(params: ManipulatorParams | Plant) -> dict[str, Any]:
 
     Exact (Fractions) for an exact plant.
 
-    >>> {k: str(v) for k, v in thresholds(Plant(2, 1, 1, 1, 1)).items()}
+    >>> {k: str(v) for k, v in thresholds(Plant(2, 1, 1, 1, 1)).as_dict().items()}
     {'L0': '-1/2', 'L1': '1/6', 'L2': '1/3', 'L3': '1', 'T': '1'}
     """
     pl = _plant(params)
@@ -87,6 +150,6 @@ def thresholds(params: ManipulatorParams | Plant) -> dict[str, Any]:
     L2 = (J1 / J2 - 1) / (1 + J1 / (s * t))
     T = 1 / t + (2 - J1 / J2) * s / J2
     L3 = (1 - J2 / J1) * J1 * s / (J2**2 * T) if T > 0 else math.inf
-    return {"L0": L0, "L1": L1, "L2": L2, "L3": L3, "T": T}
+    return Thresholds(L0, L1, L2, L3, T)
 
 
