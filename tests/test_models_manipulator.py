@@ -207,7 +207,7 @@ def test_thresholds_are_where_slopes_meet() -> None:
 
 def test_thresholds_exact() -> None:
     th = thresholds(Plant(2, 1, 1, 1, 1))
-    assert th == {"L0": Fraction(-1, 2), "L1": Fraction(1, 6), "L2": Fraction(1, 3),
+    assert th.as_dict() == {"L0": Fraction(-1, 2), "L1": Fraction(1, 6), "L2": Fraction(1, 3),
                   "L3": Fraction(1), "T": Fraction(1)}
 
 
