@@ -54,7 +54,7 @@ def test_oval_curves_fig2_fig3() -> None:
         assert cur.O and cur.g2 and cur.h1 and cur.g1
         fns = tm.oval_functions()
         pts = np.vstack(cur.O)
-        vals = np.asarray(fns["O"](pts[:, 0], pts[:, 1], t))
+        vals = np.asarray(fns.O(pts[:, 0], pts[:, 1], t))
         assert np.max(np.abs(vals)) < 1e-2  # linear interpolation on a 240×240 grid
     with pytest.raises(ValueError, match="X_max"):
         ch4.oval_curves(0.1, X_max=-1)
@@ -70,7 +70,7 @@ def test_optimum_agrees_with_a_brute_force_scan_of_the_oval(t: float) -> None:
     fns = tm.oval_functions()
     pts = np.vstack(cur.O)
     Xp, qp = pts[:, 0], pts[:, 1]
-    ok = (qp > Xp) & (np.asarray(fns["h1"](Xp, qp, t)) > 0) & (
-        np.asarray(fns["g2"](Xp, qp, t)) <= 0)
+    ok = (qp > Xp) & (np.asarray(fns.h1(Xp, qp, t)) > 0) & (
+        np.asarray(fns.g2(Xp, qp, t)) <= 0)
     assert ok.any()
     assert abs(Xp[ok].max() - o.X) < 2e-4

@@ -35,7 +35,7 @@ def der() -> dict:
 
 def _formula(name: str, **extra: sp.Symbol) -> sp.Expr:
     d = tm.quadruple_pair_derivation()
-    _, x, q, z, t, X = d["symbols"]
+    _, x, q, z, t, X = d.symbols
     loc = {"x": x, "q": q, "z": z, "t": t, "X": X, **extra}
     return parse(FORMULAS[name], loc)
 
@@ -45,86 +45,85 @@ def _formula(name: str, **extra: sp.Symbol) -> sp.Expr:
 
 def test_koryukin_plant_transfer_function_eq_1_to_3() -> None:
     sym = tm.symbolic_plant()
-    s = sym["s"]
-    P = sym["p"]
-    sub = sym["p_of_mk"]
+    s = sym.s
+    P = sym.p
+    sub = sym.p_of_mk
     a_p = parse(FORMULAS["plant_a"], {f"p{i}": P[i] for i in range(5)})
     b_p = parse(FORMULAS["plant_b"], {f"p{i}": P[i] for i in range(5)})
-    n1 = 1 / sym["masses"][0]
+    n1 = 1 / sym.masses[0]
     D_printed = s**6 + a_p * s**4 + b_p * s**2 + P[0] * P[2] * P[1]
     G_printed = (P[2] * P[0] * n1 / D_printed).subs(sub)
-    assert sp.simplify(sym["G13"] - G_printed) == 0
-    assert sp.expand(sym["D"] - D_printed.subs(sub)) == 0
+    assert sp.simplify(sym.G13 - G_printed) == 0
+    assert sp.expand(sym.D - D_printed.subs(sub)) == 0
 
 
 def test_koryukin_remark1_swapping_masses_keeps_transfer_function() -> None:
     sym = tm.symbolic_plant()
-    assert sp.simplify(sym["G13"] - sym["G31"]) == 0
+    assert sp.simplify(sym.G13 - sym.G31) == 0
 
 
 def test_koryukin_plant_is_u1_to_x3_not_x2() -> None:
     """Erratum 'conclusion-second-mass': x2/u1 is not the paper's plant."""
     sym = tm.symbolic_plant()
-    s = sym["s"]
-    num12 = sp.Poly(sp.numer(sp.together(sym["G12"])), s)
-    num13 = sp.Poly(sp.numer(sp.together(sym["G13"])), s)
+    s = sym.s
+    num12 = sp.Poly(sp.numer(sp.together(sym.G12)), s)
+    num13 = sp.Poly(sp.numer(sp.together(sym.G13)), s)
     assert num12.degree() == 2 and num13.degree() == 0
 
 
 def test_koryukin_closed_loop_polynomial_and_formulas_5() -> None:
     sym = tm.symbolic_plant()
-    loc = {str(v): v for v in (*sym["p"], *sym["b_coeffs"], *sym["c_coeffs"], *sym["K_sym"],
-                               sym["a_sym"], sym["b_sym"], sym["n1"], sym["s"])}
-    loc.update(a=sym["a_sym"], b=sym["b_sym"])
+    loc = {str(v): v for v in (*sym.p, *sym.b_coeffs, *sym.c_coeffs, *sym.K_sym,
+                               sym.a_sym, sym.b_sym, sym.n1, sym.s)}
+    loc.update(a=sym.a_sym, b=sym.b_sym)
     f_printed = parse(FORMULAS["eq5_f"], loc)
-    assert sp.expand(f_printed - sym["f"]) == 0
+    assert sp.expand(f_printed - sym.f) == 0
     for name in ("b0", "b1", "b2", "b3", "c0", "c1", "c2"):
         var = loc[name]
-        assert sp.simplify(sym["controller"][var] - parse(FORMULAS[f"eq5_{name}"], loc)) == 0, \
+        assert sp.simplify(sym.controller[var] - parse(FORMULAS[f"eq5_{name}"], loc)) == 0, \
             name
     links = [parse(FORMULAS["link1"], loc), parse(FORMULAS["link2"], loc)]
-    for mine, printed in zip(sym["links"], links, strict=True):
+    for mine, printed in zip(sym.links, links, strict=True):
         assert sp.simplify(mine + printed) == 0 or sp.simplify(mine - printed) == 0
 
 
 def test_koryukin_feedback_sign_is_negative() -> None:
     """f = D_ob D_c + N_ob N_c is the numerator of 1 + G C: negative feedback u = -C y."""
     sym = tm.symbolic_plant()
-    s = sym["s"]
-    Dob = s**6 + sym["a_sym"] * s**4 + sym["b_sym"] * s**2 + sym["p"][0] * sym["p"][1] * sym[
-        "p"][2]
-    Nob = sym["p"][2] * sym["p"][0] * sym["n1"]
-    b, c = sym["b_coeffs"], sym["c_coeffs"]
+    s = sym.s
+    Dob = s**6 + sym.a_sym * s**4 + sym.b_sym * s**2 + sym.p[0] * sym.p[1] * sym.p[2]
+    Nob = sym.p[2] * sym.p[0] * sym.n1
+    b, c = sym.b_coeffs, sym.c_coeffs
     Nc = b[0] + b[1] * s + b[2] * s**2 + b[3] * s**3
     Dc = c[0] + c[1] * s + c[2] * s**2 + s**3
     one_plus_GC = sp.together(1 + (Nob / Dob) * (Nc / Dc))
-    assert sp.expand(sp.numer(one_plus_GC) - sym["f"]) == 0
+    assert sp.expand(sp.numer(one_plus_GC) - sym.f) == 0
 
 
 def test_koryukin_links_6() -> None:
     sym = tm.symbolic_plant()
-    a, b = sym["a_sym"], sym["b_sym"]
-    C = sym["C_sym"]
+    a, b = sym.a_sym, sym.b_sym
+    C = sym.C_sym
     T = 1 - b / a**2
-    assert sp.simplify(sym["links_C"][0] - (T - C[7] + C[5])) == 0
-    assert sp.simplify(sym["links_C"][1] - (T * C[8] - C[6] + C[4])) == 0
+    assert sp.simplify(sym.links_C[0] - (T - C[7] + C[5])) == 0
+    assert sp.simplify(sym.links_C[1] - (T * C[8] - C[6] + C[4])) == 0
 
 
 def test_koryukin_normalised_links_erratum() -> None:
     sym = tm.symbolic_plant()
-    a, b = sym["a_sym"], sym["b_sym"]
-    loc = {f"C{i}": sym["C_sym"][i] for i in range(9)}
+    a, b = sym.a_sym, sym.b_sym
+    loc = {f"C{i}": sym.C_sym[i] for i in range(9)}
     loc.update(a=a, b=b)
     printed1 = parse(FORMULAS["link1_normalised_printed"], loc)
     printed2 = parse(FORMULAS["link2_normalised_printed"], loc)
-    assert sp.simplify(sym["links_C"][0] - printed1) != 0  # the printed first one is wrong
-    assert sp.simplify(sym["links_C"][1] - printed2) == 0  # the second is right
+    assert sp.simplify(sym.links_C[0] - printed1) != 0  # the printed first one is wrong
+    assert sp.simplify(sym.links_C[1] - printed2) == 0  # the second is right
 
 
 def test_koryukin_K_from_C_erratum(ex: dict) -> None:
-    K_correct = ex["F"] * math.sqrt(5) ** np.arange(10)
-    K_printed_formula = ex["F"] / math.sqrt(5) ** np.arange(10)
-    assert np.allclose(K_correct[1:], ex["f"][1:], rtol=1e-13)
+    K_correct = ex.F * math.sqrt(5) ** np.arange(10)
+    K_printed_formula = ex.F / math.sqrt(5) ** np.arange(10)
+    assert np.allclose(K_correct[1:], ex.f[1:], rtol=1e-13)
     # the printed formula K_i = C_i / a^((9-i)/2) does not reproduce item 4.19
     assert compare(PRINTED["K7"], K_printed_formula[2]).verdict == "differs"
     assert_printed(PRINTED["K7"], K_correct[2])
@@ -146,48 +145,48 @@ def test_koryukin_t_between_0_and_one_third_for_sampled_plants(t: float) -> None
 
 
 def test_koryukin_eq7_eq8_links_of_the_quadruple_pair(der: dict) -> None:
-    assert sp.expand(der["eq7"] - _formula("eq7")) == 0
-    assert sp.expand(der["eq8"] - _formula("eq8")) == 0
+    assert sp.expand(der.eq7 - _formula("eq7")) == 0
+    assert sp.expand(der.eq8 - _formula("eq8")) == 0
 
 
 def test_koryukin_eq9_z(der: dict) -> None:
-    assert sp.simplify(der["eq9"] - _formula("eq9")) == 0
-    _, x, q, z, t, X = der["symbols"]
-    assert sp.factor(der["eq7"].coeff(z, 1)) == sp.factor(8 * x * (4 * x**2 - 1 + 3 * q))
+    assert sp.simplify(der.eq9 - _formula("eq9")) == 0
+    _, x, q, z, t, X = der.symbols
+    assert sp.factor(der.eq7.coeff(z, 1)) == sp.factor(8 * x * (4 * x**2 - 1 + 3 * q))
 
 
 def test_koryukin_eq10_eq11_determinant(der: dict) -> None:
-    assert sp.expand(der["eq10"] - _formula("eq10")) == 0
-    assert sp.expand(der["O"] - _formula("eq11")) == 0
+    assert sp.expand(der.eq10 - _formula("eq10")) == 0
+    assert sp.expand(der.O - _formula("eq11")) == 0
 
 
 def test_koryukin_eq12_complete_square_in_t(der: dict) -> None:
-    _, x, q, z, t, X = der["symbols"]
-    O = der["O"]
+    _, x, q, z, t, X = der.symbols
+    O = der.O
     assert sp.degree(O, t) == 2 and sp.degree(O, X) == 4  # erratum: "second degree in X"
     assert sp.expand(O - (_formula("eq12_lhs") - _formula("eq12_rhs"))) == 0
-    assert sp.expand(_formula("h1") - der["h1"]) == 0
-    assert sp.expand(_formula("g1") - der["g1"]) == 0
+    assert sp.expand(_formula("h1") - der.h1) == 0
+    assert sp.expand(_formula("g1") - der.g1) == 0
 
 
 def test_koryukin_eq14_ninth_root_not_to_the_right(der: dict) -> None:
-    _, x, q, z, t, X = der["symbols"]
-    assert sp.expand(der["g2_x"] - _formula("eq14_x")) == 0
-    assert sp.expand(der["g2"] - _formula("eq14")) == 0
-    assert sp.expand(der["g2"] - _formula("eq15")) == 0
+    _, x, q, z, t, X = der.symbols
+    assert sp.expand(der.g2_x - _formula("eq14_x")) == 0
+    assert sp.expand(der.g2 - _formula("eq14")) == 0
+    assert sp.expand(der.g2 - _formula("eq15")) == 0
     # z - x = -g2 / (8 x h1): with x < 0, h1 > 0, z <= x  <=>  g2 <= 0
-    assert sp.simplify(der["eq9"] - x + der["g2_x"] / (8 * x * (4 * x**2 + 3 * q - 1))) == 0
+    assert sp.simplify(der.eq9 - x + der.g2_x / (8 * x * (4 * x**2 + 3 * q - 1))) == 0
 
 
 def test_koryukin_eq16_is_one_eighth_of_dO_dq(der: dict) -> None:
-    _, x, q, z, t, X = der["symbols"]
-    assert sp.expand(der["Oq"] - _formula("eq16")) == 0
-    assert sp.expand(8 * der["Oq"] - sp.diff(der["O"], q)) == 0
+    _, x, q, z, t, X = der.symbols
+    assert sp.expand(der.Oq - _formula("eq16")) == 0
+    assert sp.expand(8 * der.Oq - sp.diff(der.O, q)) == 0
 
 
 def test_koryukin_item_4_1_r1_and_4_2_e2(der: dict) -> None:
-    assert sp.expand(der["r1"] - _formula("r1")) == 0
-    assert sp.simplify(der["e"] - _formula("e_factor") * _formula("e2")) == 0
+    assert sp.expand(der.r1 - _formula("r1")) == 0
+    assert sp.simplify(der.e - _formula("e_factor") * _formula("e2")) == 0
 
 
 def test_koryukin_item_4_3_denominator_positive() -> None:
@@ -200,15 +199,15 @@ def test_koryukin_item_4_3_denominator_positive() -> None:
 
 
 def test_koryukin_example_item2_plant_parameters(ex: dict) -> None:
-    assert ex["p"] == (1, 1, 1, 1, 1)
-    assert_printed(PRINTED["a"], ex["a"])
-    assert_printed(PRINTED["b"], ex["b"])
-    assert ex["t"] == sp.Rational(6, 25)
-    assert_printed(PRINTED["t"], float(ex["t"]))
+    assert ex.p == (1, 1, 1, 1, 1)
+    assert_printed(PRINTED["a"], ex.a)
+    assert_printed(PRINTED["b"], ex.b)
+    assert ex.t == sp.Rational(6, 25)
+    assert_printed(PRINTED["t"], float(ex.t))
 
 
 def test_koryukin_item_4_4_e2_at_t_6_25(ex: dict) -> None:
-    qc, c = ex["e2_t"]
+    qc, c = ex.e2_t
     for k, v in zip(range(5, -1, -1), qc, strict=True):
         assert_printed(PRINTED[f"e2_q{k}"], v)
     for k, v in zip(range(6, -1, -1), c, strict=True):
@@ -217,54 +216,54 @@ def test_koryukin_item_4_4_e2_at_t_6_25(ex: dict) -> None:
 
 
 def test_koryukin_item_4_5_eq17_q_of_X(ex: dict) -> None:
-    factor, num, den = ex["q17"]
+    factor, num, den = ex.q17
     assert_printed(PRINTED["q17_factor"], factor)
     for k, v in zip(range(6, -1, -1), num, strict=True):
         assert_printed(PRINTED[f"q17_num{k}"], v)
     for k, v in zip(range(5, -1, -1), den, strict=True):
         assert_printed(PRINTED[f"q17_den{k}"], v)
     # (17) gives the same q as e2 = 0
-    Xv = ex["X"]
-    assert math.isclose(factor * np.polyval(num, Xv) / np.polyval(den, Xv), ex["q"],
+    Xv = ex.X
+    assert math.isclose(factor * np.polyval(num, Xv) / np.polyval(den, Xv), ex.q,
                         rel_tol=1e-12)
 
 
 def test_koryukin_item_4_6_degree_10_polynomial(ex: dict) -> None:
-    P = ex["P10"]
+    P = ex.P10
     assert len(P) == 11
     for k, v in zip(range(10, -1, -1), P, strict=True):
         assert_printed(PRINTED[f"P10_{k}"], float(v))
     # the same polynomial is the degree-10 factor of res_q(O, O_q) at t = 6/25
     der = tm.quadruple_pair_derivation()
-    _, _, _, _, t, X = der["symbols"]
-    RA = sp.Poly(der["RA"].subs(t, sp.Rational(6, 25)), X).primitive()[1]
+    _, _, _, _, t, X = der.symbols
+    RA = sp.Poly(der.RA.subs(t, sp.Rational(6, 25)), X).primitive()[1]
     assert [abs(int(c)) for c in RA.all_coeffs()] == [abs(c) for c in P]
 
 
 def test_koryukin_item_4_7_real_roots(ex: dict) -> None:
-    r = ex["real_roots"]
+    r = ex.real_roots
     assert len(r) == 4
     for key, v in zip(("root1", "root2", "root3", "root4"), r, strict=True):
         assert_printed(PRINTED[key], v)  # root4: printed 0.232, 'differs'
     assert_printed(PRINTED["X"], r[3])  # item 4.8 has the right value, 0.0232
-    rn = np.sort(np.roots(np.array(ex["P10"], dtype=float)))
+    rn = np.sort(np.roots(np.array(ex.P10, dtype=float)))
     real = np.sort(rn[np.abs(rn.imag) < 1e-9].real)
     assert np.allclose(real, r, rtol=1e-9)
 
 
 def test_koryukin_items_4_8_to_4_13_X_q_y_x_z(ex: dict) -> None:
     for key in ("X", "q", "y", "x", "z"):
-        assert_printed(PRINTED[key], ex[key])
-    assert ex["q"] > ex["X"]  # item 4.10
+        assert_printed(PRINTED[key], getattr(ex, key))
+    assert ex.q > ex.X  # item 4.10
     # independent route: Newton on O = O_q = 0 (tm.optimal_normalised)
     o = tm.optimal_normalised(0.24)
     for key in ("X", "q", "x", "y", "z"):
-        assert math.isclose(getattr(o, key), ex[key], rel_tol=1e-10), key
+        assert math.isclose(getattr(o, key), getattr(ex, key), rel_tol=1e-10), key
     assert o.case == 2
 
 
 def test_koryukin_item_4_14_F(ex: dict) -> None:
-    F = ex["F"]
+    F = ex.F
     for k in range(8, -1, -1):
         assert_printed(PRINTED[f"C{k}"], F[9 - k])
     T = 1 - 0.24
@@ -273,16 +272,16 @@ def test_koryukin_item_4_14_F(ex: dict) -> None:
 
 
 def test_koryukin_item_4_17_poles(ex: dict) -> None:
-    assert_printed(PRINTED["sqrt_a"], ex["sqrt_a"])
-    assert_printed(PRINTED["x_s"], ex["x_s"])
-    assert_printed(PRINTED["y_s"], ex["y_s"])  # printed 1.3296: 'differs'
-    assert_printed(PRINTED["z_s"], ex["z_s"])
-    assert abs(ex["y_s"] - 1.2960) < 5e-5
-    assert ex["z_s"] < ex["x_s"]  # item 4.18
+    assert_printed(PRINTED["sqrt_a"], ex.sqrt_a)
+    assert_printed(PRINTED["x_s"], ex.x_s)
+    assert_printed(PRINTED["y_s"], ex.y_s)  # printed 1.3296: 'differs'
+    assert_printed(PRINTED["z_s"], ex.z_s)
+    assert abs(ex.y_s - 1.2960) < 5e-5
+    assert ex.z_s < ex.x_s  # item 4.18
 
 
 def test_koryukin_item_4_19_closed_loop_polynomial(ex: dict) -> None:
-    f = ex["f"]
+    f = ex.f
     for m in range(8, -1, -1):
         assert_printed(PRINTED[f"K{m}"], f[9 - m])  # K8, K4: 'differs'
     # the paper's K8 = 3.271 is the rounded C8 times sqrt(5)
@@ -292,8 +291,8 @@ def test_koryukin_item_4_19_closed_loop_polynomial(ex: dict) -> None:
 
 
 def test_koryukin_item_4_20_controller(ex: dict) -> None:
-    b3, b2, b1, b0 = ex["controller_num"]
-    one, c2, c1, c0 = ex["controller_den"]
+    b3, b2, b1, b0 = ex.controller_num
+    one, c2, c1, c0 = ex.controller_den
     for key, v in (("b0", b0), ("b1", b1), ("b2", b2), ("b3", b3), ("c0", c0), ("c1", c1),
                    ("c2", c2)):
         assert_printed(PRINTED[key], v)
@@ -301,15 +300,15 @@ def test_koryukin_item_4_20_controller(ex: dict) -> None:
 
 def test_koryukin_item_4_21_closed_loop_from_plant_and_controller(ex: dict) -> None:
     """Plant + recovered controller give f (coefficients, not roots: a quadruple pair)."""
-    pl = ex["plant"]
-    f = pl.closed_loop(ex["controller_num"], ex["controller_den"])
-    assert np.allclose(f, ex["f"], rtol=1e-13, atol=1e-13)
+    pl = ex.plant
+    f = pl.closed_loop(ex.controller_num, ex.controller_den)
+    assert np.allclose(f, ex.f, rtol=1e-13, atol=1e-13)
     assert max(abs(v) for v in tm.links_residual(pl, f)) < 1e-12
     # exact reference: the polynomial from the 30-digit roots
     S = sp.Symbol("S")
-    x, y, z = (sp.Float(ex[k], 30) for k in ("x", "y", "z"))
+    x, y, z = (sp.Float(getattr(ex, k), 30) for k in ("x", "y", "z"))
     ref = sp.Poly(sp.expand((S - z) * (S**2 - 2 * x * S + x**2 + y**2) ** 4), S).all_coeffs()
-    assert np.allclose([float(c) for c in ref], ex["F"], rtol=1e-12, atol=1e-15)
+    assert np.allclose([float(c) for c in ref], ex.F, rtol=1e-12, atol=1e-15)
 
 
 def test_koryukin_printed_4_digit_controller_loses_the_quadruple_pair() -> None:
@@ -330,10 +329,10 @@ def test_koryukin_printed_4_digit_controller_loses_the_quadruple_pair() -> None:
 def test_koryukin_ninth_root_left_below_hyperbola() -> None:
     o = tm.optimal_normalised(0.24)
     fns = tm.oval_functions()
-    g2 = float(fns["g2"](o.X, o.q, 0.24))
+    g2 = float(fns.g2(o.X, o.q, 0.24))
     assert g2 < -0.01 and o.z < o.x
-    assert abs(float(fns["O"](o.X, o.q, 0.24))) < 1e-12
-    assert abs(float(fns["Oq"](o.X, o.q, 0.24))) < 1e-12
+    assert abs(float(fns.O(o.X, o.q, 0.24))) < 1e-12
+    assert abs(float(fns.Oq(o.X, o.q, 0.24))) < 1e-12
     # on the oval above the hyperbola (g2 > 0) z > x: the other vertical tangent of the oval
     other = [c for c in tm.candidates(0.24) if c.kind == "A" and c.g2 > 0]
     assert other and all(c.z > -math.sqrt(c.X) for c in other)

@@ -59,12 +59,12 @@ def test_from_p_inverts_eq3(m: tuple, k: tuple) -> None:
 
 def test_symbolic_plant_and_remark1() -> None:
     sym = tm.symbolic_plant()
-    assert sp.simplify(sym["G13"] - sym["G31"]) == 0
-    m, k = sym["masses"], sym["stiffnesses"]
+    assert sp.simplify(sym.G13 - sym.G31) == 0
+    m, k = sym.masses, sym.stiffnesses
     vals = {m[0]: 2, m[1]: 3, m[2]: 5, k[0]: 7, k[1]: 11, k[2]: 13}
     pl = tm.ThreeMassPlant([2, 3, 5], [7, 11, 13])
-    s = sym["s"]
-    G = sp.lambdify(s, sym["G13"].subs(vals))
+    s = sym.s
+    G = sp.lambdify(s, sym.G13.subs(vals))
     for sv in (0.3j, 1 + 2j):
         assert complex(G(sv)) == pytest.approx(pl.gain / np.polyval(pl.denominator, sv))
 
@@ -144,8 +144,8 @@ def test_optimal_normalised_satisfies_links_6_and_constraints(t: float) -> None:
     assert abs(T - C[7] + C[5]) < 1e-12 and abs(T * C[8] - C[6] + C[4]) < 1e-12
     assert o.q > o.X > 0 and o.x < 0 and o.z <= o.x
     fns = tm.oval_functions()
-    assert abs(float(fns["O"](o.X, o.q, t))) < 1e-11
-    assert float(fns["h1"](o.X, o.q, t)) > 0
+    assert abs(float(fns.O(o.X, o.q, t))) < 1e-11
+    assert float(fns.h1(o.X, o.q, t)) > 0
 
 
 def test_optimal_abscissa_is_monotone_in_t_and_tends_to_zero() -> None:
@@ -218,11 +218,11 @@ def test_random_plants_direct_minimiser_never_beats(m: tuple, k: tuple, seed: in
 
 def test_candidates_and_derivation_consistency() -> None:
     d = tm.quadruple_pair_derivation()
-    _, _, q, _, t, X = d["symbols"]
+    _, _, q, _, t, X = d.symbols
     # RB_spurious is where h1 = 0 on O = g2 = 0 (z infinite): at t = 0, X = 1/28, q = 2/7
-    assert d["RB_spurious"].subs({t: 0, X: sp.Rational(1, 28)}) == 0
-    assert d["h1"].subs({X: sp.Rational(1, 28), q: sp.Rational(2, 7)}) == 0
-    assert d["O"].subs({t: 0, X: sp.Rational(1, 28), q: sp.Rational(2, 7)}) == 0
+    assert d.RB_spurious.subs({t: 0, X: sp.Rational(1, 28)}) == 0
+    assert d.h1.subs({X: sp.Rational(1, 28), q: sp.Rational(2, 7)}) == 0
+    assert d.O.subs({t: 0, X: sp.Rational(1, 28), q: sp.Rational(2, 7)}) == 0
     kinds = {c.kind for c in tm.candidates(0.15)}
     assert kinds == {"A", "B"}
 
@@ -233,8 +233,8 @@ def test_worked_example_procedure_other_plants() -> None:
     ex = tm.worked_example([2, 1, 0.5], [1, 3, 1])
     r = tm.max_stability_degree([2, 1, 0.5], [1, 3, 1])
     assert r.case == 2
-    assert np.allclose(ex["f"], r.closed_loop, rtol=1e-10)
-    assert np.allclose(ex["controller_num"], r.controller_num, rtol=1e-8, atol=1e-10)
+    assert np.allclose(ex.f, r.closed_loop, rtol=1e-10)
+    assert np.allclose(ex.controller_num, r.controller_num, rtol=1e-8, atol=1e-10)
     with pytest.raises(ValueError, match="masses, stiffnesses"):
         tm.worked_example([1, 1, 1], [10, 1, 1])
 

@@ -105,7 +105,7 @@ def oval_curves(t: float, *, X_max: float = 0.2, q_max: float = 0.6, n: int = 24
     Xg, qg = np.meshgrid(np.linspace(0, X_max, n), np.linspace(0, q_max, n))
     out: dict[str, list[np.ndarray]] = {}
     for name in ("O", "g2", "g1", "h1"):
-        Z = np.asarray(fns[name](Xg, qg, tv), dtype=float) * np.ones_like(Xg)
+        Z = np.asarray(getattr(fns, name)(Xg, qg, tv), dtype=float) * np.ones_like(Xg)
         gen = contourpy.contour_generator(Xg, qg, Z)
         out[name] = [np.asarray(seg) for seg in gen.lines(0) if len(seg) > 1]
     return OvalCurves(**out)

@@ -51,23 +51,23 @@ def printed_values() -> dict[str, float]:
     from rootstab_lib.models import three_mass as tm
 
     ex = tm.worked_example([1, 1, 1], [1, 1, 1])
-    out: dict[str, float] = {"a": float(ex["a"]), "b": float(ex["b"]), "t": float(ex["t"]),
+    out: dict[str, float] = {"a": float(ex.a), "b": float(ex.b), "t": float(ex.t),
                              "t0": float(tm.threshold_t0(30))}
-    qc, c = ex["e2_t"]
+    qc, c = ex.e2_t
     out.update({f"e2_q{k}": float(v) for k, v in zip(range(5, -1, -1), qc, strict=True)})
     out.update({f"e2_{k}": float(v) for k, v in zip(range(6, -1, -1), c, strict=True)})
-    factor, num, den = ex["q17"]
+    factor, num, den = ex.q17
     out["q17_factor"] = float(factor)
     out.update({f"q17_num{k}": float(v) for k, v in zip(range(6, -1, -1), num, strict=True)})
     out.update({f"q17_den{k}": float(v) for k, v in zip(range(5, -1, -1), den, strict=True)})
-    out.update({f"P10_{k}": float(v) for k, v in zip(range(10, -1, -1), ex["P10"], strict=True)})
-    out.update({f"root{i}": float(v) for i, v in enumerate(ex["real_roots"], 1)})
+    out.update({f"P10_{k}": float(v) for k, v in zip(range(10, -1, -1), ex.P10, strict=True)})
+    out.update({f"root{i}": float(v) for i, v in enumerate(ex.real_roots, 1)})
     for key in ("X", "q", "y", "x", "z", "sqrt_a", "x_s", "y_s", "z_s"):
-        out[key] = float(ex[key])
-    out.update({f"C{k}": float(ex["F"][9 - k]) for k in range(8, -1, -1)})
-    out.update({f"K{k}": float(ex["f"][9 - k]) for k in range(8, -1, -1)})
-    b3, b2, b1, b0 = ex["controller_num"]
-    _, c2, c1, c0 = ex["controller_den"]
+        out[key] = float(getattr(ex, key))
+    out.update({f"C{k}": float(ex.F[9 - k]) for k in range(8, -1, -1)})
+    out.update({f"K{k}": float(ex.f[9 - k]) for k in range(8, -1, -1)})
+    b3, b2, b1, b0 = ex.controller_num
+    _, c2, c1, c0 = ex.controller_den
     out.update(b0=float(b0), b1=float(b1), b2=float(b2), b3=float(b3), c0=float(c0),
                c1=float(c1), c2=float(c2))
     return out
@@ -112,11 +112,11 @@ def formula_outcomes() -> dict[str, Outcome]:  # noqa: C901 - one check per form
     from rootstab_lib.models import three_mass as tm
 
     sym = tm.symbolic_plant()
-    s, P = sym["s"], sym["p"]
-    a, b = sym["a_sym"], sym["b_sym"]
-    C = sym["C_sym"]
-    loc: dict[str, Any] = {str(v): v for v in (*P, *sym["b_coeffs"], *sym["c_coeffs"],
-                                                 *sym["K_sym"], sym["n1"], s)}
+    s, P = sym.s, sym.p
+    a, b = sym.a_sym, sym.b_sym
+    C = sym.C_sym
+    loc: dict[str, Any] = {str(v): v for v in (*P, *sym.b_coeffs, *sym.c_coeffs,
+                                                 *sym.K_sym, sym.n1, s)}
     loc.update(a=a, b=b, T=1 - b / a**2, **{f"C{i}": C[i] for i in range(9)})
     out: dict[str, Outcome] = {}
 
@@ -124,48 +124,48 @@ def formula_outcomes() -> dict[str, Outcome]:  # noqa: C901 - one check per form
         return parse(FORMULAS[key], symbols)
 
     # (2): the plant x3/u1 = p2 p0 n1 / (s^6 + a s^4 + b s^2 + p0 p2 p1)
-    D = sp.Poly(sp.expand(sym["D"]), s)
-    sub = sym["p_of_mk"]
+    D = sp.Poly(sp.expand(sym.D), s)
+    sub = sym.p_of_mk
     p_loc = {f"p{i}": P[i] for i in range(5)}
     for key, power in (("plant_a", 4), ("plant_b", 2)):
         out[key] = _identity(D.coeff_monomial(s**power), pf(key, p_loc).subs(sub),
                              f"coefficient of s^{power} of the derived denominator of x3/u1")
-    out["eq5_f"] = _identity(sym["f"], pf("eq5_f"), "f = D_ob D_c + N_ob N_c, expanded")
+    out["eq5_f"] = _identity(sym.f, pf("eq5_f"), "f = D_ob D_c + N_ob N_c, expanded")
     for name in ("b0", "b1", "b2", "b3", "c0", "c1", "c2"):
-        out[f"eq5_{name}"] = _identity(sym["controller"][loc[name]], pf(f"eq5_{name}"),
+        out[f"eq5_{name}"] = _identity(sym.controller[loc[name]], pf(f"eq5_{name}"),
                                        f"{name} solved from the coefficients of f = K(s)")
-    for key, mine in zip(("link1", "link2"), sym["links"], strict=True):
+    for key, mine in zip(("link1", "link2"), sym.links, strict=True):
         printed = pf(key)
         ok = _zero(mine - printed) or _zero(mine + printed)
         out[key] = Outcome(_V if ok else _M, computed=mine,
                            residual=0 if ok else sp.simplify(mine - printed),
                            note="the link equation of (5), up to sign")
-    out["link1_normalised_printed"] = _identity(sym["links_C"][0], pf("link1_normalised_printed"),
+    out["link1_normalised_printed"] = _identity(sym.links_C[0], pf("link1_normalised_printed"),
                                                 "first link divided by a², in the C_i")
-    out["link2_normalised_printed"] = _identity(sym["links_C"][1], pf("link2_normalised_printed"),
+    out["link2_normalised_printed"] = _identity(sym.links_C[1], pf("link2_normalised_printed"),
                                                 "second link divided by a^(5/2), in the C_i")
-    out["link1_6"] = _identity(sym["links_C"][0], pf("link1_6"), "first link in the C_i")
-    out["link2_6"] = _identity(sym["links_C"][1], pf("link2_6"), "second link in the C_i")
+    out["link1_6"] = _identity(sym.links_C[0], pf("link1_6"), "first link in the C_i")
+    out["link2_6"] = _identity(sym.links_C[1], pf("link2_6"), "second link in the C_i")
     # (7)-(16), items 4.1-4.2
     der = tm.quadruple_pair_derivation()
-    _, x, q, z, t, X = der["symbols"]
+    _, x, q, z, t, X = der.symbols
     loc4 = {"x": x, "q": q, "z": z, "t": t, "X": X}
     for key, mine, note in (
-            ("eq7", der["eq7"], "first link of (6) with a quadruple pair and the ninth root z"),
-            ("eq8", der["eq8"], "second link of (6)"),
-            ("eq9", der["eq9"], "z solved from (7)"),
-            ("eq10", der["eq10"], "determinant of (7)–(8) in (z, 1)"),
-            ("eq11", der["O"], "(10) with x = −√X"),
-            ("h1", der["h1"], "h1 of (12)"), ("g1", der["g1"], "g1 of (12)"),
-            ("eq14_x", der["g2_x"], "z − x = −g2/(8x h1): numerator g2 in x"),
-            ("eq14", der["g2"], "g2 in X"), ("eq15", der["g2"], "g2 in X (repeated as (15))"),
-            ("eq16", der["Oq"], "(1/8) ∂O/∂q"),
-            ("r1", der["r1"], "r1 = rem(O, O_q) in q")):
+            ("eq7", der.eq7, "first link of (6) with a quadruple pair and the ninth root z"),
+            ("eq8", der.eq8, "second link of (6)"),
+            ("eq9", der.eq9, "z solved from (7)"),
+            ("eq10", der.eq10, "determinant of (7)–(8) in (z, 1)"),
+            ("eq11", der.O, "(10) with x = −√X"),
+            ("h1", der.h1, "h1 of (12)"), ("g1", der.g1, "g1 of (12)"),
+            ("eq14_x", der.g2_x, "z − x = −g2/(8x h1): numerator g2 in x"),
+            ("eq14", der.g2, "g2 in X"), ("eq15", der.g2, "g2 in X (repeated as (15))"),
+            ("eq16", der.Oq, "(1/8) ∂O/∂q"),
+            ("r1", der.r1, "r1 = rem(O, O_q) in q")):
         out[key] = _identity(mine, pf(key, loc4), note)
-    o12 = _identity(der["O"], pf("eq12_lhs", loc4) - pf("eq12_rhs", loc4),
+    o12 = _identity(der.O, pf("eq12_lhs", loc4) - pf("eq12_rhs", loc4),
                     "O = left side − right side of (12) (complete square in t)")
     out["eq12_lhs"] = out["eq12_rhs"] = o12
-    o42 = _identity(der["e"], pf("e_factor", loc4) * pf("e2", loc4),
+    o42 = _identity(der.e, pf("e_factor", loc4) * pf("e2", loc4),
                     "e = rem(O_q, r1) = 48X/(…)² · e2")
     out["e_factor"] = out["e2"] = o42
     missing = set(FORMULAS) - set(out)

@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -14,13 +15,71 @@ from rootstab_lib.models.three_mass.plant import ThreeMassPlant, recover_control
 from rootstab_lib.models.three_mass.symbolic import quadruple_pair_derivation
 
 __all__ = [
+    "WorkedExample",
     "worked_example",
 ]
 
 
+@dataclass(frozen=True)
+class WorkedExample:
+    """The paper's worked example, item by item (:func:`worked_example`).
+
+    Attributes
+    ----------
+    plant : ThreeMassPlant
+        The plant.
+    p, a, b, t : sympy numbers
+        Item 2 (exact rationals for rational input).
+    e2_t : tuple of list
+        e2(q) at this t (item 4.4): ``(coeffs of q·X^k, coeffs of X^k)``, highest first.
+    q17 : tuple
+        (17): ``(factor, numerator, denominator)`` scaled as the paper does.
+    P10, P10_removed, r1_of_qX_numerator : list, sympy.Poly, sympy.Poly
+        Item 4.6: the degree-10 polynomial (integer, primitive), the removed square factor,
+        and :math:`A^2 r_1(-B/A)` before the division.
+    real_roots : list of float
+        Its real roots (item 4.7).
+    X, q, y, x, z : float
+        Items 4.8–4.13.
+    F : ndarray
+        Item 4.14, :math:`F(S)` highest first.
+    sqrt_a, x_s, y_s, z_s : float
+        Items 4.15–4.17.
+    f : ndarray
+        Item 4.19, ``[1, K8, ..., K0]``.
+    controller_num, controller_den : ndarray
+        Items 4.20–4.21.
+    """
+
+    plant: Any
+    p: Any
+    a: Any
+    b: Any
+    t: Any
+    e2_t: Any
+    q17: Any
+    P10: Any
+    P10_removed: Any
+    r1_of_qX_numerator: Any
+    real_roots: Any
+    X: Any
+    q: Any
+    x: Any
+    y: Any
+    z: Any
+    F: Any
+    sqrt_a: Any
+    x_s: Any
+    y_s: Any
+    z_s: Any
+    f: Any
+    controller_num: Any
+    controller_den: Any
+
+
 
 def worked_example(masses: Sequence[Any] = (1, 1, 1), stiffnesses: Sequence[Any] = (1, 1, 1)
-                   ) -> dict[str, Any]:
+                   ) -> WorkedExample:
     """The paper's "Пример вычислений", items 2–4.21, step by step (case 2 of Theorem 2).
 
     Exact (sympy, rational t) up to the choice of the root X, then floats:
@@ -45,7 +104,7 @@ def worked_example(masses: Sequence[Any] = (1, 1, 1), stiffnesses: Sequence[Any]
     Examples
     --------
     >>> ex = worked_example()
-    >>> ex["t"], [round(r, 4) for r in ex["real_roots"]]
+    >>> ex.t, [round(r, 4) for r in ex.real_roots]
     (6/25, [-2.1959, -0.1388, 0.007, 0.0232])
     """
     import mpmath as mp
@@ -59,14 +118,14 @@ def worked_example(masses: Sequence[Any] = (1, 1, 1), stiffnesses: Sequence[Any]
     b = p[0] * p[1] + p[0] * p[2] + p[2] * p[4] + p[3] * p[1] + p[3] * p[4] + p[2] * p[1]
     tv = sp.nsimplify(b / a**2)
     d = quadruple_pair_derivation()
-    _, _, q, _, t, X = d["symbols"]
-    e2t = sp.expand(d["e2"].subs(t, tv))
+    _, _, q, _, t, X = d.symbols
+    e2t = sp.expand(d.e2.subs(t, tv))
     A = sp.Poly(e2t.coeff(q, 1), X)
     B = sp.Poly(e2t.coeff(q, 0), X)
     sc = sp.Integer(49) / A.coeff_monomial(1)
     q17 = (sp.Rational(-1, 50), [c * sc * 50 for c in B.all_coeffs()],
            [c * sc for c in A.all_coeffs()])
-    r1p = sp.Poly(d["r1"].subs(t, tv), q)
+    r1p = sp.Poly(d.r1.subs(t, tv), q)
     L, M, N = (r1p.coeff_monomial(q**k) for k in (2, 1, 0))
     # r1(q(X)) with q = -B/A, times A^2 (A > 0 for X > 0: item 4.5)
     num = sp.Poly(sp.expand(L * B.as_expr()**2 - M * A.as_expr() * B.as_expr()
@@ -101,15 +160,15 @@ def worked_example(masses: Sequence[Any] = (1, 1, 1), stiffnesses: Sequence[Any]
     f = F * float(ra) ** np.arange(10)
     f[0] = 1.0
     num_c, den_c = recover_controller(plant, f)
-    return {
-        "plant": plant, "p": p, "a": a, "b": b, "t": tv,
-        "e2_t": ([float(c) for c in A.all_coeffs()], [float(c) for c in B.all_coeffs()]),
-        "q17": (float(q17[0]), [float(c) for c in q17[1]], [float(c) for c in q17[2]]),
-        "P10": [int(c) for c in P10.all_coeffs()], "P10_removed": lead_p**2,
-        "r1_of_qX_numerator": num, "real_roots": real_roots,
-        "X": Xf, "q": qf, "x": x, "y": y, "z": z, "F": F, "sqrt_a": float(ra),
-        "x_s": float(ra * xm), "y_s": float(ra * ym), "z_s": float(ra * zm),
-        "f": f, "controller_num": num_c, "controller_den": den_c,
-    }
+    return WorkedExample(
+        plant=plant, p=p, a=a, b=b, t=tv,
+        e2_t=([float(c) for c in A.all_coeffs()], [float(c) for c in B.all_coeffs()]),
+        q17=(float(q17[0]), [float(c) for c in q17[1]], [float(c) for c in q17[2]]),
+        P10=[int(c) for c in P10.all_coeffs()], P10_removed=lead_p**2,
+        r1_of_qX_numerator=num, real_roots=real_roots,
+        X=Xf, q=qf, x=x, y=y, z=z, F=F, sqrt_a=float(ra),
+        x_s=float(ra * xm), y_s=float(ra * ym), z_s=float(ra * zm),
+        f=f, controller_num=num_c, controller_den=den_c,
+    )
 
 

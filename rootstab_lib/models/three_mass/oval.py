@@ -15,6 +15,8 @@ import sympy as sp
 from rootstab_lib.models.three_mass.symbolic import quadruple_pair_derivation
 
 __all__ = [
+    "OvalFunctions",
+    "RefinedOptimum",
     "oval_functions",
     "Candidate",
     "check_t",
@@ -24,6 +26,62 @@ __all__ = [
     "refine_optimum",
     "threshold_t0",
 ]
+
+
+@dataclass(frozen=True)
+class OvalFunctions:
+    """Vectorised numpy versions of O, Oq, g2, h1, g1 and z (eq. (9)), from :func:`oval_functions`.
+
+    Attributes
+    ----------
+    O, Oq, g2, h1, g1, z : callable
+        ``f(X, q, t)`` (broadcasting): (11), (16), (14), the factors of (12), and z of (9).
+    jac_A, jac_B : callable
+        ``J(X, q, t)``: the Jacobians of (O, Oq) and (O, g2) with respect to (X, q).
+    RA, RB : ndarray
+        Coefficient arrays ``c[i, j]`` of :math:`X^i t^j` of the eliminants.
+    q_polys : dict
+        ``{"A": [...], "B": [...]}``: Oq and g2 as polynomials in q (coefficient arrays of
+        :math:`X^i t^j`, highest power of q first).
+    """
+
+    O: Any
+    Oq: Any
+    g2: Any
+    h1: Any
+    g1: Any
+    z: Any
+    jac_A: Any
+    jac_B: Any
+    RA: Any
+    RB: Any
+    q_polys: Any
+
+
+@dataclass(frozen=True)
+class RefinedOptimum:
+    """The optimum of :func:`optimal_normalised` to many digits (:func:`refine_optimum`).
+
+    Attributes
+    ----------
+    case : int
+        The case of Theorem 2.
+    X, q, x, y, z : mpmath.mpf
+        The optimum (X = x², q = x² + y²) and the ninth root z.
+    F : tuple of mpmath.mpf
+        Coefficients of :math:`(S-z)(S^2-2xS+q)^4`, highest first.
+    t : sympy.Rational
+        The exact t used.
+    """
+
+    case: Any
+    X: Any
+    q: Any
+    x: Any
+    y: Any
+    z: Any
+    F: Any
+    t: Any
 
 
 
@@ -38,7 +96,7 @@ def _poly2(expr: sp.Expr, X: sp.Symbol, t: sp.Symbol) -> np.ndarray:
 
 
 @functools.lru_cache(maxsize=1)
-def oval_functions() -> dict[str, Any]:
+def oval_functions() -> OvalFunctions:
     """Vectorised numpy versions of O, Oq, g2, h1, z(9) and their derivatives (cached).
 
     Keys: ``"O", "Oq", "g2", "h1", "g1", "z"`` — callables ``f(X, q, t)`` (broadcasting);
@@ -46,22 +104,22 @@ def oval_functions() -> dict[str, Any]:
     ``"RA", "RB"`` — coefficient arrays ``c[i, j]`` of :math:`X^i t^j` of the eliminants.
     """
     d = quadruple_pair_derivation()
-    _, x, q, z, t, X = d["symbols"]
-    z_X = d["eq9"].subs(x, -sp.sqrt(X))
+    _, x, q, z, t, X = d.symbols
+    z_X = d.eq9.subs(x, -sp.sqrt(X))
     fns: dict[str, Any] = {}
-    for name, ex in (("O", d["O"]), ("Oq", d["Oq"]), ("g2", d["g2"]), ("h1", d["h1"]),
-                     ("g1", d["g1"]), ("z", z_X)):
+    for name, ex in (("O", d.O), ("Oq", d.Oq), ("g2", d.g2), ("h1", d.h1),
+                     ("g1", d.g1), ("z", z_X)):
         fns[name] = sp.lambdify((X, q, t), ex, "numpy")
-    for name, (e1, e2) in (("jac_A", (d["O"], d["Oq"])), ("jac_B", (d["O"], d["g2"]))):
+    for name, (e1, e2) in (("jac_A", (d.O, d.Oq)), ("jac_B", (d.O, d.g2))):
         J = sp.Matrix([[sp.diff(e1, X), sp.diff(e1, q)], [sp.diff(e2, X), sp.diff(e2, q)]])
         fns[name] = sp.lambdify((X, q, t), J, "numpy")
-    fns["RA"] = _poly2(d["RA"], X, t)
-    fns["RB"] = _poly2(d["RB"], X, t)
+    fns["RA"] = _poly2(d.RA, X, t)
+    fns["RB"] = _poly2(d.RB, X, t)
     fns["q_polys"] = {
-        "A": _poly_q(d["Oq"], X, q, t),
-        "B": _poly_q(d["g2"], X, q, t),
+        "A": _poly_q(d.Oq, X, q, t),
+        "B": _poly_q(d.g2, X, q, t),
     }
-    return fns
+    return OvalFunctions(**fns)
 
 
 def _poly_q(expr: sp.Expr, X: sp.Symbol, q: sp.Symbol, t: sp.Symbol) -> list[np.ndarray]:
@@ -105,12 +163,12 @@ def check_t(t: Any) -> float:
     return tv
 
 
-def _newton(kind: str, Xv: float, qv: float, tv: float, fns: dict[str, Any]
+def _newton(kind: str, Xv: float, qv: float, tv: float, fns: OvalFunctions
             ) -> tuple[float, float]:
-    g = fns["Oq"] if kind == "A" else fns["g2"]
-    jac = fns["jac_A"] if kind == "A" else fns["jac_B"]
+    g = fns.Oq if kind == "A" else fns.g2
+    jac = fns.jac_A if kind == "A" else fns.jac_B
     for _ in range(8):
-        r = np.array([fns["O"](Xv, qv, tv), g(Xv, qv, tv)], dtype=float)
+        r = np.array([fns.O(Xv, qv, tv), g(Xv, qv, tv)], dtype=float)
         J = np.array(jac(Xv, qv, tv), dtype=float)
         try:
             step = np.linalg.solve(J, r)
@@ -141,7 +199,7 @@ def candidates(t: float) -> list[Candidate]:
         return _candidates_mp(tv)
     fns = oval_functions()
     out: list[Candidate] = []
-    for kind, RX in (("A", fns["RA"]), ("B", fns["RB"])):
+    for kind, RX in (("A", fns.RA), ("B", fns.RB)):
         cX = np.polynomial.polynomial.polyval(tv, RX.T)  # coefficient of X^i
         roots = np.roots(cX[::-1]) if np.any(cX[1:] != 0) else np.array([])
         # Close real roots (near t = 1/3 the two vertical tangents merge) may come out as a
@@ -154,23 +212,23 @@ def candidates(t: float) -> list[Candidate]:
                 r.real - abs(r.imag), r.real, r.real + abs(r.imag)]
         found: list[tuple[float, float]] = []
         for X0 in starts:
-            qc = [_eval2(c, X0, tv) for c in fns["q_polys"][kind]]
+            qc = [_eval2(c, X0, tv) for c in fns.q_polys[kind]]
             qs = [w.real for w in np.roots(qc) if abs(w.imag) < 1e-3 * max(1.0, abs(w))]
             if not qs:
                 continue
-            q0 = min(qs, key=lambda w: abs(fns["O"](X0, w, tv)))
+            q0 = min(qs, key=lambda w: abs(fns.O(X0, w, tv)))
             Xv, qv = _newton(kind, X0, q0, tv, fns)
-            g = fns["Oq"] if kind == "A" else fns["g2"]
-            res = abs(float(fns["O"](Xv, qv, tv))) + abs(float(g(Xv, qv, tv)))
+            g = fns.Oq if kind == "A" else fns.g2
+            res = abs(float(fns.O(Xv, qv, tv))) + abs(float(g(Xv, qv, tv)))
             if not (Xv > 0 and res < 1e-11):
                 continue
             if any(abs(Xv - X1) <= 1e-12 * max(Xv, 1e-300) + 1e-15 and abs(qv - q1) < 1e-9
                    for X1, q1 in found):
                 continue
             found.append((Xv, qv))
-            h1 = float(fns["h1"](Xv, qv, tv))
-            g2 = float(fns["g2"](Xv, qv, tv))
-            zv = float(fns["z"](Xv, qv, tv)) if abs(h1) > 1e-300 else -math.inf
+            h1 = float(fns.h1(Xv, qv, tv))
+            g2 = float(fns.g2(Xv, qv, tv))
+            zv = float(fns.z(Xv, qv, tv)) if abs(h1) > 1e-300 else -math.inf
             tol = 1e-13
             feasible = qv > Xv and h1 > 0 and (g2 <= tol if kind == "A" else True)
             out.append(Candidate(kind, Xv, qv, zv, g2, h1, bool(feasible)))
@@ -180,11 +238,11 @@ def candidates(t: float) -> list[Candidate]:
 @functools.lru_cache(maxsize=1)
 def _mp_functions() -> dict[str, Any]:
     d = quadruple_pair_derivation()
-    _, x, q, z, t, X = d["symbols"]
+    _, x, q, z, t, X = d.symbols
     out: dict[str, Any] = {}
     for name in ("O", "Oq", "g2", "h1"):
-        out[name] = sp.lambdify((X, q, t), d[name], "mpmath")
-    out["z"] = sp.lambdify((X, q, t), d["eq9"].subs(x, -sp.sqrt(X)), "mpmath")
+        out[name] = sp.lambdify((X, q, t), getattr(d, name), "mpmath")
+    out["z"] = sp.lambdify((X, q, t), d.eq9.subs(x, -sp.sqrt(X)), "mpmath")
     return out
 
 
@@ -200,13 +258,13 @@ def _candidates_mp(tv: float) -> list[Candidate]:
     import mpmath as mp
 
     d = quadruple_pair_derivation()
-    _, _, q, _, t, X = d["symbols"]
+    _, _, q, _, t, X = d.symbols
     tr = sp.Rational(tv)
     f = _mp_functions()
     out: list[Candidate] = []
     with mp.workdps(60):
         tm_ = mp.mpf(tr.p) / tr.q
-        for kind, R, G in (("A", d["RA"], "Oq"), ("B", d["RB"], "g2")):
+        for kind, R, G in (("A", d.RA, "Oq"), ("B", d.RB, "g2")):
             coeffs = [mp.mpf(c.p) / c.q for c in sp.Poly(R.subs(t, tr), X).all_coeffs()]
             try:
                 roots = mp.polyroots(coeffs, maxsteps=400, extraprec=400)
@@ -217,7 +275,7 @@ def _candidates_mp(tv: float) -> list[Candidate]:
                 if mp.re(r) <= 0 or abs(mp.im(r)) > mp.mpf(10) ** -30 * abs(r):
                     continue
                 Xr = mp.re(r)
-                qpoly = sp.Poly(d[G].subs({t: tr}), q)
+                qpoly = sp.Poly(getattr(d, G).subs({t: tr}), q)
                 qc = [sp.lambdify(X, c, "mpmath")(Xr) if c.free_symbols else mp.mpf(
                     sp.Rational(c).p) / sp.Rational(c).q for c in qpoly.all_coeffs()]
                 qs = [mp.re(w) for w in mp.polyroots(qc, maxsteps=200, extraprec=200)
@@ -298,7 +356,7 @@ def optimal_normalised(t: float) -> NormalisedOptimum:
                              _F_coeffs(x, best.q, z), tuple(cands))
 
 
-def refine_optimum(t: Any, dps: int = 50) -> dict[str, Any]:
+def refine_optimum(t: Any, dps: int = 50) -> RefinedOptimum:
     """The optimum of :func:`optimal_normalised` to ``dps`` digits (mpmath).
 
     ``t`` may be a float or an exact rational (``sympy.Rational``/``Fraction``).  Newton's
@@ -309,7 +367,7 @@ def refine_optimum(t: Any, dps: int = 50) -> dict[str, Any]:
     Examples
     --------
     >>> r = refine_optimum(sp.Rational(6, 25), dps=30)
-    >>> r["case"], str(r["x"])[:14]
+    >>> r.case, str(r.x)[:14]
     (2, '-0.15215812773')
     """
     import mpmath as mp
@@ -332,8 +390,8 @@ def refine_optimum(t: Any, dps: int = 50) -> dict[str, Any]:
             F = [sum(F[i] * quad[k - i] for i in range(len(F)) if 0 <= k - i < 3)
                  for k in range(len(F) + 2)]
     with mp.workdps(dps):
-        return {"case": opt.case, "X": +Xs, "q": +qs, "x": +x, "y": +y, "z": +z,
-                "F": [+c for c in F], "t": tr}
+        return RefinedOptimum(case=opt.case, X=+Xs, q=+qs, x=+x, y=+y, z=+z,
+                              F=tuple(+c for c in F), t=tr)
 
 
 @functools.lru_cache(maxsize=4)
@@ -355,8 +413,8 @@ def threshold_t0(dps: int = 30) -> Any:
     if not isinstance(dps, int) or dps < 15:
         raise ValueError("dps: must be an integer >= 15")
     d = quadruple_pair_derivation()
-    _, _, q, _, t, X = d["symbols"]
-    fs = sp.lambdify((X, q, t), [d["O"], d["Oq"], d["g2"]], "mpmath")
+    _, _, q, _, t, X = d.symbols
+    fs = sp.lambdify((X, q, t), [d.O, d.Oq, d.g2], "mpmath")
     # start: the kind-A point at t = 0.2 (close to the crossing)
     A = [c for c in candidates(0.2) if c.kind == "A" and c.feasible]
     start = max(A, key=lambda c: c.X) if A else Candidate("A", 0.0366, 0.367, 0, 0, 0, True)

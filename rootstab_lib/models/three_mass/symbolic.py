@@ -5,15 +5,123 @@
 from __future__ import annotations
 
 import functools
+from dataclasses import dataclass
 from typing import Any
 
 import sympy as sp
 
 __all__ = [
+    "SymbolicPlant",
+    "QuadruplePairDerivation",
     "symbolic_plant",
     "t_range_identity",
     "quadruple_pair_derivation",
 ]
+
+
+@dataclass(frozen=True)
+class SymbolicPlant:
+    r"""The sympy derivation of :func:`symbolic_plant` (eqs. (1)–(6) of Koryukin & Voevoda 2014).
+
+    Attributes
+    ----------
+    s : sympy.Symbol
+        The Laplace variable.
+    masses, stiffnesses, p : tuple of sympy.Symbol
+        :math:`m_1, m_2, m_3`, :math:`k_1, k_2, k_3` and :math:`p_0, \dots, p_4`.
+    a_sym, b_sym, n1 : sympy.Symbol
+        The symbols a, b, :math:`n_1` used in the closed loop.
+    b_coeffs, c_coeffs, K_sym, C_sym : tuple of sympy.Symbol
+        :math:`b_0..b_3`, :math:`c_0..c_2`, :math:`K_0..K_8`, :math:`C_0..C_8`.
+    M, D : sympy objects
+        The matrix of (2) and its determinant.
+    G13, G31, G12 : sympy.Expr
+        :math:`x_3/u_1`, :math:`x_1/u_3` (Remark 1), :math:`x_2/u_1`.
+    p_of_mk : dict
+        :math:`p_i` in terms of the masses and stiffnesses (eq. (3)).
+    a, b : sympy.Expr
+        a and b in terms of the :math:`p_i`.
+    f, K : sympy.Expr, list
+        The closed-loop polynomial and its coefficients (``K[m]`` of :math:`s^m`).
+    controller : dict
+        The solution of the 7 linear equations: formulas (5).
+    links, links_C : list of sympy.Expr
+        The two remaining equations, and the links (6) after :math:`K_m = C_ma^{(9-m)/2}`.
+    """
+
+    s: Any
+    masses: Any
+    stiffnesses: Any
+    p: Any
+    a_sym: Any
+    b_sym: Any
+    n1: Any
+    b_coeffs: Any
+    c_coeffs: Any
+    K_sym: Any
+    C_sym: Any
+    M: Any
+    D: Any
+    G13: Any
+    G31: Any
+    G12: Any
+    p_of_mk: Any
+    a: Any
+    b: Any
+    f: Any
+    K: Any
+    controller: Any
+    links: Any
+    links_C: Any
+
+
+@dataclass(frozen=True)
+class QuadruplePairDerivation:
+    r"""The sympy derivation of (7)–(16) returned by :func:`quadruple_pair_derivation`.
+
+    Attributes
+    ----------
+    symbols : tuple of sympy.Symbol
+        ``(S, x, q, z, t, X)``.
+    F, C : sympy.Expr, list
+        :math:`F(S) = (S-z)(S^2-2xS+q)^4` and its coefficients ``C[k]`` of :math:`S^k`.
+    eq7, eq8, eq9, eq10 : sympy.Expr
+        The links (7), (8) in x, q, z, t; z from (7) (eq. (9)); the determinant (10).
+    O, Oq : sympy.Expr
+        (11) (x = −√X) and (16) (:math:`\tfrac18\partial O/\partial q`).
+    h1, g1, g2_x, g2 : sympy.Expr
+        The factors of (12); (14) in x and in X (:math:`z - x \le 0`).
+    r1, e, e_factor, e2 : sympy.Expr
+        Items 4.1–4.2: remainders and the cofactor of e.
+    RA, RB, RB_spurious : sympy.Expr
+        Eliminants: X of the vertical tangents; X where all 9 roots share a vertical; the
+        spurious factor (h1 = 0).
+    RA_factors, RB_factors : tuple
+        The full ``sympy.factor_list`` of the two resultants.
+    """
+
+    symbols: Any
+    F: Any
+    C: Any
+    eq7: Any
+    eq8: Any
+    eq9: Any
+    eq10: Any
+    O: Any
+    h1: Any
+    g1: Any
+    g2_x: Any
+    g2: Any
+    Oq: Any
+    r1: Any
+    e: Any
+    e_factor: Any
+    e2: Any
+    RA: Any
+    RB: Any
+    RB_spurious: Any
+    RA_factors: Any
+    RB_factors: Any
 
 
 
@@ -21,7 +129,7 @@ __all__ = [
 
 
 @functools.lru_cache(maxsize=1)
-def symbolic_plant() -> dict[str, Any]:
+def symbolic_plant() -> SymbolicPlant:
     """Sympy derivation of the plant, the closed loop, formulas (5), the links and (6).
 
     Returns a dict of sympy objects: ``"G13"`` (:math:`x_3/u_1`), ``"G31"`` (:math:`x_1/u_3`,
@@ -70,13 +178,13 @@ def symbolic_plant() -> dict[str, Any]:
     to_C = {Ks[m]: Cs[m] * sp.sqrt(a_s) ** (9 - m) for m in range(9)}
     links_C = [sp.simplify(-links[0].subs(to_C) / a_s**2),
                sp.simplify(-links[1].subs(to_C) / a_s ** sp.Rational(5, 2))]
-    return {
-        "s": s, "masses": (m1, m2, m3), "stiffnesses": (k1, k2, k3), "p": P, "a_sym": a_s,
-        "b_sym": b_s, "n1": N1, "b_coeffs": bs, "c_coeffs": cs, "K_sym": Ks, "C_sym": Cs,
-        "M": M, "D": D, "G13": G13, "G31": G31, "G12": G12, "p_of_mk": p_of_mk,
-        "a": a_p, "b": b_p, "f": f, "K": [fpoly.coeff_monomial(s**m) for m in range(10)],
-        "controller": sol, "links": links, "links_C": links_C,
-    }
+    return SymbolicPlant(
+        s=s, masses=(m1, m2, m3), stiffnesses=(k1, k2, k3), p=P, a_sym=a_s,
+        b_sym=b_s, n1=N1, b_coeffs=bs, c_coeffs=cs, K_sym=Ks, C_sym=Cs,
+        M=M, D=D, G13=G13, G31=G31, G12=G12, p_of_mk=p_of_mk,
+        a=a_p, b=b_p, f=f, K=[fpoly.coeff_monomial(s**m) for m in range(10)],
+        controller=sol, links=links, links_C=links_C,
+    )
 
 
 def t_range_identity() -> sp.Expr:
@@ -100,7 +208,7 @@ def t_range_identity() -> sp.Expr:
 
 
 @functools.lru_cache(maxsize=1)
-def quadruple_pair_derivation() -> dict[str, Any]:
+def quadruple_pair_derivation() -> QuadruplePairDerivation:
     r"""Sympy derivation of (7)–(16), r1, e2 and the two eliminants.
 
     From :math:`F(S) = (S-z)(S^2-2xS+q)^4` and the links (6): ``"eq7"``, ``"eq8"`` (the links
@@ -140,11 +248,11 @@ def quadruple_pair_derivation() -> dict[str, Any]:
     RB_full = sp.factor_list(sp.resultant(O, g2, q))
     RB = [fa for fa, _ in RB_full[1] if sp.degree(fa, X) == 4][0]
     RBs = [fa for fa, _ in RB_full[1] if sp.degree(fa, X) == 2][0]
-    return {
-        "symbols": (S, x, q, z, t, X), "F": F.as_expr(), "C": C, "eq7": eq7, "eq8": eq8,
-        "eq9": eq9, "eq10": eq10, "O": O, "h1": h1, "g1": g1, "g2_x": g2_x, "g2": g2,
-        "Oq": Oq, "r1": r1, "e": e, "e_factor": e_factor, "e2": e2, "RA": RA, "RB": RB,
-        "RB_spurious": RBs, "RA_factors": RA_full, "RB_factors": RB_full,
-    }
+    return QuadruplePairDerivation(
+        symbols=(S, x, q, z, t, X), F=F.as_expr(), C=C, eq7=eq7, eq8=eq8,
+        eq9=eq9, eq10=eq10, O=O, h1=h1, g1=g1, g2_x=g2_x, g2=g2,
+        Oq=Oq, r1=r1, e=e, e_factor=e_factor, e2=e2, RA=RA, RB=RB,
+        RB_spurious=RBs, RA_factors=RA_full, RB_factors=RB_full,
+    )
 
 
