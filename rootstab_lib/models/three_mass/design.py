@@ -16,6 +16,9 @@ from rootstab_lib.models.three_mass.oval import NormalisedOptimum, optimal_norma
 from rootstab_lib.models.three_mass.plant import ThreeMassPlant, recover_controller
 
 __all__ = [
+    "OptimumCurve",
+    "optimum_curve",
+    "cluster_spread",
     "MaxStabilityResult",
     "max_stability_degree",
     "controller_scales",
@@ -139,16 +142,140 @@ def direct_minimisation(plant: ThreeMassPlant, *, n_starts: int = 8, seed: int =
 # ------------------------------------------------------------------ the optimum over t
 
 
+@dataclass(frozen=True)
+class OptimumCurve:
+    """The normalised optimum as a function of t (:func:`optimum_curve`).
+
+    Attributes
+    ----------
+    t : ndarray
+        The values of t.
+    x : ndarray
+        The optimal normalised abscissa :math:`x = -\\sqrt X` (multiply by :math:`\\sqrt a`
+        for s units).
+    case : ndarray of int
+        The case of Theorem 2 (1 or 2).
+    """
+
+    t: np.ndarray
+    x: np.ndarray
+    case: np.ndarray
+
+
+def optimum_curve(t: Any) -> OptimumCurve:
+    """:func:`optimal_normalised` for each t of a 1-D array (Theorem 2 along t).
+
+    Parameters
+    ----------
+    t : array_like
+        1-D values of t in [0, 1/3).
+
+    Returns
+    -------
+    OptimumCurve
+        x and case for each t.
+
+    Raises
+    ------
+    TypeError
+        If ``t`` is not numeric.
+    ValueError
+        If ``t`` is not 1-D or an entry is outside [0, 1/3).
+
+    Examples
+    --------
+    >>> c = optimum_curve([0.1, 0.24])
+    >>> c.case.tolist(), round(float(c.x[1]), 5)
+    ([1, 2], -0.15216)
+    """
+    try:
+        ts = np.asarray(t, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"t: must be real numbers, got {type(t).__name__}") from exc
+    if ts.ndim != 1:
+        raise ValueError(f"t: must be a 1-D array, got shape {ts.shape}")
+    xs = np.empty(ts.shape)
+    cs = np.empty(ts.shape, dtype=int)
+    for i, tv in enumerate(ts):
+        o = optimal_normalised(float(tv))
+        xs[i], cs[i] = o.x, o.case
+    return OptimumCurve(ts, xs, cs)
+
+
+def cluster_spread(coeffs: Sequence[Any], root: Any, eps: Any, direction: Any,
+                   cluster: int = 8, dps: int = 50) -> np.ndarray:
+    r"""How far a cluster of roots moves when the coefficients are perturbed (mpmath).
+
+    For each ε of ``eps`` the coefficients except the leading one are multiplied by
+    :math:`1 + \varepsilon d_k` (``d = direction``), the roots are computed by
+    ``mpmath.polyroots`` at ``dps`` digits, and the largest distance of the ``cluster``
+    roots nearest to ``root`` or its conjugate is returned.  For a root of multiplicity m
+    the movement grows like :math:`\varepsilon^{1/m}` (Puiseux expansion), which is why the
+    quadruple pair of Theorem 1 is sensitive to rounding of the controller.
+
+    Parameters
+    ----------
+    coeffs : sequence of mpmath numbers or floats
+        The polynomial, highest power first (degree n).
+    root : complex or mpmath.mpc
+        The centre of the cluster (its conjugate is included).
+    eps : array_like
+        Relative perturbations (1-D).
+    direction : array_like
+        n numbers :math:`d_k` (the perturbation pattern of coefficients 1..n).
+    cluster : int
+        Number of roots in the cluster (8 for a quadruple complex pair).
+    dps : int
+        Working precision, digits (>= 15).
+
+    Returns
+    -------
+    ndarray
+        The movement for each ε (float).
+
+    Raises
+    ------
+    ValueError
+        If the lengths do not match, ``cluster`` is not in 1..n or ``dps < 15``.
+
+    Examples
+    --------
+    >>> import mpmath as mp
+    >>> f = [mp.mpf(1), mp.mpf(-4), mp.mpf(6), mp.mpf(-4), mp.mpf(1)]   # (s - 1)^4
+    >>> sp_ = cluster_spread(f, 1.0, [1e-8], [1.0, 0.0, 0.0, 0.0], cluster=4)
+    >>> bool(1e-3 < sp_[0] < 1e-1)          # (1e-8)^(1/4) = 1e-2
+    True
+    """
+    import mpmath as mp
+
+    ea = np.asarray(eps, dtype=float)
+    d = np.asarray(direction, dtype=float)
+    n = len(coeffs) - 1
+    if ea.ndim != 1:
+        raise ValueError("eps: must be a 1-D array")
+    if d.shape != (n,):
+        raise ValueError(f"direction: must have {n} entries (one per non-leading coefficient)")
+    if not isinstance(cluster, int) or not 1 <= cluster <= n:
+        raise ValueError(f"cluster: must be an integer in 1..{n}, got {cluster!r}")
+    if not isinstance(dps, int) or dps < 15:
+        raise ValueError("dps: must be an integer >= 15")
+    out = []
+    with mp.workdps(dps):
+        c0 = mp.mpc(root)
+        for e in ea:
+            fp = [coeffs[0]] + [c * (1 + mp.mpf(e) * float(di)) for c, di in zip(coeffs[1:], d,
+                                                                                   strict=True)]
+            rr = mp.polyroots(fp, maxsteps=200, extraprec=200)
+            near = sorted(rr, key=lambda w: min(abs(w - c0), abs(w - mp.conj(c0))))[:cluster]
+            out.append(float(max(min(abs(w - c0), abs(w - mp.conj(c0))) for w in near)))
+    return np.array(out)
+
+
 @functools.lru_cache(maxsize=8)
 def abscissa_curve(n: int = 121) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(t, x_opt(t), case(t)) on a grid of n points of (0, 1/3): the optimal normalised
     abscissa :math:`x = -\\sqrt X` (multiply by :math:`\\sqrt a` for s units)."""
     if not isinstance(n, int) or n < 3:
         raise ValueError("n: must be an integer >= 3")
-    ts = np.linspace(1e-4, 1 / 3 - 1e-4, n)
-    xs = np.empty(n)
-    cs = np.empty(n, dtype=int)
-    for i, tv in enumerate(ts):
-        o = optimal_normalised(float(tv))
-        xs[i], cs[i] = o.x, o.case
-    return ts, xs, cs
+    c = optimum_curve(np.linspace(1e-4, 1 / 3 - 1e-4, n))
+    return c.t, c.x, c.case

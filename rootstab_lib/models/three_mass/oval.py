@@ -15,6 +15,8 @@ import sympy as sp
 from rootstab_lib.models.three_mass.symbolic import quadruple_pair_derivation
 
 __all__ = [
+    "CandidateCurves",
+    "candidate_curves",
     "OvalFunctions",
     "RefinedOptimum",
     "oval_functions",
@@ -424,3 +426,77 @@ def threshold_t0(dps: int = 30) -> Any:
     with mp.workdps(dps):
         return +t0
 
+
+
+@dataclass(frozen=True)
+class CandidateCurves:
+    """The two kinds of candidate optima as functions of t (:func:`candidate_curves`).
+
+    Attributes
+    ----------
+    t : ndarray
+        The values of t.
+    x_A : ndarray
+        :math:`x = -\\sqrt X` of the rightmost vertical tangent of the oval (kind A, (16)) that
+        is a complex pair with h1 > 0 — *whatever the sign of g2* (NaN if none).
+    g2_A : ndarray
+        g2 at that point: > 0 means the ninth root is to the right (inadmissible, (14)).
+    x_B : ndarray
+        x of the rightmost admissible kind-B point (O = g2 = 0, (15); NaN if none).
+    """
+
+    t: np.ndarray
+    x_A: np.ndarray
+    g2_A: np.ndarray
+    x_B: np.ndarray
+
+
+def candidate_curves(t: Any) -> CandidateCurves:
+    r"""The rightmost kind-A and kind-B candidates of :func:`candidates` for each t.
+
+    The curves behind Theorem 2: for t > t0 the optimum is the vertical tangent (kind A), for
+    t < t0 that point has g2 > 0 (the ninth root would be to the right of the pair, (14)), and
+    the optimum moves to the intersection with g2 = 0 (kind B).  Kind A is filtered by the
+    admissibility conditions q > X (a complex pair) and h1 > 0 only, so that ``g2_A`` shows
+    where the third condition g2 ≤ 0 fails.
+
+    Parameters
+    ----------
+    t : array_like
+        1-D values of t in [0, 1/3).
+
+    Returns
+    -------
+    CandidateCurves
+        ``x_A``, ``g2_A``, ``x_B`` (NaN where no candidate of that kind exists).
+
+    Raises
+    ------
+    TypeError
+        If ``t`` is not numeric.
+    ValueError
+        If ``t`` is not 1-D or an entry is outside [0, 1/3) (as :func:`check_t`).
+
+    Examples
+    --------
+    >>> c = candidate_curves([0.1, 0.24])
+    >>> bool(c.g2_A[0] > 0), bool(c.g2_A[1] <= 0), round(float(c.x_A[1]), 5)
+    (True, True, -0.15216)
+    """
+    try:
+        ts = np.asarray(t, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"t: must be real numbers, got {type(t).__name__}") from exc
+    if ts.ndim != 1:
+        raise ValueError(f"t: must be a 1-D array, got shape {ts.shape}")
+    xA, g2A, xB = (np.full(ts.shape, np.nan) for _ in range(3))
+    for i, tv in enumerate(ts):
+        cands = candidates(check_t(float(tv)))
+        A = [c for c in cands if c.kind == "A" and c.q > c.X and c.h1 > 0]
+        B = [c.X for c in cands if c.kind == "B" and c.feasible]
+        if A:
+            cA = max(A, key=lambda c: c.X)
+            xA[i], g2A[i] = -math.sqrt(cA.X), cA.g2
+        if B:
+            xB[i] = -math.sqrt(max(B))
+    return CandidateCurves(ts, xA, g2A, xB)

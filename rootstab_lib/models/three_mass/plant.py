@@ -11,6 +11,7 @@ from typing import Any
 import numpy as np
 
 __all__ = [
+    "shape_parameter_t",
     "ThreeMassPlant",
     "recover_controller",
     "links_residual",
@@ -189,3 +190,59 @@ def links_residual(plant: ThreeMassPlant, f: Sequence[float]) -> tuple[float, fl
     return (a * a - b - a * K[7] + K[5], (a * a - b) * K[8] - a * K[6] + K[4])
 
 
+
+
+def shape_parameter_t(masses: Any, stiffnesses: Any) -> np.ndarray:
+    r"""The shape parameter :math:`t = b/a^2` of many plants at once (vectorised).
+
+    The same arithmetic as :attr:`ThreeMassPlant.t` (eq. (3): :math:`p_0 = n_2k_2,\ p_1 =
+    n_1k_1,\ p_2 = n_3k_3,\ p_3 = n_2k_3,\ p_4 = n_1k_2`, :math:`a = \sum p_i`,
+    :math:`b = p_0p_1 + p_0p_2 + p_2p_4 + p_3p_1 + p_3p_4 + p_2p_1`), elementwise, so each
+    entry equals ``ThreeMassPlant(masses[i], stiffnesses[i]).t`` to the last bit.
+
+    Parameters
+    ----------
+    masses, stiffnesses : array_like, shape (..., 3)
+        :math:`m_1, m_2, m_3` and :math:`k_1, k_2, k_3` of each plant (mass 1 nearest the
+        base), finite and > 0.
+
+    Returns
+    -------
+    ndarray, shape (...)
+        t of each plant; in (0, 1/3) up to rounding (:func:`t_range_identity`).
+
+    Raises
+    ------
+    TypeError
+        If an argument is not numeric.
+    ValueError
+        If the shapes differ, the last axis is not 3, or an entry is not finite and > 0.
+
+    Examples
+    --------
+    >>> shape_parameter_t([[1, 1, 1], [2, 3, 5]], [[1, 1, 1], [7, 11, 13]]).round(6).tolist()
+    [0.24, 0.220655]
+    """
+    arrs = []
+    for name, v in (("masses", masses), ("stiffnesses", stiffnesses)):
+        if isinstance(v, (str, bytes)):
+            raise TypeError(f"{name}: must be an array of positive numbers, got str")
+        try:
+            a = np.asarray(v, dtype=float)
+        except (TypeError, ValueError) as exc:
+            raise TypeError(f"{name}: must be an array of positive numbers, got "
+                            f"{type(v).__name__}") from exc
+        if a.ndim == 0 or a.shape[-1] != 3:
+            raise ValueError(f"{name}: the last axis must have length 3, got shape {a.shape}")
+        if not (np.all(np.isfinite(a)) and np.all(a > 0)):
+            raise ValueError(f"{name}: entries must be finite and > 0 (physical)")
+        arrs.append(a)
+    m, k = arrs
+    if m.shape != k.shape:
+        raise ValueError(f"stiffnesses: shape {k.shape} differs from masses' {m.shape}")
+    n1, n2, n3 = 1 / m[..., 0], 1 / m[..., 1], 1 / m[..., 2]
+    k1, k2, k3 = k[..., 0], k[..., 1], k[..., 2]
+    p0, p1, p2, p3, p4 = n2 * k2, n1 * k1, n3 * k3, n2 * k3, n1 * k2
+    a = p0 + p1 + p2 + p3 + p4
+    b = p0 * p1 + p0 * p2 + p2 * p4 + p3 * p1 + p3 * p4 + p2 * p1
+    return b / a**2
