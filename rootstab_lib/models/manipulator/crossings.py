@@ -221,6 +221,27 @@ def crossings(params: Any, gamma1: Any, gamma2: Any, gamma3: Any) -> Crossings:
     :math:`z_\mp` (computed without cancellation: :math:`z_- = 2C/(B + \sqrt D)`), and
     :math:`K_\mp = z_\mp(a_2 - z_\mp)/(b_2 - z_\mp)` (NaN where :math:`D < 0`).
 
+    Parameters
+    ----------
+    params : ManipulatorParams or Plant
+        The plant (only the reduced constants of eq. (1.4) matter).
+    gamma1, gamma2, gamma3 : float or array_like
+        The parameters of eq. (1.5) (broadcast together); ``gamma3 > 0``.
+
+    Returns
+    -------
+    Crossings
+        The arrays A, B, C, D, z±, K± (and a1..b3), shaped like the broadcast gammas.
+
+    Raises
+    ------
+    TypeError
+        If ``params`` is not a plant.
+    ValueError
+        If a gamma is not finite or ``gamma3 == -1``.
+
+    Examples
+    --------
     >>> c = crossings(Plant(2, 1, 1, 1, 1), 1.0, 2.75, 1.0)
     >>> round(float(c.z_minus), 4), round(float(c.K_plus), 4)
     (0.5298, 1.9758)
@@ -266,6 +287,27 @@ def classify(params: Any, gamma1: Any, gamma2: Any, gamma3: Any) -> Classificati
     of a boundary line) is decided by the generic root-locus route
     (``RootLocus.stability_intervals``).
 
+    Parameters
+    ----------
+    params : ManipulatorParams or Plant
+        The plant (only the reduced constants of eq. (1.4) matter).
+    gamma1, gamma2, gamma3 : float or array_like
+        The parameters of eq. (1.5) (broadcast together); ``gamma3 > 0``.
+
+    Returns
+    -------
+    Classification
+        ``code`` (index into :data:`LABELS`), ``K_minus``, ``K_plus``, ``N0``, ``D``, ``B``.
+
+    Raises
+    ------
+    TypeError
+        If ``params`` is not a plant.
+    ValueError
+        If a gamma is not finite or ``gamma3 <= 0``.
+
+    Examples
+    --------
     >>> c = classify(Plant(2, 1, 1, 1, 1), [1.0, 1.0, 1.0], [0.5, 2.75, 5.0], 1.0)
     >>> [LABELS[i] for i in c.code]
     ['all', 'high', 'none']
@@ -313,7 +355,31 @@ def classify(params: Any, gamma1: Any, gamma2: Any, gamma3: Any) -> Classificati
 
 def classify_by_rootlocus(pl: Plant, g1: float, g2: float, g3: float
                            ) -> tuple[int, float, float]:
-    """(code, K_minus, K_plus) from RootLocus's float stability intervals (fallback)."""
+    """(code, K_minus, K_plus) from RootLocus's float stability intervals (fallback).
+
+    Parameters
+    ----------
+    pl : Plant
+        The plant.
+    g1, g2, g3 : float
+        One point of eq. (1.5).
+
+    Returns
+    -------
+    tuple of (int, float, float)
+        ``(code, K_minus, K_plus)`` as in :class:`Classification` (NaN when unused).
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`phi_psi`.
+
+    Examples
+    --------
+    >>> code, Km, Kp = classify_by_rootlocus(Plant(2.0, 1.0, 1.0, 1.0, 1.0), 1.0, 2.75, 1.0)
+    >>> LABELS[code], round(Kp, 4)
+    ('high', 1.9758)
+    """
     from rootstab_lib.rootlocus import RootLocus
 
     phi, psi = phi_psi(pl, g1, g2, g3)
@@ -446,6 +512,13 @@ def stable_K_intervals(params: Any, gamma1: float, gamma2: float, gamma3: float
     :math:`z_+` pair (to the left) or the :math:`z_-` pair (to the right).  Then the count
     changes by +2 at :math:`K_-`, −2 at :math:`K_+` when these are in (0, ∞) (eqs. (3.1), (4.2)),
     and a double root of (3.2) (D = 0) touches the axis (the point is excluded).
+
+    Raises
+    ------
+    TypeError
+        If ``params`` is not a plant or a gamma is not a real number.
+    ValueError
+        If a gamma is not finite or ``gamma3 <= 0``.
 
     Examples
     --------

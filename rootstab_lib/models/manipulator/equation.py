@@ -138,6 +138,10 @@ def check_gammas(gamma1: Any, gamma2: Any, gamma3: Any) -> None:
     ValueError
         If one is not finite, or ``gamma3 <= 0`` (condition (1.3): :math:`\kappa_3 > 0`).
 
+    Returns
+    -------
+    None
+
     Examples
     --------
     >>> check_gammas(1, 2.0, Fraction(1, 10))
@@ -348,6 +352,11 @@ def derive_characteristic_equation() -> CharacteristicDerivation:
     -------
     CharacteristicDerivation
         The sympy objects of every step.
+
+    Raises
+    ------
+    ArithmeticError
+        Never in practice: the elimination is an identity.
 
     Examples
     --------

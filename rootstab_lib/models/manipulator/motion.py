@@ -28,6 +28,29 @@ def state_matrix(params: ManipulatorParams, kappa1: float, kappa2: float, kappa3
     :math:`\ddot\eta = -\ddot\xi - (\nu/m)\eta`,
     :math:`\tau\dot w = -w - k[\kappa_1(\xi - \kappa_3\eta) + \kappa_2\dot\xi]`.
 
+    Parameters
+    ----------
+    params : ManipulatorParams
+        The physical parameters.
+    kappa1, kappa2, kappa3 : real
+        The gains of (1.2).
+    nu : real
+        Sensor stiffness, N/m (>= 0).
+
+    Returns
+    -------
+    ndarray, shape (5, 5)
+        Its characteristic polynomial is (1.7) times :math:`\lambda^0` (checked in the tests).
+
+    Raises
+    ------
+    TypeError
+        If ``params`` is not ManipulatorParams or a gain is not real.
+    ValueError
+        If a gain is not finite or ``nu < 0``.
+
+    Examples
+    --------
     >>> p = ManipulatorParams(M=1, m=1, J=1, rho=1, theta=0, c1=1, c2=1, tau=1, k=1)
     >>> state_matrix(p, 1, 1, 1, 1).shape
     (5, 5)
@@ -57,6 +80,26 @@ def time_response(params: ManipulatorParams, kappa1: float, kappa2: float, kappa
     Returns an array of shape ``(len(t), 5)`` (columns ξ [m], ξ' [m/s], η [m], η' [m/s], w [V]).
     Computed by eigen-decomposition (with a matrix-exponential fallback for defective A).
 
+    Parameters
+    ----------
+    params : ManipulatorParams
+        The physical parameters.
+    kappa1, kappa2, kappa3 : real
+        The gains of (1.2).
+    nu : real
+        Sensor stiffness, N/m.
+    t : array_like
+        Non-empty 1-D array of times, s.
+    x0 : array_like
+        Initial state (5 numbers).
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`state_matrix`; ValueError for a bad ``t`` or ``x0``.
+
+    Examples
+    --------
     >>> p = ManipulatorParams(M=1, m=1, J=1, rho=1, theta=0, c1=1, c2=1, tau=1, k=1)
     >>> time_response(p, 0, 0, 1, 1, [0.0, 1.0]).shape
     (2, 5)

@@ -181,6 +181,27 @@ def gains_to_gammas(params: ManipulatorParams, kappa1: float, kappa2: float,
     :math:`\gamma_1 = \sigma/(\rho c_1) + k\kappa_2`, :math:`\gamma_2 = k\kappa_1(1+\kappa_3)`,
     :math:`\gamma_3 = \kappa_3` (units V·s/m, V/m, 1).
 
+    Parameters
+    ----------
+    params : ManipulatorParams
+        The physical parameters.
+    kappa1, kappa2, kappa3 : real
+        The gains of the control law (1.2).
+
+    Returns
+    -------
+    tuple
+        :math:`(\gamma_1, \gamma_2, \gamma_3)`; exact for exact input.
+
+    Raises
+    ------
+    TypeError
+        If ``params`` is not ManipulatorParams or a gain is not real.
+    ValueError
+        If a gain is not finite.
+
+    Examples
+    --------
     >>> p = ManipulatorParams(M=1, m=1, J=1, rho=1, theta=0, c1=2, c2=1, tau=1, k=3)
     >>> gains_to_gammas(p, 1, 1, 1)
     (Fraction(7, 2), 6, 1)
@@ -198,6 +219,27 @@ def gammas_to_gains(params: ManipulatorParams, gamma1: float, gamma2: float,
                     gamma3: float) -> tuple[Any, Any, Any]:
     r"""Inverse of :func:`gains_to_gammas`: :math:`(\kappa_1, \kappa_2, \kappa_3)`.
 
+    Parameters
+    ----------
+    params : ManipulatorParams
+        The physical parameters.
+    gamma1, gamma2, gamma3 : real
+        The parameters of eq. (1.5).
+
+    Returns
+    -------
+    tuple
+        :math:`(\kappa_1, \kappa_2, \kappa_3)`; exact (Fractions) for exact input.
+
+    Raises
+    ------
+    TypeError
+        If ``params`` is not ManipulatorParams or a gamma is not real.
+    ValueError
+        If a gamma is not finite or ``gamma3 == -1``.
+
+    Examples
+    --------
     >>> p = ManipulatorParams(M=1, m=1, J=1, rho=1, theta=0, c1=2, c2=1, tau=1, k=3)
     >>> gammas_to_gains(p, Fraction(7, 2), 6, 1)
     (Fraction(1, 1), Fraction(1, 1), 1)
@@ -216,14 +258,62 @@ def gammas_to_gains(params: ManipulatorParams, gamma1: float, gamma2: float,
 
 
 def K_from_nu(params: ManipulatorParams, nu: Any) -> Any:
-    r""":math:`K = \nu J_1/(m J_2)` (eq. (1.8)); ``nu`` in N/m, K in 1/s².  Vectorised."""
+    r""":math:`K = \nu J_1/(m J_2)` (eq. (1.8)); ``nu`` in N/m, K in 1/s².  Vectorised.
+
+    Parameters
+    ----------
+    params : ManipulatorParams
+        The physical parameters.
+    nu : float or ndarray
+        Sensor stiffness, N/m.
+
+    Returns
+    -------
+    float or ndarray
+        K, 1/s².
+
+    Raises
+    ------
+    TypeError
+        If ``params`` is not ManipulatorParams.
+
+    Examples
+    --------
+    >>> p = ManipulatorParams(M=1, m=1, J=1, rho=1, theta=0, c1=1, c2=1, tau=1, k=1)
+    >>> K_from_nu(p, 2.0)
+    3.0
+    """
     if not isinstance(params, ManipulatorParams):
         raise TypeError(f"params: must be ManipulatorParams, got {type(params).__name__}")
     return nu * params.J1 / (params.m * params.J2)
 
 
 def nu_from_K(params: ManipulatorParams, K: Any) -> Any:
-    r""":math:`\nu = K m J_2/J_1` (inverse of :func:`K_from_nu`), N/m.  Vectorised."""
+    r""":math:`\nu = K m J_2/J_1` (inverse of :func:`K_from_nu`), N/m.  Vectorised.
+
+    Parameters
+    ----------
+    params : ManipulatorParams
+        The physical parameters.
+    K : float or ndarray
+        K of eq. (1.8), 1/s².
+
+    Returns
+    -------
+    float or ndarray
+        ν, N/m.
+
+    Raises
+    ------
+    TypeError
+        If ``params`` is not ManipulatorParams.
+
+    Examples
+    --------
+    >>> p = ManipulatorParams(M=1, m=1, J=1, rho=1, theta=0, c1=1, c2=1, tau=1, k=1)
+    >>> nu_from_K(p, 3.0)
+    2.0
+    """
     if not isinstance(params, ManipulatorParams):
         raise TypeError(f"params: must be ManipulatorParams, got {type(params).__name__}")
     return K * params.m * params.J2 / params.J1

@@ -102,6 +102,27 @@ def slopes(params: ManipulatorParams | Plant, gamma3: Any) -> Slopes:
 
     Vectorised over ``gamma3``; units 1/s.  ``gamma3`` must be > 0.
 
+    Parameters
+    ----------
+    params : ManipulatorParams or Plant
+        The plant (only the reduced constants of eq. (1.4) matter).
+    gamma3 : float or array_like
+        :math:`\gamma_3 > 0`.
+
+    Returns
+    -------
+    Slopes
+        ``l1`` … ``l8`` (float arrays shaped like ``gamma3``), 1/s.
+
+    Raises
+    ------
+    TypeError
+        If ``params`` is not a plant.
+    ValueError
+        If ``gamma3`` is not finite and > 0.
+
+    Examples
+    --------
     >>> s = slopes(Plant(2, 1, 1, 1, 1), 1.0)
     >>> [round(float(v), 4) for v in s.as_dict().values()]
     [2.0, 3.0, 0.6667, 0.2222, 2.0, 2.0, 1.3333, 4.0]
@@ -139,6 +160,23 @@ def thresholds(params: ManipulatorParams | Plant) -> Thresholds:
 
     Exact (Fractions) for an exact plant.
 
+    Parameters
+    ----------
+    params : ManipulatorParams or Plant
+        The plant (only the reduced constants of eq. (1.4) matter).
+
+    Returns
+    -------
+    Thresholds
+        ``L0, L1, L2, L3, T`` (Fractions for an exact plant).
+
+    Raises
+    ------
+    TypeError
+        If ``params`` is not a plant.
+
+    Examples
+    --------
     >>> {k: str(v) for k, v in thresholds(Plant(2, 1, 1, 1, 1)).as_dict().items()}
     {'L0': '-1/2', 'L1': '1/6', 'L2': '1/3', 'L3': '1', 'T': '1'}
     """

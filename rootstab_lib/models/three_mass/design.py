@@ -78,6 +78,16 @@ def max_stability_degree(masses: Sequence[float], stiffnesses: Sequence[float]
     masses, stiffnesses : sequence of 3 positive numbers
         :math:`m_1, m_2, m_3`, :math:`k_1, k_2, k_3` (mass 1 nearest the base).
 
+    Returns
+    -------
+    MaxStabilityResult
+        Abscissa, poles, controller and closed loop.
+
+    Raises
+    ------
+    TypeError, ValueError
+        For masses or stiffnesses that are not 3 finite positive numbers.
+
     Examples
     --------
     >>> r = max_stability_degree([1, 2, 1], [3, 1, 1])
@@ -108,6 +118,26 @@ def controller_scales(plant: ThreeMassPlant) -> np.ndarray:
     :math:`b_j \sim a^{(9-j)/2}/N_{ob}` … scaled down by :math:`a^{3/2}` (the :math:`s^3`
     of :math:`D_c`), i.e. :math:`b_3 \sim a^{3}/N_{ob}, \dots, b_0 \sim a^{9/2}/N_{ob}`.
     Used only to put the random starts of the direct minimiser on the right scale.
+
+    Parameters
+    ----------
+    plant : ThreeMassPlant
+        The plant.
+
+    Returns
+    -------
+    ndarray, shape (7,)
+        Positive sizes of the 7 parameters.
+
+    Raises
+    ------
+    AttributeError
+        Never for a ThreeMassPlant.
+
+    Examples
+    --------
+    >>> controller_scales(ThreeMassPlant([1, 1, 1], [1, 1, 1])).round(1).tolist()[-3:]
+    [2.2, 5.0, 11.2]
     """
     a, N = plant.a, plant.gain
     return np.array([a**3 / N, a**3.5 / N, a**4 / N, a**4.5 / N, a**0.5, a, a**1.5])
@@ -122,6 +152,25 @@ def direct_minimisation(plant: ThreeMassPlant, *, n_starts: int = 8, seed: int =
     zero controller on the scale of :func:`controller_scales`, non-smooth BFGS, then
     ``refine`` restarts from perturbations of the best point).  The result's ``abscissa`` is
     an upper bound of the true minimum.
+
+    Parameters
+    ----------
+    plant : ThreeMassPlant
+        The plant.
+    n_starts, seed, spread, refine : int, int, float, int
+        Passed to :func:`rootstab_lib.abscissa.minimize_abscissa`.
+    **kw
+        Further options of the minimiser (e.g. ``maxiter``).
+
+    Returns
+    -------
+    MinimizeResult
+        The minimiser's result (``abscissa``, ``coeffs``, ``runs``).
+
+    Raises
+    ------
+    TypeError
+        If ``plant`` is not a ThreeMassPlant.
 
     Examples
     --------
@@ -274,7 +323,29 @@ def cluster_spread(coeffs: Sequence[Any], root: Any, eps: Any, direction: Any,
 @functools.lru_cache(maxsize=8)
 def abscissa_curve(n: int = 121) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(t, x_opt(t), case(t)) on a grid of n points of (0, 1/3): the optimal normalised
-    abscissa :math:`x = -\\sqrt X` (multiply by :math:`\\sqrt a` for s units)."""
+    abscissa :math:`x = -\\sqrt X` (multiply by :math:`\\sqrt a` for s units).
+
+    Parameters
+    ----------
+    n : int
+        Number of grid points (>= 3).
+
+    Returns
+    -------
+    tuple of ndarray
+        ``(t, x, case)`` (see :func:`optimum_curve`).
+
+    Raises
+    ------
+    ValueError
+        If ``n`` is not an integer >= 3.
+
+    Examples
+    --------
+    >>> ts, xs, cs = abscissa_curve(3)
+    >>> cs.tolist()
+    [1, 1, 2]
+    """
     if not isinstance(n, int) or n < 3:
         raise ValueError("n: must be an integer >= 3")
     c = optimum_curve(np.linspace(1e-4, 1 / 3 - 1e-4, n))

@@ -101,6 +101,21 @@ def worked_example(masses: Sequence[Any] = (1, 1, 1), stiffnesses: Sequence[Any]
     remaining part B(X) scaled by the same factor times 50; this is reproduced so that every
     printed coefficient can be compared.
 
+    Parameters
+    ----------
+    masses, stiffnesses : sequence of 3 positive numbers
+        Rational input gives exact t (sympy).
+
+    Returns
+    -------
+    WorkedExample
+        Every item of the example.
+
+    Raises
+    ------
+    ValueError
+        If t <= t0 (case 1: the example's procedure does not apply) or the input is invalid.
+
     Examples
     --------
     >>> ex = worked_example()

@@ -104,6 +104,25 @@ def oval_functions() -> OvalFunctions:
     Keys: ``"O", "Oq", "g2", "h1", "g1", "z"`` — callables ``f(X, q, t)`` (broadcasting);
     ``"jac_A"`` / ``"jac_B"`` — the Jacobians of (O, Oq) and (O, g2) with respect to (X, q);
     ``"RA", "RB"`` — coefficient arrays ``c[i, j]`` of :math:`X^i t^j` of the eliminants.
+
+    Parameters
+    ----------
+    None
+
+    Returns
+    -------
+    OvalFunctions
+        The callables and coefficient arrays.
+
+    Raises
+    ------
+    None
+
+    Examples
+    --------
+    >>> f = oval_functions()
+    >>> round(float(f.h1(0.0, 1 / 3, 0.0)), 12)
+    0.0
     """
     d = quadruple_pair_derivation()
     _, x, q, z, t, X = d.symbols
@@ -190,6 +209,23 @@ def candidates(t: float) -> list[Candidate]:
     the lower-degree polynomial as the one where |O| is smallest, then both are polished by
     Newton's method on the 2×2 system.  Correct because every point with O = Oq = 0
     (resp. O = g2 = 0) has X a root of the resultant in q.
+
+    Parameters
+    ----------
+    t : real
+        The shape parameter :math:`t = b/a^2`.
+
+    Returns
+    -------
+    float
+        ``float(t)``.
+
+    Raises
+    ------
+    TypeError
+        If ``t`` is not a real number.
+    ValueError
+        If ``t`` is not finite or outside [0, 1/3) (t = 0 is the limit case of Fig. 2).
 
     Examples
     --------
@@ -337,6 +373,23 @@ def optimal_normalised(t: float) -> NormalisedOptimum:
     assuming which case of Theorem 2 applies (so the theorem is checked, not used).
     ``case`` is 1 for kind B, 2 for kind A.
 
+    Parameters
+    ----------
+    t : float
+        In [0, 1/3).
+
+    Returns
+    -------
+    NormalisedOptimum
+        The optimum and all candidates.
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`check_t`.
+    ArithmeticError
+        If no admissible point is found (not seen for t in [0, 1/3)).
+
     Examples
     --------
     >>> o = optimal_normalised(0.24)
@@ -365,6 +418,25 @@ def refine_optimum(t: Any, dps: int = 50) -> RefinedOptimum:
     method (``mpmath.findroot``) on O = Oq = 0 (case 2) or O = g2 = 0 (case 1) from the
     double-precision point; returns mpf values ``X, q, x, y, z`` and the coefficient list
     ``F`` of :math:`(S-z)(S^2-2xS+q)^4` (highest first), and ``case``.
+
+    Parameters
+    ----------
+    t : float, Fraction or sympy.Rational
+        In [0, 1/3).
+    dps : int
+        Digits (>= 15).
+
+    Returns
+    -------
+    RefinedOptimum
+        mpf values at ``dps`` digits.
+
+    Raises
+    ------
+    TypeError
+        If ``t`` is not a real number.
+    ValueError
+        If ``t`` is not finite or out of range, or ``dps < 15``.
 
     Examples
     --------
@@ -404,6 +476,21 @@ def threshold_t0(dps: int = 30) -> Any:
     solution of O = Oq = g2 = 0 in (X, q, t), found by ``mpmath.findroot`` (Newton) from the
     double-precision crossing of the two candidates; its quadratic convergence gives the
     requested digits.
+
+    Parameters
+    ----------
+    dps : int
+        Digits (>= 15).
+
+    Returns
+    -------
+    mpmath.mpf
+        t0.
+
+    Raises
+    ------
+    ValueError
+        If ``dps`` is not an integer >= 15.
 
     Examples
     --------

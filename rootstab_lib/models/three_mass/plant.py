@@ -163,6 +163,26 @@ def recover_controller(plant: ThreeMassPlant, f: Sequence[float]
     Correct because the 9 coefficient equations are linear and triangular in
     :math:`c_2, c_1, c_0, b_3, \\dots, b_0`; the two remaining equations are the links
     (:func:`links_residual`), which ``f`` must satisfy for the controller to reproduce it.
+
+    Parameters
+    ----------
+    plant : ThreeMassPlant
+        The plant.
+    f : sequence of 10 floats
+        ``[1, K8, ..., K0]``, monic.
+
+    Raises
+    ------
+    ValueError
+        If ``f`` is not 10 finite coefficients with leading 1.
+
+    Examples
+    --------
+    >>> from rootstab_lib.models.three_mass import max_stability_degree
+    >>> r = max_stability_degree([1, 1, 1], [1, 1, 1])
+    >>> num, den = recover_controller(r.plant, r.closed_loop)
+    >>> bool(np.allclose(num, r.controller_num))
+    True
     """
     f = np.asarray(f, dtype=float)
     if f.shape != (10,) or not np.all(np.isfinite(f)):
@@ -184,7 +204,32 @@ def recover_controller(plant: ThreeMassPlant, f: Sequence[float]
 
 
 def links_residual(plant: ThreeMassPlant, f: Sequence[float]) -> tuple[float, float]:
-    """The two links of the paper, :math:`a^2-b-aK_7+K_5` and :math:`(a^2-b)K_8-aK_6+K_4`."""
+    """The two links of the paper, :math:`a^2-b-aK_7+K_5` and :math:`(a^2-b)K_8-aK_6+K_4`.
+
+    Parameters
+    ----------
+    plant : ThreeMassPlant
+        The plant.
+    f : sequence of 10 floats
+        ``[1, K8, ..., K0]``.
+
+    Returns
+    -------
+    tuple of float
+        Both residuals (zero for a polynomial reachable by a 3/3 controller).
+
+    Raises
+    ------
+    ValueError
+        If ``f`` has fewer than 10 coefficients.
+
+    Examples
+    --------
+    >>> from rootstab_lib.models.three_mass import max_stability_degree
+    >>> r = max_stability_degree([1, 1, 1], [1, 1, 1])
+    >>> [bool(abs(v) < 1e-12) for v in links_residual(r.plant, r.closed_loop)]
+    [True, True]
+    """
     K = np.asarray(f, dtype=float)[::-1]
     a, b = plant.a, plant.b
     return (a * a - b - a * K[7] + K[5], (a * a - b) * K[8] - a * K[6] + K[4])

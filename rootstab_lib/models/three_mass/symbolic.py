@@ -141,6 +141,20 @@ def symbolic_plant() -> SymbolicPlant:
 
     The transfer functions are computed by Cramer's rule on the matrix of (2), with the
     masses and stiffnesses as positive symbols; nothing of the paper's result is assumed.
+
+    Parameters
+    ----------
+    None
+
+    Raises
+    ------
+    None
+
+    Examples
+    --------
+    >>> sym = symbolic_plant()
+    >>> sp.simplify(sym.G31 - sym.G13)
+    0
     """
     s = sp.Symbol("s")
     m1, m2, m3, k1, k2, k3 = sp.symbols("m1 m2 m3 k1 k2 k3", positive=True)
@@ -197,6 +211,19 @@ def t_range_identity() -> sp.Expr:
     frequencies: the eigenvalues of :math:`N^{1/2}KN^{1/2}` (symmetric positive definite,
     tridiagonal with nonzero off-diagonal entries, hence with *distinct* eigenvalues), so
     :math:`a^2 > 3b`, i.e. :math:`t < 1/3`; and :math:`a, b > 0` give :math:`t > 0`.
+
+    Parameters
+    ----------
+    None
+
+    Raises
+    ------
+    None
+
+    Examples
+    --------
+    >>> t_range_identity()
+    0
     """
     w = sp.symbols("w1:4", positive=True)
     lam = sp.Symbol("lam")
@@ -221,6 +248,25 @@ def quadruple_pair_derivation() -> QuadruplePairDerivation:
     vertical tangents of the oval), ``"RB"`` (the quartic factor of
     :math:`\operatorname{res}_q(O, g_2)`: X of the points where all 9 roots are on one
     vertical), ``"RB_spurious"`` (the other factor, on which :math:`h_1 = 0`, z infinite).
+
+    Parameters
+    ----------
+    None
+
+    Returns
+    -------
+    QuadruplePairDerivation
+        The sympy expressions of every step.
+
+    Raises
+    ------
+    None
+
+    Examples
+    --------
+    >>> d = quadruple_pair_derivation()
+    >>> sp.degree(d.RA, d.symbols[5])
+    10
     """
     S, x, q, z, t, X = sp.symbols("S x q z t X", real=True)
     F = sp.Poly(sp.expand((S - z) * (S**2 - 2 * x * S + q) ** 4), S)
