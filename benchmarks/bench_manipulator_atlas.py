@@ -122,7 +122,7 @@ def main() -> None:
     same_grid = int(np.sum(lab_a == lab_b))
     near = np.zeros(lab_a.size, bool)                   # an endpoint within 1e-9 of a grid K
     for key in ("K_minus", "K_plus"):
-        e = c[key].ravel()
+        e = getattr(c, key).ravel()
         ok = np.isfinite(e)
         near[ok] |= np.min(np.abs(np.log(Ks[None, :] / e[ok, None])), axis=1) < 1e-9
     direct = int(np.sum(c.code.ravel() == lab_b))
@@ -136,7 +136,7 @@ def main() -> None:
           f"value: {int(np.sum((lab_a != lab_b) & near))})")
     print(f"analytic kind == scan-pattern kind directly:   {direct}/{R.size} (differences are "
           f"points whose K_- or K_+ lies outside the scanned range, e.g. next to l1 and l2)")
-    counts = {LABELS[k]: int(np.sum(c['code'] == k)) for k in range(len(LABELS))}
+    counts = {LABELS[k]: int(np.sum(c.code == k)) for k in range(len(LABELS))}
     print("kinds in the atlas:", counts)
 
     rng = np.random.default_rng(0)

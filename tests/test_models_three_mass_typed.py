@@ -90,7 +90,7 @@ def test_cluster_spread_matches_the_notebook_loop() -> None:
         pair = ra * mp.mpc(hi.x, hi.y)
         want = []
         for e in epss:
-            fp = [f_exact[0]] + [c * (1 + mp.mpf(e) * float(di)) for c, di in zip(f_exact[1:], d)]
+            fp = [f_exact[0]] + [c * (1 + mp.mpf(e) * float(di)) for c, di in zip(f_exact[1:], d, strict=True)]
             rr = mp.polyroots(fp, maxsteps=200, extraprec=200)
             near = sorted(rr, key=lambda w: min(abs(w - pair), abs(w - mp.conj(pair))))[:8]
             want.append(float(max(min(abs(w - pair), abs(w - mp.conj(pair))) for w in near)))
