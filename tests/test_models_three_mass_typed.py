@@ -102,3 +102,15 @@ def test_cluster_spread_matches_the_notebook_loop() -> None:
         tm.cluster_spread(f_exact, pair, epss, d[:3])
     with pytest.raises(ValueError, match="cluster"):
         tm.cluster_spread(f_exact, pair, epss, d, cluster=20)
+
+
+def test_refine_optimum_rejects_bad_t() -> None:
+    """issue 10: refine_optimum(float('nan')) used to give t = 0."""
+    with pytest.raises(ValueError, match="t"):
+        tm.refine_optimum(float("nan"))
+    with pytest.raises(ValueError, match="t"):
+        tm.refine_optimum(0.5)
+    with pytest.raises(TypeError, match="t"):
+        tm.refine_optimum("0.24")
+    with pytest.raises(ValueError, match="dps"):
+        tm.refine_optimum(0.24, dps=5)

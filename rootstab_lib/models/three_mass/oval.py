@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import functools
 import math
+import numbers
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -448,6 +449,9 @@ def refine_optimum(t: Any, dps: int = 50) -> RefinedOptimum:
 
     if not isinstance(dps, int) or dps < 15:
         raise ValueError("dps: must be an integer >= 15")
+    if isinstance(t, bool) or not isinstance(t, numbers.Real | sp.Rational | sp.Float):
+        raise TypeError(f"t: must be a real number, got {type(t).__name__}")
+    check_t(float(t))                      # NaN, inf and t outside [0, 1/3) are rejected
     tr = sp.Rational(t)
     opt = optimal_normalised(float(tr))
     f = _mp_functions()
