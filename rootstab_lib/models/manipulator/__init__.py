@@ -41,6 +41,19 @@ The stable set in :math:`K > 0` follows from the crossing equation (3.2), correc
 pair at :math:`z_-` crosses to the right, the pair at :math:`z_+` to the left (eq. (4.2)), at
 :math:`K(z) = z(a_2 - z)/(b_2 - z)` (second equation of (3.1)).
 
+The package follows the paper's sections:
+
+* :mod:`~rootstab_lib.models.manipulator.params` — §1: parameters (1.1), reduced constants
+  (1.4), gains ↔ γ (1.5), K ↔ ν (1.8);
+* :mod:`~rootstab_lib.models.manipulator.equation` — §1: Φ5, Ψ3 (1.7)–(1.8) and their sympy
+  derivation;
+* :mod:`~rootstab_lib.models.manipulator.slopes` — §§2–7: slopes l1…l8, thresholds L0…L3;
+* :mod:`~rootstab_lib.models.manipulator.crossings` — §§3–6, 9: crossings (3.1)–(4.2),
+  classification, exact stable sets;
+* :mod:`~rootstab_lib.models.manipulator.atlas` — §§7–8: rays and the atlas;
+* :mod:`~rootstab_lib.models.manipulator.scans` — grid checks of the classification;
+* :mod:`~rootstab_lib.models.manipulator.motion` — state space and free motion.
+
 Examples
 --------
 >>> p = ManipulatorParams(M=2.0, m=0.5, J=1e-5, rho=5e-4, theta=10.0, c1=0.025, c2=1.25e-3,

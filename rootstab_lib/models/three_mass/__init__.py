@@ -25,6 +25,14 @@ The best controllers put a quadruple complex pair :math:`x \pm iy` on the rightm
 :func:`optimal_normalised` finds the rightmost feasible point of the oval :math:`O(X, q) = 0`
 (:math:`X = x^2`), and :func:`max_stability_degree` goes back to the controller by (5).
 
+The package follows the paper:
+
+* :mod:`~rootstab_lib.models.three_mass.plant` — eqs. (1)–(5): the plant, formulas (5), links;
+* :mod:`~rootstab_lib.models.three_mass.symbolic` — sympy derivations of (1)–(16);
+* :mod:`~rootstab_lib.models.three_mass.oval` — the oval (11)–(16) and Theorem 2's optimum;
+* :mod:`~rootstab_lib.models.three_mass.design` — the controller for any plant, checks, t-curves;
+* :mod:`~rootstab_lib.models.three_mass.example` — the worked example, items 2–4.21.
+
 Examples
 --------
 >>> r = max_stability_degree([1, 1, 1], [1, 1, 1])
