@@ -25,9 +25,9 @@ import numpy as np
 from rootstab_lib.models.manipulator import (
     LABELS,
     Plant,
-    _ab,
-    _classify_by_rootlocus,
+    ab_coefficients,
     classify,
+    classify_by_rootlocus,
     slopes,
 )
 from rootstab_lib.poly import is_hurwitz_batch
@@ -36,7 +36,7 @@ from rootstab_lib.poly import is_hurwitz_batch
 def grid(n: int, pl: Plant) -> tuple[np.ndarray, np.ndarray]:
     g3 = np.geomspace(1e-2, 1e2, n)
     G3, U = np.meshgrid(g3, np.linspace(0.005, 1.0, n))
-    R = U * 1.25 * slopes(pl, G3)["l8"]
+    R = U * 1.25 * slopes(pl, G3).l8
     return G3, R
 
 
@@ -65,7 +65,7 @@ def run_labels(mask: np.ndarray) -> np.ndarray:
 def brute_force(pl: Plant, G3: np.ndarray, R: np.ndarray, Ks: np.ndarray,
                 chunk: int = 2000) -> np.ndarray:
     g3, r = G3.ravel(), R.ravel()
-    a1, a2, a3, b1, b2, b3 = _ab(pl, np.ones_like(r), r, g3)
+    a1, a2, a3, b1, b2, b3 = ab_coefficients(pl, np.ones_like(r), r, g3)
     a1 = np.broadcast_to(a1, r.shape)
     mask = np.zeros((r.size, Ks.size), bool)
     for s in range(0, r.size, chunk):
@@ -83,8 +83,8 @@ def brute_force(pl: Plant, G3: np.ndarray, R: np.ndarray, Ks: np.ndarray,
 
 
 def analytic_on_grid(c: dict, Ks: np.ndarray) -> np.ndarray:
-    code = c["code"].ravel()
-    Km, Kp = c["K_minus"].ravel()[:, None], c["K_plus"].ravel()[:, None]
+    code = c.code.ravel()
+    Km, Kp = c.K_minus.ravel()[:, None], c.K_plus.ravel()[:, None]
     K = Ks[None, :]
     with np.errstate(invalid="ignore"):
         m = np.zeros((code.size, Ks.size), bool)
@@ -122,10 +122,10 @@ def main() -> None:
     same_grid = int(np.sum(lab_a == lab_b))
     near = np.zeros(lab_a.size, bool)                   # an endpoint within 1e-9 of a grid K
     for key in ("K_minus", "K_plus"):
-        e = c[key].ravel()
+        e = getattr(c, key).ravel()
         ok = np.isfinite(e)
         near[ok] |= np.min(np.abs(np.log(Ks[None, :] / e[ok, None])), axis=1) < 1e-9
-    direct = int(np.sum(c["code"].ravel() == lab_b))
+    direct = int(np.sum(c.code.ravel() == lab_b))
     print(f"atlas {args.n} x {args.n} = {R.size} points; brute force: {Ks.size} values of K "
           f"in [1e-5, 1e5] per point ({R.size * Ks.size:.3g} Routh tests)")
     print(f"analytic (closed-form crossings, vectorised): {ta * 1e3:8.1f} ms")
@@ -136,16 +136,16 @@ def main() -> None:
           f"value: {int(np.sum((lab_a != lab_b) & near))})")
     print(f"analytic kind == scan-pattern kind directly:   {direct}/{R.size} (differences are "
           f"points whose K_- or K_+ lies outside the scanned range, e.g. next to l1 and l2)")
-    counts = {LABELS[k]: int(np.sum(c['code'] == k)) for k in range(len(LABELS))}
+    counts = {LABELS[k]: int(np.sum(c.code == k)) for k in range(len(LABELS))}
     print("kinds in the atlas:", counts)
 
     rng = np.random.default_rng(0)
     idx = rng.choice(R.size, size=min(args.subset, R.size), replace=False)
     t0 = time.perf_counter()
-    ref = [_classify_by_rootlocus(pl, 1.0, float(R.ravel()[i]), float(G3.ravel()[i]))[0]
+    ref = [classify_by_rootlocus(pl, 1.0, float(R.ravel()[i]), float(G3.ravel()[i]))[0]
            for i in idx]
     tr = (time.perf_counter() - t0) / idx.size
-    agree = int(np.sum(np.array(ref) == c["code"].ravel()[idx]))
+    agree = int(np.sum(np.array(ref) == c.code.ravel()[idx]))
     print(f"generic root-locus route on {idx.size} random points: {agree}/{idx.size} identical "
           f"kinds; {tr * 1e3:.2f} ms/point (~{tr * R.size:.0f} s for the whole atlas, "
           f"{tr * R.size / ta:.0f}x the analytic time)")

@@ -25,8 +25,8 @@ import numpy as np
 
 from rootstab_lib.models.three_mass import (
     NormalisedOptimum,
-    _check_t,
     abscissa_curve,
+    check_t,
     max_stability_degree,
     optimal_normalised,
     oval_functions,
@@ -106,14 +106,14 @@ def oval_curves(t: float, *, X_max: float = 0.2, q_max: float = 0.6, n: int = 24
     """
     import contourpy
 
-    tv = _check_t(t)
+    tv = check_t(t)
     if not (X_max > 0 and q_max > 0 and n >= 10):
         raise ValueError("X_max, q_max, n: must be positive (n >= 10)")
     fns = oval_functions()
     Xg, qg = np.meshgrid(np.linspace(0, X_max, n), np.linspace(0, q_max, n))
     out: dict[str, list[np.ndarray]] = {}
     for name in ("O", "g2", "g1", "h1"):
-        Z = np.asarray(fns[name](Xg, qg, tv), dtype=float) * np.ones_like(Xg)
+        Z = np.asarray(getattr(fns, name)(Xg, qg, tv), dtype=float) * np.ones_like(Xg)
         gen = contourpy.contour_generator(Xg, qg, Z)
         out[name] = [np.asarray(seg) for seg in gen.lines(0) if len(seg) > 1]
     return OvalCurves(**out)
@@ -180,7 +180,7 @@ def t_widget_frame(t: float) -> Frame:
     >>> t_widget_frame(0.1).data["case"]
     1
     """
-    tv = _check_t(t)
+    tv = check_t(t)
     opt = optimal_normalised(tv)
     ts, xs, _ = abscissa_curve()
     t0 = float(threshold_t0())

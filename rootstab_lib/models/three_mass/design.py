@@ -1,0 +1,352 @@
+"""The maximum stability degree of a three-mass plant (Koryukin & Voevoda 2014, Theorem 2 and
+formulas (5)), its numerical check and its dependence on t.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from rootstab_lib.models.three_mass.oval import NormalisedOptimum, optimal_normalised
+from rootstab_lib.models.three_mass.plant import ThreeMassPlant, recover_controller
+
+__all__ = [
+    "OptimumCurve",
+    "optimum_curve",
+    "cluster_spread",
+    "MaxStabilityResult",
+    "max_stability_degree",
+    "controller_scales",
+    "direct_minimisation",
+    "abscissa_curve",
+]
+
+
+
+@dataclass(frozen=True)
+class MaxStabilityResult:
+    """The maximum stability degree of a three-mass plant with a 3/3 controller.
+
+    Attributes
+    ----------
+    abscissa : float
+        The optimal spectral abscissa :math:`x\\sqrt a` (s units; the degree of stability is
+        its negative).
+    t, case : float, int
+        :math:`t = b/a^2`; the case of Theorem 2 (1: all roots on one vertical, 2: the ninth
+        root strictly to the left).
+    poles : ndarray (9,)
+        The closed-loop poles :math:`\\sqrt a\\,(x\\pm iy)` (4 times each) and :math:`\\sqrt a z`.
+    controller_num, controller_den : ndarray
+        :math:`(b_3, b_2, b_1, b_0)` and :math:`(1, c_2, c_1, c_0)`, highest power first.
+    closed_loop : ndarray (10,)
+        :math:`f(s) = F(s/\\sqrt a)\\,a^{9/2}` = ``[1, K8, ..., K0]``.
+    normalised : NormalisedOptimum
+        The optimum in S = s/√a (X, q, x, y, z, F).
+    """
+
+    plant: ThreeMassPlant
+    t: float
+    case: int
+    abscissa: float
+    poles: np.ndarray = field(repr=False)
+    controller_num: np.ndarray = field(repr=False)
+    controller_den: np.ndarray = field(repr=False)
+    closed_loop: np.ndarray = field(repr=False)
+    normalised: NormalisedOptimum = field(repr=False)
+
+    @property
+    def sqrt_a(self) -> float:
+        return math.sqrt(self.plant.a)
+
+
+def max_stability_degree(masses: Sequence[float], stiffnesses: Sequence[float]
+                         ) -> MaxStabilityResult:
+    """The paper's procedure, automated for any masses and stiffnesses (both cases).
+
+    1. plant parameters p, a, b, t (items 2–3 of the paper's example);
+    2. the normalised optimum (:func:`optimal_normalised`: items 4.1–4.14, or (15) in case 1);
+    3. :math:`K_m = C_m a^{(9-m)/2}` (item 4.19) and the controller by (5) (item 4.20).
+
+    Parameters
+    ----------
+    masses, stiffnesses : sequence of 3 positive numbers
+        :math:`m_1, m_2, m_3`, :math:`k_1, k_2, k_3` (mass 1 nearest the base).
+
+    Returns
+    -------
+    MaxStabilityResult
+        Abscissa, poles, controller and closed loop.
+
+    Raises
+    ------
+    TypeError, ValueError
+        For masses or stiffnesses that are not 3 finite positive numbers.
+
+    Examples
+    --------
+    >>> r = max_stability_degree([1, 2, 1], [3, 1, 1])
+    >>> r.case in (1, 2), r.poles.shape
+    (True, (9,))
+    >>> bool(np.allclose(r.plant.closed_loop(r.controller_num, r.controller_den),
+    ...                  r.closed_loop, rtol=1e-12, atol=1e-12))
+    True
+    """
+    plant = ThreeMassPlant(masses, stiffnesses)
+    opt = optimal_normalised(plant.t)
+    a = plant.a
+    ra = math.sqrt(a)
+    scale = ra ** np.arange(10)  # C_m * a^{(9-m)/2}, coefficient list highest power first
+    f = opt.F * scale
+    f[0] = 1.0
+    num, den = recover_controller(plant, f)
+    pair = ra * complex(opt.x, opt.y)
+    poles = np.array([pair, pair.conjugate()] * 4 + [complex(ra * opt.z)])
+    return MaxStabilityResult(plant, plant.t, opt.case, ra * opt.x, poles, num, den, f, opt)
+
+
+def controller_scales(plant: ThreeMassPlant) -> np.ndarray:
+    r"""Natural sizes of :math:`(b_3, b_2, b_1, b_0, c_2, c_1, c_0)` for this plant.
+
+    Roots scale like :math:`\sqrt a`, so :math:`K_m \sim a^{(9-m)/2}`; by (5)
+    :math:`c_2 \sim a^{1/2}, c_1 \sim a, c_0 \sim a^{3/2}` and
+    :math:`b_j \sim a^{(9-j)/2}/N_{ob}` … scaled down by :math:`a^{3/2}` (the :math:`s^3`
+    of :math:`D_c`), i.e. :math:`b_3 \sim a^{3}/N_{ob}, \dots, b_0 \sim a^{9/2}/N_{ob}`.
+    Used only to put the random starts of the direct minimiser on the right scale.
+
+    Parameters
+    ----------
+    plant : ThreeMassPlant
+        The plant.
+
+    Returns
+    -------
+    ndarray, shape (7,)
+        Positive sizes of the 7 parameters.
+
+    Raises
+    ------
+    AttributeError
+        Never for a ThreeMassPlant.
+
+    Examples
+    --------
+    >>> controller_scales(ThreeMassPlant([1, 1, 1], [1, 1, 1])).round(1).tolist()[-3:]
+    [2.2, 5.0, 11.2]
+    """
+    a, N = plant.a, plant.gain
+    return np.array([a**3 / N, a**3.5 / N, a**4 / N, a**4.5 / N, a**0.5, a, a**1.5])
+
+
+def direct_minimisation(plant: ThreeMassPlant, *, n_starts: int = 8, seed: int = 0,
+                        spread: float = 0.3, refine: int = 4, **kw: Any) -> Any:
+    """Minimise the closed-loop spectral abscissa directly over the 7 controller parameters.
+
+    A numerical **check** of :func:`max_stability_degree`, not the method
+    (:func:`rootstab_lib.abscissa.minimize_abscissa`: many seeded random starts around the
+    zero controller on the scale of :func:`controller_scales`, non-smooth BFGS, then
+    ``refine`` restarts from perturbations of the best point).  The result's ``abscissa`` is
+    an upper bound of the true minimum.
+
+    Parameters
+    ----------
+    plant : ThreeMassPlant
+        The plant.
+    n_starts, seed, spread, refine : int, int, float, int
+        Passed to :func:`rootstab_lib.abscissa.minimize_abscissa`.
+    **kw
+        Further options of the minimiser (e.g. ``maxiter``).
+
+    Returns
+    -------
+    MinimizeResult
+        The minimiser's result (``abscissa``, ``coeffs``, ``runs``).
+
+    Raises
+    ------
+    TypeError
+        If ``plant`` is not a ThreeMassPlant.
+
+    Examples
+    --------
+    >>> pl = ThreeMassPlant([1, 1, 1], [1, 1, 1])
+    >>> res = direct_minimisation(pl, n_starts=2, seed=0)
+    >>> bool(res.abscissa > max_stability_degree([1, 1, 1], [1, 1, 1]).abscissa - 1e-3)
+    True
+    """
+    from rootstab_lib.abscissa import minimize_abscissa
+
+    if not isinstance(plant, ThreeMassPlant):
+        raise TypeError(f"plant: must be a ThreeMassPlant, got {type(plant).__name__}")
+    return minimize_abscissa(plant.family(), n_starts=n_starts, seed=seed,
+                             scale=controller_scales(plant), spread=spread, refine=refine,
+                             **kw)
+
+
+# ------------------------------------------------------------------ the optimum over t
+
+
+@dataclass(frozen=True)
+class OptimumCurve:
+    """The normalised optimum as a function of t (:func:`optimum_curve`).
+
+    Attributes
+    ----------
+    t : ndarray
+        The values of t.
+    x : ndarray
+        The optimal normalised abscissa :math:`x = -\\sqrt X` (multiply by :math:`\\sqrt a`
+        for s units).
+    case : ndarray of int
+        The case of Theorem 2 (1 or 2).
+    """
+
+    t: np.ndarray
+    x: np.ndarray
+    case: np.ndarray
+
+
+def optimum_curve(t: Any) -> OptimumCurve:
+    """:func:`optimal_normalised` for each t of a 1-D array (Theorem 2 along t).
+
+    Parameters
+    ----------
+    t : array_like
+        1-D values of t in [0, 1/3).
+
+    Returns
+    -------
+    OptimumCurve
+        x and case for each t.
+
+    Raises
+    ------
+    TypeError
+        If ``t`` is not numeric.
+    ValueError
+        If ``t`` is not 1-D or an entry is outside [0, 1/3).
+
+    Examples
+    --------
+    >>> c = optimum_curve([0.1, 0.24])
+    >>> c.case.tolist(), round(float(c.x[1]), 5)
+    ([1, 2], -0.15216)
+    """
+    try:
+        ts = np.asarray(t, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"t: must be real numbers, got {type(t).__name__}") from exc
+    if ts.ndim != 1:
+        raise ValueError(f"t: must be a 1-D array, got shape {ts.shape}")
+    xs = np.empty(ts.shape)
+    cs = np.empty(ts.shape, dtype=int)
+    for i, tv in enumerate(ts):
+        o = optimal_normalised(float(tv))
+        xs[i], cs[i] = o.x, o.case
+    return OptimumCurve(ts, xs, cs)
+
+
+def cluster_spread(coeffs: Sequence[Any], root: Any, eps: Any, direction: Any,
+                   cluster: int = 8, dps: int = 50) -> np.ndarray:
+    r"""How far a cluster of roots moves when the coefficients are perturbed (mpmath).
+
+    For each ε of ``eps`` the coefficients except the leading one are multiplied by
+    :math:`1 + \varepsilon d_k` (``d = direction``), the roots are computed by
+    ``mpmath.polyroots`` at ``dps`` digits, and the largest distance of the ``cluster``
+    roots nearest to ``root`` or its conjugate is returned.  For a root of multiplicity m
+    the movement grows like :math:`\varepsilon^{1/m}` (Puiseux expansion), which is why the
+    quadruple pair of Theorem 1 is sensitive to rounding of the controller.
+
+    Parameters
+    ----------
+    coeffs : sequence of mpmath numbers or floats
+        The polynomial, highest power first (degree n).
+    root : complex or mpmath.mpc
+        The centre of the cluster (its conjugate is included).
+    eps : array_like
+        Relative perturbations (1-D).
+    direction : array_like
+        n numbers :math:`d_k` (the perturbation pattern of coefficients 1..n).
+    cluster : int
+        Number of roots in the cluster (8 for a quadruple complex pair).
+    dps : int
+        Working precision, digits (>= 15).
+
+    Returns
+    -------
+    ndarray
+        The movement for each ε (float).
+
+    Raises
+    ------
+    ValueError
+        If the lengths do not match, ``cluster`` is not in 1..n or ``dps < 15``.
+
+    Examples
+    --------
+    >>> import mpmath as mp
+    >>> f = [mp.mpf(1), mp.mpf(-4), mp.mpf(6), mp.mpf(-4), mp.mpf(1)]   # (s - 1)^4
+    >>> sp_ = cluster_spread(f, 1.0, [1e-8], [1.0, 0.0, 0.0, 0.0], cluster=4)
+    >>> bool(1e-3 < sp_[0] < 1e-1)          # (1e-8)^(1/4) = 1e-2
+    True
+    """
+    import mpmath as mp
+
+    ea = np.asarray(eps, dtype=float)
+    d = np.asarray(direction, dtype=float)
+    n = len(coeffs) - 1
+    if ea.ndim != 1:
+        raise ValueError("eps: must be a 1-D array")
+    if d.shape != (n,):
+        raise ValueError(f"direction: must have {n} entries (one per non-leading coefficient)")
+    if not isinstance(cluster, int) or not 1 <= cluster <= n:
+        raise ValueError(f"cluster: must be an integer in 1..{n}, got {cluster!r}")
+    if not isinstance(dps, int) or dps < 15:
+        raise ValueError("dps: must be an integer >= 15")
+    out = []
+    with mp.workdps(dps):
+        c0 = mp.mpc(root)
+        for e in ea:
+            fp = [coeffs[0]] + [c * (1 + mp.mpf(e) * float(di)) for c, di in zip(coeffs[1:], d,
+                                                                                   strict=True)]
+            rr = mp.polyroots(fp, maxsteps=200, extraprec=200)
+            near = sorted(rr, key=lambda w: min(abs(w - c0), abs(w - mp.conj(c0))))[:cluster]
+            out.append(float(max(min(abs(w - c0), abs(w - mp.conj(c0))) for w in near)))
+    return np.array(out)
+
+
+@functools.lru_cache(maxsize=8)
+def abscissa_curve(n: int = 121) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(t, x_opt(t), case(t)) on a grid of n points of (0, 1/3): the optimal normalised
+    abscissa :math:`x = -\\sqrt X` (multiply by :math:`\\sqrt a` for s units).
+
+    Parameters
+    ----------
+    n : int
+        Number of grid points (>= 3).
+
+    Returns
+    -------
+    tuple of ndarray
+        ``(t, x, case)`` (see :func:`optimum_curve`).
+
+    Raises
+    ------
+    ValueError
+        If ``n`` is not an integer >= 3.
+
+    Examples
+    --------
+    >>> ts, xs, cs = abscissa_curve(3)
+    >>> cs.tolist()
+    [1, 1, 2]
+    """
+    if not isinstance(n, int) or n < 3:
+        raise ValueError("n: must be an integer >= 3")
+    c = optimum_curve(np.linspace(1e-4, 1 / 3 - 1e-4, n))
+    return c.t, c.x, c.case
