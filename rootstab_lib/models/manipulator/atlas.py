@@ -25,12 +25,17 @@ __all__ = [
 class RayKind(NamedTuple):
     """One range of ray slopes with one kind of stable set (an item of :func:`ray_kinds`).
 
-    Attributes
+    Parameters
     ----------
     r_lo, r_hi : float
         The range ``r_lo < r < r_hi`` of the slope :math:`r = \\gamma_2/\\gamma_1`, 1/s.
     kind : str
         One of :data:`LABELS`.
+
+    Examples
+    --------
+    >>> ray_kinds(Plant(2, 1, 1, 1, 1), 0.1)[0].kind
+    'all'
     """
 
     r_lo: float
@@ -41,12 +46,17 @@ class RayKind(NamedTuple):
 class AtlasSegment(NamedTuple):
     """One segment of the ray slope in a row of the atlas (:func:`atlas_table`).
 
-    Attributes
+    Parameters
     ----------
     lower, upper : str
         Names of the bounding slopes: ``"0"``, ``"l5"``, ``"l1"``, ``"l2"``, ``"l8"``, ``"inf"``.
     kind : str
         The kind of stable set of K on the segment (one of :data:`LABELS`).
+
+    Examples
+    --------
+    >>> atlas_table(Plant(2, 1, 1, 1, 1))[0].segments[0]
+    AtlasSegment(lower='0', upper='l5', kind='all')
     """
 
     lower: str
@@ -57,12 +67,17 @@ class AtlasSegment(NamedTuple):
 class AtlasRow(NamedTuple):
     """One range of γ3 of the stability atlas with its five segments (:func:`atlas_table`).
 
-    Attributes
+    Parameters
     ----------
     gamma3 : tuple of float
         ``(lo, hi)``, the range of :math:`\\gamma_3` (the scan's ends stand for 0 and ∞).
     segments : tuple of AtlasSegment
         The five segments of :math:`r = \\gamma_2/\\gamma_1`, in increasing order.
+
+    Examples
+    --------
+    >>> len(atlas_table(Plant(2, 1, 1, 1, 1))[0].segments)
+    5
     """
 
     gamma3: tuple[float, float]

@@ -33,7 +33,7 @@ __all__ = [
 class Crossings:
     r"""The quantities of §§3–5 of Borovoy 1990 returned by :func:`crossings` (float arrays).
 
-    Attributes
+    Parameters
     ----------
     a1, a2, a3, b1, b2, b3 : ndarray
         The coefficients of eq. (1.8).
@@ -72,7 +72,7 @@ class Crossings:
 class Classification:
     r"""The kind of stable set of K > 0 at each point, returned by :func:`classify`.
 
-    Attributes
+    Parameters
     ----------
     code : ndarray of int8
         Index into :data:`LABELS`.
@@ -503,6 +503,13 @@ def stable_K_intervals(params: Any, gamma1: float, gamma2: float, gamma3: float
         Sorted, disjoint; ``[]`` if (1.7) is unstable for every K > 0; the upper end may be
         ``inf`` (``sympy.oo`` on the exact path).
 
+    Raises
+    ------
+    TypeError
+        If ``params`` is not a plant or a gamma is not a real number.
+    ValueError
+        If a gamma is not finite or ``gamma3 <= 0``.
+
     Notes
     -----
     The count of right-half-plane roots for small K > 0 is :math:`N_0 = 2` if
@@ -512,13 +519,6 @@ def stable_K_intervals(params: Any, gamma1: float, gamma2: float, gamma3: float
     :math:`z_+` pair (to the left) or the :math:`z_-` pair (to the right).  Then the count
     changes by +2 at :math:`K_-`, −2 at :math:`K_+` when these are in (0, ∞) (eqs. (3.1), (4.2)),
     and a double root of (3.2) (D = 0) touches the axis (the point is excluded).
-
-    Raises
-    ------
-    TypeError
-        If ``params`` is not a plant or a gamma is not a real number.
-    ValueError
-        If a gamma is not finite or ``gamma3 <= 0``.
 
     Examples
     --------

@@ -38,12 +38,17 @@ class ABCoefficients(NamedTuple):
 
     A NamedTuple: ``a1, a2, a3, b1, b2, b3 = ab_coefficients(...)`` unpacks it.
 
-    Attributes
+    Parameters
     ----------
     a1, a2, a3 : Fraction or ndarray
         :math:`\Phi_5 = \lambda^5 + a_1\lambda^4 + a_2\lambda^3 + a_3\lambda^2`.
     b1, b2, b3 : Fraction or ndarray
         :math:`\Psi_3 = \lambda^3 + b_1\lambda^2 + b_2\lambda + b_3`.
+
+    Examples
+    --------
+    >>> ab_coefficients(Plant(2, 1, 1, 1, 1), 1, 1, 1)._fields
+    ('a1', 'a2', 'a3', 'b1', 'b2', 'b3')
     """
 
     a1: Any
@@ -131,16 +136,16 @@ def check_gammas(gamma1: Any, gamma2: Any, gamma3: Any) -> None:
     gamma1, gamma2, gamma3 : real
         The parameters of eq. (1.5).
 
+    Returns
+    -------
+    None
+
     Raises
     ------
     TypeError
         If one is not a real number (bool included).
     ValueError
         If one is not finite, or ``gamma3 <= 0`` (condition (1.3): :math:`\kappa_3 > 0`).
-
-    Returns
-    -------
-    None
 
     Examples
     --------
@@ -285,7 +290,7 @@ def characteristic_coefficients(params: ManipulatorParams | Plant, gamma1: float
 class CharacteristicDerivation:
     r"""The steps of :func:`derive_characteristic_equation` (sympy objects).
 
-    Attributes
+    Parameters
     ----------
     symbols : dict of str to sympy.Symbol
         The symbols by name: ``t M m J rho theta c1 c2 tau k nu kappa1 kappa2 kappa3 lambda V
@@ -305,6 +310,12 @@ class CharacteristicDerivation:
         :math:`K = \nu J_1/(mJ_2)`, :math:`\Phi_5`, :math:`\Psi_3` of (1.8).
     J1, J2, sigma, beta : sympy.Expr
         The reduced constants of (1.4) and :math:`\beta = \rho c_1`.
+
+    Examples
+    --------
+    >>> from dataclasses import fields
+    >>> [f.name for f in fields(CharacteristicDerivation)][:3]
+    ['symbols', 'F', 'rod']
     """
 
     symbols: dict[str, Any]

@@ -93,6 +93,11 @@ def time_response(params: ManipulatorParams, kappa1: float, kappa2: float, kappa
     x0 : array_like
         Initial state (5 numbers).
 
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(len(t), 5)``: columns ξ [m], ξ' [m/s], η [m], η' [m/s], w [V].
+
     Raises
     ------
     TypeError, ValueError

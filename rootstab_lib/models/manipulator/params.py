@@ -62,6 +62,13 @@ class ManipulatorParams:
     k : float
         Amplifier gain, V/V (> 0).
 
+    Raises
+    ------
+    TypeError
+        If a parameter is not a real number.
+    ValueError
+        If a parameter is not finite or out of its range, or :math:`\sigma = 0`.
+
     Notes
     -----
     :math:`\sigma = c_2 + \rho^2\theta` must be positive (some damping), otherwise
@@ -116,7 +123,18 @@ class ManipulatorParams:
         return self.rho * self.c1
 
     def plant(self) -> Plant:
-        """The reduced constants (J1, J2, sigma, beta, tau) that the stability problem uses."""
+        """The reduced constants (J1, J2, sigma, beta, tau) that the stability problem uses.
+
+        Returns
+        -------
+        Plant
+            ``Plant(J1, J2, sigma, beta, tau)`` (eqs. (1.4), (1.8)).
+
+        Examples
+        --------
+        >>> ManipulatorParams(M=1, m=1, J=1, rho=1, theta=0, c1=1, c2=1, tau=1, k=1).plant()
+        Plant(J1=3, J2=2, sigma=1, beta=1, tau=1)
+        """
         return Plant(self.J1, self.J2, self.sigma, self.beta, self.tau)
 
 
@@ -128,6 +146,26 @@ class Plant:
     these five numbers (and on the gains through :math:`\gamma_1, \gamma_2, \gamma_3`).  In time
     units of :math:`\tau` and with :math:`J_1 = \beta = 1` only :math:`J_2/J_1` and
     :math:`\sigma\tau/J_1` remain: :meth:`dimensionless`.
+
+    Parameters
+    ----------
+    J1 : float
+        :math:`J_1 = J + \rho^2(M+m)`, kg·m² (eq. (1.4)); > 0.
+    J2 : float
+        :math:`J_2 = J + \rho^2 M`, kg·m² (eq. (1.4)); :math:`0 < J_2 < J_1` (condition (1.6)).
+    sigma : float
+        :math:`\sigma = c_2 + \rho^2\theta`, N·m·s (eq. (1.4)); > 0.
+    beta : float
+        :math:`\beta = \rho c_1`, N·m²/V (eq. (1.8)); > 0.
+    tau : float
+        Amplifier time constant, s; > 0.
+
+    Raises
+    ------
+    TypeError
+        If a constant is not a real number.
+    ValueError
+        If a constant is not finite and positive, or :math:`J_2 \ge J_1`.
 
     Examples
     --------
@@ -154,7 +192,32 @@ class Plant:
 
     @classmethod
     def dimensionless(cls, j2_over_j1: float, sigma_tau_over_j1: float) -> Plant:
-        """The plant with :math:`J_1 = \\beta = \\tau = 1` and the two given ratios."""
+        """The plant with :math:`J_1 = \\beta = \\tau = 1` and the two given ratios.
+
+        Parameters
+        ----------
+        j2_over_j1 : float
+            :math:`J_2/J_1`, in (0, 1) (condition (1.6)).
+        sigma_tau_over_j1 : float
+            :math:`\\sigma\\tau/J_1` (> 0).
+
+        Returns
+        -------
+        Plant
+            ``Plant(1, j2_over_j1, sigma_tau_over_j1, 1, 1)``.
+
+        Raises
+        ------
+        TypeError
+            If a ratio is not a real number.
+        ValueError
+            If a ratio is not finite and positive, or ``j2_over_j1 >= 1``.
+
+        Examples
+        --------
+        >>> Plant.dimensionless(Fraction(1, 2), 3)
+        Plant(J1=1, J2=Fraction(1, 2), sigma=3, beta=1, tau=1)
+        """
         _check_real("j2_over_j1", j2_over_j1)
         if not j2_over_j1 < 1:
             raise ValueError(f"j2_over_j1: must be in (0, 1), got {j2_over_j1!r}")
@@ -163,6 +226,7 @@ class Plant:
 
     @property
     def exact(self) -> bool:
+        """Whether every constant is exact (int or Fraction, no float): exact arithmetic applies."""
         return all(not isinstance(getattr(self, f.name), float) for f in fields(self))
 
 

@@ -33,12 +33,17 @@ __all__ = [
 class ClassificationCheck(NamedTuple):
     """The outcome of a grid check of the classification.
 
-    Attributes
+    Parameters
     ----------
     points : int
         Number of (point, K) pairs compared.
     disagreements : int
         How many of them the classification got wrong.
+
+    Examples
+    --------
+    >>> ClassificationCheck(points=9, disagreements=0).disagreements
+    0
     """
 
     points: int

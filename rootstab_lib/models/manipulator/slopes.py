@@ -25,7 +25,7 @@ __all__ = [
 class Slopes:
     r"""The slopes :math:`l_1, \dots, l_8` of :func:`slopes` (1/s; arrays shaped like ``gamma3``).
 
-    Attributes
+    Parameters
     ----------
     l1, l2, l3, l4, l5, l6, l7, l8 : float or ndarray
         The slopes of the lines :math:`\gamma_2 = l_i\gamma_1` (see :func:`slopes` for the
@@ -48,7 +48,18 @@ class Slopes:
     l8: Any
 
     def as_dict(self) -> dict[str, Any]:
-        """The slopes as a ``{"l1": ..., ..., "l8": ...}`` dict (a new dict; for tables)."""
+        """The slopes as a ``{"l1": ..., ..., "l8": ...}`` dict (a new dict; for tables).
+
+        Returns
+        -------
+        dict
+            ``{"l1": l1, ..., "l8": l8}``.
+
+        Examples
+        --------
+        >>> list(slopes(Plant(2, 1, 1, 1, 1), 1.0).as_dict())
+        ['l1', 'l2', 'l3', 'l4', 'l5', 'l6', 'l7', 'l8']
+        """
         return asdict(self)
 
 
@@ -56,7 +67,7 @@ class Slopes:
 class Thresholds:
     r"""The thresholds of :func:`thresholds` (§7 of Borovoy 1990).
 
-    Attributes
+    Parameters
     ----------
     L0, L1, L2, L3 : Fraction or float
         Thresholds of :math:`\gamma_3`; ``L3`` is ``inf`` when :math:`T \le 0`.
@@ -77,7 +88,18 @@ class Thresholds:
     T: Any
 
     def as_dict(self) -> dict[str, Any]:
-        """The thresholds as a ``{"L0": ..., "L1": ..., "L2": ..., "L3": ..., "T": ...}`` dict."""
+        """The thresholds as a ``{"L0": ..., "L1": ..., "L2": ..., "L3": ..., "T": ...}`` dict.
+
+        Returns
+        -------
+        dict
+            ``{"L0": L0, "L1": L1, "L2": L2, "L3": L3, "T": T}`` (a new dict).
+
+        Examples
+        --------
+        >>> list(thresholds(Plant(2, 1, 1, 1, 1)).as_dict())
+        ['L0', 'L1', 'L2', 'L3', 'T']
+        """
         return asdict(self)
 
 
