@@ -32,14 +32,16 @@ __all__ = [
 class MaxStabilityResult:
     """The maximum stability degree of a three-mass plant with a 3/3 controller.
 
-    Attributes
+    Parameters
     ----------
-    abscissa : float
-        The optimal spectral abscissa :math:`x\\sqrt a` (s units; the degree of stability is
-        its negative).
+    plant : ThreeMassPlant
+        The plant.
     t, case : float, int
         :math:`t = b/a^2`; the case of Theorem 2 (1: all roots on one vertical, 2: the ninth
         root strictly to the left).
+    abscissa : float
+        The optimal spectral abscissa :math:`x\\sqrt a` (s units; the degree of stability is
+        its negative).
     poles : ndarray (9,)
         The closed-loop poles :math:`\\sqrt a\\,(x\\pm iy)` (4 times each) and :math:`\\sqrt a z`.
     controller_num, controller_den : ndarray
@@ -48,6 +50,12 @@ class MaxStabilityResult:
         :math:`f(s) = F(s/\\sqrt a)\\,a^{9/2}` = ``[1, K8, ..., K0]``.
     normalised : NormalisedOptimum
         The optimum in S = s/√a (X, q, x, y, z, F).
+
+    Examples
+    --------
+    >>> r = max_stability_degree([1, 1, 1], [1, 1, 1])
+    >>> r.case, round(r.t, 4)
+    (2, 0.24)
     """
 
     plant: ThreeMassPlant
@@ -62,6 +70,7 @@ class MaxStabilityResult:
 
     @property
     def sqrt_a(self) -> float:
+        """:math:`\\sqrt a`, the scale of the normalisation S = s/√a."""
         return math.sqrt(self.plant.a)
 
 
@@ -195,7 +204,7 @@ def direct_minimisation(plant: ThreeMassPlant, *, n_starts: int = 8, seed: int =
 class OptimumCurve:
     """The normalised optimum as a function of t (:func:`optimum_curve`).
 
-    Attributes
+    Parameters
     ----------
     t : ndarray
         The values of t.
@@ -204,6 +213,11 @@ class OptimumCurve:
         for s units).
     case : ndarray of int
         The case of Theorem 2 (1 or 2).
+
+    Examples
+    --------
+    >>> optimum_curve([0.1]).case.tolist()
+    [1]
     """
 
     t: np.ndarray

@@ -24,7 +24,7 @@ __all__ = [
 class WorkedExample:
     """The paper's worked example, item by item (:func:`worked_example`).
 
-    Attributes
+    Parameters
     ----------
     plant : ThreeMassPlant
         The plant.
@@ -39,7 +39,7 @@ class WorkedExample:
         and :math:`A^2 r_1(-B/A)` before the division.
     real_roots : list of float
         Its real roots (item 4.7).
-    X, q, y, x, z : float
+    X, q, x, y, z : float
         Items 4.8–4.13.
     F : ndarray
         Item 4.14, :math:`F(S)` highest first.
@@ -49,6 +49,12 @@ class WorkedExample:
         Item 4.19, ``[1, K8, ..., K0]``.
     controller_num, controller_den : ndarray
         Items 4.20–4.21.
+
+    Examples
+    --------
+    >>> from dataclasses import fields
+    >>> [f.name for f in fields(WorkedExample)][:5]
+    ['plant', 'p', 'a', 'b', 't']
     """
 
     plant: Any

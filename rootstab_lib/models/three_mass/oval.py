@@ -35,7 +35,7 @@ __all__ = [
 class OvalFunctions:
     """Vectorised numpy versions of O, Oq, g2, h1, g1 and z (eq. (9)), from :func:`oval_functions`.
 
-    Attributes
+    Parameters
     ----------
     O, Oq, g2, h1, g1, z : callable
         ``f(X, q, t)`` (broadcasting): (11), (16), (14), the factors of (12), and z of (9).
@@ -46,6 +46,11 @@ class OvalFunctions:
     q_polys : dict
         ``{"A": [...], "B": [...]}``: Oq and g2 as polynomials in q (coefficient arrays of
         :math:`X^i t^j`, highest power of q first).
+
+    Examples
+    --------
+    >>> sorted(oval_functions().q_polys)
+    ['A', 'B']
     """
 
     O: Any
@@ -65,7 +70,7 @@ class OvalFunctions:
 class RefinedOptimum:
     """The optimum of :func:`optimal_normalised` to many digits (:func:`refine_optimum`).
 
-    Attributes
+    Parameters
     ----------
     case : int
         The case of Theorem 2.
@@ -75,6 +80,11 @@ class RefinedOptimum:
         Coefficients of :math:`(S-z)(S^2-2xS+q)^4`, highest first.
     t : sympy.Rational
         The exact t used.
+
+    Examples
+    --------
+    >>> refine_optimum(sp.Rational(6, 25), dps=30).case
+    2
     """
 
     case: Any
@@ -105,10 +115,6 @@ def oval_functions() -> OvalFunctions:
     Keys: ``"O", "Oq", "g2", "h1", "g1", "z"`` — callables ``f(X, q, t)`` (broadcasting);
     ``"jac_A"`` / ``"jac_B"`` — the Jacobians of (O, Oq) and (O, g2) with respect to (X, q);
     ``"RA", "RB"`` — coefficient arrays ``c[i, j]`` of :math:`X^i t^j` of the eliminants.
-
-    Parameters
-    ----------
-    None
 
     Returns
     -------
@@ -163,6 +169,24 @@ class Candidate:
     (O = g2 = 0: all 9 roots on one vertical, (15), case 1).  ``feasible`` says whether it
     is an admissible quadruple pair: q > X > 0 (a complex pair with x < 0), h1 > 0 and
     z ≤ x (the ninth root not to the right).
+
+    Parameters
+    ----------
+    kind : str
+        ``"A"`` (O = Oq = 0, (16)) or ``"B"`` (O = g2 = 0, (15)).
+    X, q : float
+        The point of the oval: :math:`X = x^2`, :math:`q = x^2 + y^2` (eq. (11)).
+    z : float
+        The ninth root, z of (9).
+    g2, h1 : float
+        The values of g2 ((14): admissible if :math:`g_2 \\le 0`) and of the factor h1 of (12).
+    feasible : bool
+        Whether the point is an admissible quadruple pair.
+
+    Examples
+    --------
+    >>> Candidate("B", 0.02, 0.1, -0.2, 0.0, 1.0, True).feasible
+    True
     """
 
     kind: str
@@ -175,6 +199,34 @@ class Candidate:
 
 
 def check_t(t: Any) -> float:
+    """Validate the parameter :math:`t = b/a^2` of a three-mass plant: real, finite, in [0, 1/3).
+
+    Parameters
+    ----------
+    t : real
+        :math:`t = b/a^2` (Koryukin & Voevoda 2014: :math:`0 < t < 1/3`; 0 is allowed as a limit).
+
+    Returns
+    -------
+    float
+        ``float(t)``.
+
+    Raises
+    ------
+    TypeError
+        If ``t`` is not a real number (bool included).
+    ValueError
+        If ``t`` is not finite or not in [0, 1/3).
+
+    Examples
+    --------
+    >>> check_t(0.1)
+    0.1
+    >>> check_t(0.5)
+    Traceback (most recent call last):
+    ...
+    ValueError: t: a three-mass system has 0 < t < 1/3, got 0.5
+    """
     if isinstance(t, bool) or not isinstance(t, int | float | np.integer | np.floating):
         raise TypeError(f"t: must be a real number, got {type(t).__name__}")
     tv = float(t)
@@ -342,7 +394,27 @@ def _candidates_mp(tv: float) -> list[Candidate]:
 
 @dataclass(frozen=True)
 class NormalisedOptimum:
-    """The optimal quadruple-pair polynomial :math:`F(S) = (S-z)(S^2-2xS+q)^4` for one t."""
+    """The optimal quadruple-pair polynomial :math:`F(S) = (S-z)(S^2-2xS+q)^4` for one t.
+
+    Parameters
+    ----------
+    t : float
+        :math:`t = b/a^2`.
+    case : int
+        The case of Theorem 2 (1: all roots on one vertical, 2: the ninth root to the left).
+    X, q, x, y, z : float
+        The optimum: :math:`X = x^2`, :math:`q = x^2 + y^2`, the pair :math:`x \\pm iy` and the
+        ninth root z (S = s/√a).
+    F : ndarray
+        Coefficients of F(S), highest power first.
+    candidates : tuple of Candidate
+        All candidates of :func:`candidates` (default empty).
+
+    Examples
+    --------
+    >>> optimal_normalised(0.1).case
+    1
+    """
 
     t: float
     case: int
@@ -523,7 +595,7 @@ def threshold_t0(dps: int = 30) -> Any:
 class CandidateCurves:
     """The two kinds of candidate optima as functions of t (:func:`candidate_curves`).
 
-    Attributes
+    Parameters
     ----------
     t : ndarray
         The values of t.
@@ -534,6 +606,11 @@ class CandidateCurves:
         g2 at that point: > 0 means the ninth root is to the right (inadmissible, (14)).
     x_B : ndarray
         x of the rightmost admissible kind-B point (O = g2 = 0, (15); NaN if none).
+
+    Examples
+    --------
+    >>> candidate_curves([0.24]).t.tolist()
+    [0.24]
     """
 
     t: np.ndarray

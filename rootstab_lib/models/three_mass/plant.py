@@ -80,10 +80,12 @@ class ThreeMassPlant:
 
     @property
     def a(self) -> float:
+        """:math:`a = p_0 + p_1 + p_2 + p_3 + p_4`, the :math:`s^4` coefficient of D_ob."""
         return float(sum(self.p))
 
     @property
     def b(self) -> float:
+        """:math:`b = p_0p_1 + p_0p_2 + p_2p_4 + p_3p_1 + p_3p_4 + p_2p_1` (:math:`s^2` of D_ob)."""
         p0, p1, p2, p3, p4 = self.p
         return p0 * p1 + p0 * p2 + p2 * p4 + p3 * p1 + p3 * p4 + p2 * p1
 
@@ -106,11 +108,35 @@ class ThreeMassPlant:
 
     @property
     def numerator(self) -> np.ndarray:
+        """:math:`N_{ob}`, the numerator of :math:`x_3/u_1`, as a 1-entry array (:attr:`gain`)."""
         return np.array([self.gain])
 
     @classmethod
     def from_p(cls, p: Sequence[float], n1: float) -> ThreeMassPlant:
-        """The plant with given :math:`p_0, \\dots, p_4` and :math:`n_1`, by eq. (3)."""
+        """The plant with given :math:`p_0, \\dots, p_4` and :math:`n_1`, by eq. (3).
+
+        Parameters
+        ----------
+        p : sequence of 5 floats
+            :math:`p_0, \\dots, p_4` (eq. (3)), finite and > 0.
+        n1 : float
+            :math:`n_1 = 1/m_1`, finite and > 0.
+
+        Returns
+        -------
+        ThreeMassPlant
+            The plant with these :math:`p_i` and :math:`n_1`.
+
+        Raises
+        ------
+        ValueError
+            If a number is not finite and positive.
+
+        Examples
+        --------
+        >>> ThreeMassPlant.from_p((1, 1, 1, 1, 1), 1.0).masses
+        (1.0, 1.0, 1.0)
+        """
         p0, p1, p2, p3, p4 = (float(v) for v in p)
         if not all(math.isfinite(v) and v > 0 for v in (p0, p1, p2, p3, p4, n1)):
             raise ValueError("p, n1: must be finite positive numbers")
@@ -122,6 +148,28 @@ class ThreeMassPlant:
                     controller_den: Sequence[float]) -> np.ndarray:
         """:math:`f = D_{ob}D_c + N_{ob}N_c` for :math:`N_c = [b_3, b_2, b_1, b_0]`,
         :math:`D_c = [1, c_2, c_1, c_0]` (the polynomial printed before (5)).
+
+        Parameters
+        ----------
+        controller_num : sequence of 4 floats
+            :math:`N_c = [b_3, b_2, b_1, b_0]`.
+        controller_den : sequence of 4 floats
+            :math:`D_c = [1, c_2, c_1, c_0]`, monic.
+
+        Returns
+        -------
+        numpy.ndarray
+            The 10 coefficients of f, highest power first.
+
+        Raises
+        ------
+        ValueError
+            If a controller is not 4 finite coefficients or the denominator is not monic.
+
+        Examples
+        --------
+        >>> ThreeMassPlant([1, 1, 1], [1, 1, 1]).closed_loop([0, 0, 0, 0], [1, 0, 0, 0]).tolist()
+        [1.0, 0.0, 5.0, 0.0, 6.0, 0.0, 1.0, 0.0, 0.0, 0.0]
         """
         num = np.asarray(controller_num, dtype=float)
         den = np.asarray(controller_den, dtype=float)
@@ -137,7 +185,18 @@ class ThreeMassPlant:
     def family(self) -> Any:
         """The closed-loop polynomials as an affine family of the controller parameters
         :math:`\\theta = (b_3, b_2, b_1, b_0, c_2, c_1, c_0)`
-        (:class:`rootstab_lib.abscissa.AffinePolynomialFamily`)."""
+        (:class:`rootstab_lib.abscissa.AffinePolynomialFamily`).
+
+        Returns
+        -------
+        rootstab_lib.abscissa.AffinePolynomialFamily
+            f as ``offset + basis @ theta`` with the parameter names ``b3, ..., c0``.
+
+        Examples
+        --------
+        >>> ThreeMassPlant([1, 1, 1], [1, 1, 1]).family().names
+        ('b3', 'b2', 'b1', 'b0', 'c2', 'c1', 'c0')
+        """
         from rootstab_lib.abscissa import AffinePolynomialFamily
 
         offset = self.closed_loop([0, 0, 0, 0], [1, 0, 0, 0])
@@ -170,6 +229,11 @@ def recover_controller(plant: ThreeMassPlant, f: Sequence[float]
         The plant.
     f : sequence of 10 floats
         ``[1, K8, ..., K0]``, monic.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        ``(num, den)`` = ``([b3, b2, b1, b0], [1, c2, c1, c0])``.
 
     Raises
     ------

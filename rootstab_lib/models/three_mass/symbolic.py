@@ -23,7 +23,7 @@ __all__ = [
 class SymbolicPlant:
     r"""The sympy derivation of :func:`symbolic_plant` (eqs. (1)–(6) of Koryukin & Voevoda 2014).
 
-    Attributes
+    Parameters
     ----------
     s : sympy.Symbol
         The Laplace variable.
@@ -47,6 +47,12 @@ class SymbolicPlant:
         The solution of the 7 linear equations: formulas (5).
     links, links_C : list of sympy.Expr
         The two remaining equations, and the links (6) after :math:`K_m = C_ma^{(9-m)/2}`.
+
+    Examples
+    --------
+    >>> from dataclasses import fields
+    >>> [f.name for f in fields(SymbolicPlant)][:4]
+    ['s', 'masses', 'stiffnesses', 'p']
     """
 
     s: Any
@@ -79,7 +85,7 @@ class SymbolicPlant:
 class QuadruplePairDerivation:
     r"""The sympy derivation of (7)–(16) returned by :func:`quadruple_pair_derivation`.
 
-    Attributes
+    Parameters
     ----------
     symbols : tuple of sympy.Symbol
         ``(S, x, q, z, t, X)``.
@@ -87,10 +93,12 @@ class QuadruplePairDerivation:
         :math:`F(S) = (S-z)(S^2-2xS+q)^4` and its coefficients ``C[k]`` of :math:`S^k`.
     eq7, eq8, eq9, eq10 : sympy.Expr
         The links (7), (8) in x, q, z, t; z from (7) (eq. (9)); the determinant (10).
-    O, Oq : sympy.Expr
-        (11) (x = −√X) and (16) (:math:`\tfrac18\partial O/\partial q`).
+    O : sympy.Expr
+        (11) (x = −√X).
     h1, g1, g2_x, g2 : sympy.Expr
         The factors of (12); (14) in x and in X (:math:`z - x \le 0`).
+    Oq : sympy.Expr
+        (16) (:math:`\tfrac18\partial O/\partial q`).
     r1, e, e_factor, e2 : sympy.Expr
         Items 4.1–4.2: remainders and the cofactor of e.
     RA, RB, RB_spurious : sympy.Expr
@@ -98,6 +106,11 @@ class QuadruplePairDerivation:
         spurious factor (h1 = 0).
     RA_factors, RB_factors : tuple
         The full ``sympy.factor_list`` of the two resultants.
+
+    Examples
+    --------
+    >>> len(quadruple_pair_derivation().symbols)
+    6
     """
 
     symbols: Any
@@ -142,9 +155,10 @@ def symbolic_plant() -> SymbolicPlant:
     The transfer functions are computed by Cramer's rule on the matrix of (2), with the
     masses and stiffnesses as positive symbols; nothing of the paper's result is assumed.
 
-    Parameters
-    ----------
-    None
+    Returns
+    -------
+    SymbolicPlant
+        The sympy objects of every step.
 
     Raises
     ------
@@ -212,9 +226,10 @@ def t_range_identity() -> sp.Expr:
     tridiagonal with nonzero off-diagonal entries, hence with *distinct* eigenvalues), so
     :math:`a^2 > 3b`, i.e. :math:`t < 1/3`; and :math:`a, b > 0` give :math:`t > 0`.
 
-    Parameters
-    ----------
-    None
+    Returns
+    -------
+    sympy.Expr
+        :math:`a^2 - 3b - \tfrac12\sum(\omega_i^2-\omega_j^2)^2`, identically 0.
 
     Raises
     ------
@@ -248,10 +263,6 @@ def quadruple_pair_derivation() -> QuadruplePairDerivation:
     vertical tangents of the oval), ``"RB"`` (the quartic factor of
     :math:`\operatorname{res}_q(O, g_2)`: X of the points where all 9 roots are on one
     vertical), ``"RB_spurious"`` (the other factor, on which :math:`h_1 = 0`, z infinite).
-
-    Parameters
-    ----------
-    None
 
     Returns
     -------
