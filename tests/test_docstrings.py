@@ -68,6 +68,8 @@ LINTED_PACKAGES: tuple[str, ...] = (
     "rootstab_lib.regions",
     "rootstab_lib.abscissa",
     "rootstab_lib.placement",
+    "rootstab_lib.models.manipulator",
+    "rootstab_lib.models.three_mass",
 )
 
 #: Package ``__init__`` modules linted on their own (their submodules are listed separately).
@@ -75,10 +77,7 @@ LINTED_INITS: tuple[str, ...] = ("rootstab_lib", "rootstab_lib.models")
 
 #: Modules (each with its submodules) not linted yet: their docstrings are being rewritten.
 #: An entry may name a module that does not exist (yet, or any more).
-NOT_YET_LINTED: tuple[str, ...] = (
-    "rootstab_lib.models.manipulator",
-    "rootstab_lib.models.three_mass",
-)
+NOT_YET_LINTED: tuple[str, ...] = ()
 
 
 def _under(name: str, packages: tuple[str, ...]) -> bool:
