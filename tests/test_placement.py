@@ -105,7 +105,12 @@ def test_place_random_systems_against_control_and_eigenvalues(n, seed, mult):
     # both are Ackermann; they differ only by round-off, amplified by cond(U)
     assert np.linalg.norm(K[0] - Ka) <= 1e-12 * cond * max(scale, 1.0)
     r = closed_loop_check(A, B, K, base)
-    assert r.poly_rel_err < 1e-13 * cond + 1e-9
+    # the closed-loop coefficients inherit K's error (eps·cond(U)·|K|) through B: relative to
+    # the polynomial, eps·cond(U)·max(1, |K||B|/|A|); the worst factor over 4,300 random
+    # systems (n ≤ 6, multiplicity ≤ 3) was 90, so 1e3 leaves an order of magnitude
+    bound = 1e3 * np.finfo(float).eps * cond * max(
+        1.0, np.linalg.norm(K) * np.linalg.norm(B) / max(np.linalg.norm(A), 1.0))
+    assert r.poly_rel_err <= bound, (r.poly_rel_err, bound)
 
 
 def test_place_distinct_poles_match_control_place():
