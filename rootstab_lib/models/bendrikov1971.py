@@ -209,7 +209,7 @@ def system(key: str) -> ExampleSystem:
     if not isinstance(key, str):
         raise TypeError(f"system: expected a string key, got {type(key).__name__}")
     if key not in SYSTEMS:
-        raise ValueError(f"system: unknown example {key!r}; one of {sorted(SYSTEMS)}")
+        raise ValueError(f"key: unknown example system {key!r}; one of {sorted(SYSTEMS)}")
     return SYSTEMS[key]
 
 

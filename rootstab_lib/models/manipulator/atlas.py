@@ -12,6 +12,7 @@ import numpy as np
 from rootstab_lib.models.manipulator.crossings import LABELS, classify
 from rootstab_lib.models.manipulator.params import ManipulatorParams, Plant, _plant
 from rootstab_lib.models.manipulator.slopes import slopes
+from rootstab_lib.validation import real_scalar
 
 __all__ = [
     "RayKind",
@@ -125,6 +126,7 @@ def ray_kinds(params: ManipulatorParams | Plant, gamma3: float) -> list[RayKind]
     [('all', 0.0), ('two', 1.62), ('low', 1.65), ('band', 2.0), ('none', 2.2)]
     """
     pl = _plant(params)
+    real_scalar(gamma3, "gamma3")
     sl = slopes(pl, gamma3)
     br = sorted({float(sl.l5), float(sl.l1), float(sl.l2), float(sl.l8)})
     edges = [0.0, *br, math.inf]

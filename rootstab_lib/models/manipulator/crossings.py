@@ -13,7 +13,7 @@ import numpy as np
 import sympy as sp
 
 from rootstab_lib.models.manipulator.equation import ab_coefficients, check_gammas, phi_psi
-from rootstab_lib.models.manipulator.params import Plant, _all_exact, _plant
+from rootstab_lib.models.manipulator.params import Plant, _all_exact, _plant, _real_values
 from rootstab_lib.rootlocus import StabilityInterval
 
 __all__ = [
@@ -247,7 +247,8 @@ def crossings(params: Any, gamma1: Any, gamma2: Any, gamma3: Any) -> Crossings:
     (0.5298, 1.9758)
     """
     pl = _plant(params)
-    g1, g2, g3 = (np.asarray(v, dtype=float) for v in (gamma1, gamma2, gamma3))
+    g1, g2, g3 = (_real_values(n, v) for n, v in
+                  (("gamma1", gamma1), ("gamma2", gamma2), ("gamma3", gamma3)))
     plf = Plant(*(float(getattr(pl, f.name)) for f in fields(pl)))
     a1, a2, a3, b1, b2, b3 = ab_coefficients(plf, g1, g2, g3)
     A = a1 - b1
@@ -313,8 +314,9 @@ def classify(params: Any, gamma1: Any, gamma2: Any, gamma3: Any) -> Classificati
     ['all', 'high', 'none']
     """
     pl = _plant(params)
-    g1, g2, g3 = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in
-                                       (gamma1, gamma2, gamma3)))
+    g1, g2, g3 = np.broadcast_arrays(*(_real_values(n, v) for n, v in
+                                       (("gamma1", gamma1), ("gamma2", gamma2),
+                                        ("gamma3", gamma3))))
     if not (np.all(np.isfinite(g1)) and np.all(np.isfinite(g2)) and np.all(np.isfinite(g3))):
         raise ValueError("gamma1, gamma2, gamma3: must be finite")
     if np.any(g3 <= 0):

@@ -13,6 +13,8 @@ from dataclasses import dataclass, fields
 from fractions import Fraction
 from typing import Any
 
+import numpy as np
+
 __all__ = [
     "ManipulatorParams",
     "Plant",
@@ -349,6 +351,7 @@ def K_from_nu(params: ManipulatorParams, nu: Any) -> Any:
     """
     if not isinstance(params, ManipulatorParams):
         raise TypeError(f"params: must be ManipulatorParams, got {type(params).__name__}")
+    _real_values("nu", nu)
     return nu * params.J1 / (params.m * params.J2)
 
 
@@ -380,7 +383,27 @@ def nu_from_K(params: ManipulatorParams, K: Any) -> Any:
     """
     if not isinstance(params, ManipulatorParams):
         raise TypeError(f"params: must be ManipulatorParams, got {type(params).__name__}")
+    _real_values("K", K)
     return K * params.m * params.J2 / params.J1
+
+
+def _real_values(name: str, v: Any) -> np.ndarray:
+    """``v`` (real number or array) as a float array; TypeError/ValueError naming ``name``."""
+    if v is None or isinstance(v, (bool, str, bytes)):
+        raise TypeError(f"{name}: must be real numbers, got {type(v).__name__}")
+    try:
+        raw = np.asarray(v)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name}: must be real numbers, got {type(v).__name__}") from None
+    if raw.dtype.kind in "USVcb" or raw.size == 0:
+        raise TypeError(f"{name}: must be non-empty real numbers, got {type(v).__name__}")
+    try:
+        a = raw.astype(float)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name}: must be real numbers, got {type(v).__name__}") from None
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"{name}: must be finite")
+    return a
 
 
 def _all_exact(*vals: Any) -> bool:

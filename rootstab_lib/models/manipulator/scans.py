@@ -19,7 +19,7 @@ from rootstab_lib.models.manipulator.equation import (
     characteristic_coefficients,
     characteristic_coefficients_batch,
 )
-from rootstab_lib.models.manipulator.params import ManipulatorParams, Plant, _plant
+from rootstab_lib.models.manipulator.params import ManipulatorParams, Plant, _plant, _real_values
 from rootstab_lib.poly import count_rhp_roots, count_rhp_roots_batch, is_hurwitz
 
 __all__ = [
@@ -229,8 +229,8 @@ def rhp_count_changes(params: ManipulatorParams | Plant, gamma1: float, gamma2: 
     >>> rhp_count_changes(Plant(2, 1, 1, 1, 1), 1.0, 2.75, 1.0, np.geomspace(1e-3, 1e3, 200))
     1
     """
-    Ka = np.asarray(K, dtype=float)
-    if Ka.ndim != 1 or not np.all(np.isfinite(Ka)):
+    Ka = _real_values("K", K)
+    if Ka.ndim != 1:
         raise ValueError("K: must be a finite 1-D array")
     n = [count_rhp_roots(characteristic_coefficients(params, gamma1, gamma2, gamma3, float(k)))
          for k in Ka]

@@ -148,6 +148,8 @@ def controller_scales(plant: ThreeMassPlant) -> np.ndarray:
     >>> controller_scales(ThreeMassPlant([1, 1, 1], [1, 1, 1])).round(1).tolist()[-3:]
     [2.2, 5.0, 11.2]
     """
+    if not isinstance(plant, ThreeMassPlant):
+        raise TypeError(f"plant: must be ThreeMassPlant, got {type(plant).__name__}")
     a, N = plant.a, plant.gain
     return np.array([a**3 / N, a**3.5 / N, a**4 / N, a**4.5 / N, a**0.5, a, a**1.5])
 
