@@ -108,6 +108,7 @@ CASES = [
       3: (BAD_NUM, "kappa3"), 4: (BAD_NUM, "nu")}),
     # ------------------------------------------------------------- three-mass
     (tm.check_t, [0.1], {}, {0: (BAD_NUM + [-1.0], "t")}),
+    (tm.optimal_normalised, [0.1], {}, {0: (BAD_NUM + [-1.0, 0.5], "t")}),
     (tm.controller_scales, [TMP], {}, {0: (BAD_OBJ, "plant")}),
     (tm.shape_parameter_t, [[1, 1, 1], [1, 1, 1]], {},
      {0: (BAD_SEQ, "masses"), 1: (BAD_SEQ, "stiffnesses")}),
@@ -119,6 +120,10 @@ CASES = [
     (bk.corrected_ci, [3, 1, 1], {}, {0: (BAD_INT, "n"), 1: (BAD_INT, "m"), 2: (BAD_INT, "i")}),
     (bk.printed_degree_f, [3, 1], {}, {0: (BAD_INT, "n"), 1: (BAD_INT, "m")}),
     (bk.printed_h, [3, 1], {}, {0: (BAD_INT, "n"), 1: (BAD_INT, "m")}),
+    (bk.jomega_parts, [3, 1], {}, {0: (BAD_INT, "n"), 1: (BAD_INT, "m")}),
+    (bk.eliminant_degree, [3, 1], {}, {0: (BAD_INT, "n"), 1: (BAD_INT, "m")}),
+    (bk.derived_T_coeffs, [3, 1], {}, {0: (BAD_INT, "n"), 1: (BAD_INT, "m")}),
+    (bk.root_locus, ["ex31a"], {}, {0: (["nope", None, 1.0, object()], "key")}),
     (bk.asymptote_pairs_h, [3, 1], {}, {0: (BAD_INT, "n"), 1: (BAD_INT, "m")}),
 ]
 
@@ -170,9 +175,9 @@ EXCLUDED = {
     "recoverable_tilt_scan", "recovers", "relay_trajectory", "flywheel_offset_speed", "chi",
     "gains_k4_zero", "atlas_table", "check_classification_exact", "check_classification_eig",
     "time_response", "max_stability_degree", "direct_minimisation", "optimum_curve",
-    "cluster_spread", "abscissa_curve", "worked_example", "candidates", "optimal_normalised",
+    "cluster_spread", "abscissa_curve", "worked_example", "candidates",
     "refine_optimum", "threshold_t0", "candidate_curves", "recover_controller",
-    "links_residual", "root_locus", "jomega_parts", "derived_T_coeffs", "eliminant_degree",
+    "links_residual",
 }
 
 
