@@ -12,12 +12,12 @@ from __future__ import annotations
 import math
 
 import pytest
+from test_fuzz import BAD_NUM, BAD_POS, BAD_SEQ
 
 from rootstab_lib.models import balancing_robot as br
 from rootstab_lib.models import bendrikov1971 as bk
 from rootstab_lib.models import manipulator as mp
 from rootstab_lib.models import three_mass as tm
-from tests.test_fuzz import BAD_NUM, BAD_POS, BAD_SEQ
 
 BAD_OBJ = [None, "abc", object(), 1.0]
 BAD_INT = [-1, 1.5, None, "x"]
