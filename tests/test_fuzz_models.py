@@ -23,6 +23,7 @@ BAD_OBJ = [None, "abc", object(), 1.0]
 BAD_INT = [-1, 1.5, None, "x"]
 # for vectorised arguments (a list of numbers is valid there)
 BAD_VEC = [math.nan, math.inf, None, "abc", object(), 1j, [1.0, math.nan]]
+BAD_UNIT = [None, "abc", object(), 1j, [], [1.0, "x"]]
 
 RP = br.RobotParams()
 AXIS = mp.ManipulatorParams(M=2.0, m=0.5, J=1e-5, rho=5e-4, theta=10.0, c1=0.025, c2=1.25e-3,
@@ -69,8 +70,9 @@ CASES = [
     (mp.gammas_to_gains, [AXIS, 1.0, 2.0, 3.0], {},
      {0: (BAD_OBJ, "params"), 1: (BAD_NUM, "gamma1"), 2: (BAD_NUM, "gamma2"),
       3: (BAD_NUM, "gamma3")}),
-    (mp.K_from_nu, [AXIS, 1.0], {}, {0: (BAD_OBJ, "params"), 1: (BAD_VEC, "nu")}),
-    (mp.nu_from_K, [AXIS, 1.0], {}, {0: (BAD_OBJ, "params"), 1: (BAD_VEC, "K")}),
+    # unit conversions: ±inf / NaN are valid (a crossing gain K± = inf or NaN means "none")
+    (mp.K_from_nu, [AXIS, 1.0], {}, {0: (BAD_OBJ, "params"), 1: (BAD_UNIT, "nu")}),
+    (mp.nu_from_K, [AXIS, 1.0], {}, {0: (BAD_OBJ, "params"), 1: (BAD_UNIT, "K")}),
     (mp.check_gammas, [1.0, 2.0, 3.0], {},
      {0: (BAD_NUM, "gamma1"), 1: (BAD_NUM, "gamma2"), 2: (BAD_NUM, "gamma3")}),
     (mp.ab_coefficients, [PL, 1.0, 2.0, 3.0], {},

@@ -351,7 +351,7 @@ def K_from_nu(params: ManipulatorParams, nu: Any) -> Any:
     """
     if not isinstance(params, ManipulatorParams):
         raise TypeError(f"params: must be ManipulatorParams, got {type(params).__name__}")
-    _real_values("nu", nu)
+    _real_values("nu", nu, finite=False)
     return nu * params.J1 / (params.m * params.J2)
 
 
@@ -383,12 +383,15 @@ def nu_from_K(params: ManipulatorParams, K: Any) -> Any:
     """
     if not isinstance(params, ManipulatorParams):
         raise TypeError(f"params: must be ManipulatorParams, got {type(params).__name__}")
-    _real_values("K", K)
+    _real_values("K", K, finite=False)
     return K * params.m * params.J2 / params.J1
 
 
-def _real_values(name: str, v: Any) -> np.ndarray:
-    """``v`` (real number or array) as a float array; TypeError/ValueError naming ``name``."""
+def _real_values(name: str, v: Any, *, finite: bool = True) -> np.ndarray:
+    """``v`` (real number or array) as a float array; TypeError/ValueError naming ``name``.
+
+    ``finite=False`` lets ±inf and NaN through (unit conversions of crossing gains, where
+    ``K_minus = inf`` / NaN mean "no such crossing")."""
     if v is None or isinstance(v, (bool, str, bytes)):
         raise TypeError(f"{name}: must be real numbers, got {type(v).__name__}")
     try:
@@ -401,7 +404,7 @@ def _real_values(name: str, v: Any) -> np.ndarray:
         a = raw.astype(float)
     except (TypeError, ValueError):
         raise TypeError(f"{name}: must be real numbers, got {type(v).__name__}") from None
-    if not np.all(np.isfinite(a)):
+    if finite and not np.all(np.isfinite(a)):
         raise ValueError(f"{name}: must be finite")
     return a
 
