@@ -86,17 +86,19 @@ CASES = [
 ]
 
 
-def _cases():
-    for func, args, kwargs, bad in CASES:
+def fuzz_params(cases, label=lambda f: f.__name__):
+    """One pytest param per (callable, argument, bad value) of a fuzz table (shared with
+    tests/test_fuzz_models.py)."""
+    for func, args, kwargs, bad in cases:
         for where, (values, name) in bad.items():
             for i, v in enumerate(values):
                 yield pytest.param(func, args, kwargs, where, v, name,
-                                   id=f"{func.__name__}-{where}-{i}")
+                                   id=f"{label(func)}-{where}-{i}")
 
 
-@pytest.mark.parametrize(("func", "args", "kwargs", "where", "value", "name"), list(_cases()))
-def test_bad_input_raises_value_or_type_error_naming_the_argument(func, args, kwargs, where,
-                                                                   value, name):
+def check_bad_call(func, args, kwargs, where, value, name) -> None:
+    """Call ``func`` with argument ``where`` replaced by ``value``: it must raise
+    ValueError/TypeError whose message names ``name``."""
     args, kwargs = list(args), dict(kwargs)
     if isinstance(where, int):
         args[where] = value
@@ -105,6 +107,13 @@ def test_bad_input_raises_value_or_type_error_naming_the_argument(func, args, kw
     with pytest.raises((ValueError, TypeError)) as exc:
         func(*args, **kwargs)
     assert name in str(exc.value), str(exc.value)
+
+
+@pytest.mark.parametrize(("func", "args", "kwargs", "where", "value", "name"),
+                         list(fuzz_params(CASES)))
+def test_bad_input_raises_value_or_type_error_naming_the_argument(func, args, kwargs, where,
+                                                                   value, name):
+    check_bad_call(func, args, kwargs, where, value, name)
 
 
 @pytest.mark.parametrize(("func", "args", "kwargs"), [(f, a, k) for f, a, k, _ in CASES],

@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 
 import pytest
-from test_fuzz import BAD_NUM, BAD_POS, BAD_SEQ
+from test_fuzz import BAD_NUM, BAD_POS, BAD_SEQ, check_bad_call, fuzz_params
 
 from rootstab_lib.models import balancing_robot as br
 from rootstab_lib.models import bendrikov1971 as bk
@@ -130,25 +130,11 @@ CASES = [
 ]
 
 
-def _cases():
-    for func, args, kwargs, bad in CASES:
-        for where, (values, name) in bad.items():
-            for i, v in enumerate(values):
-                yield pytest.param(func, args, kwargs, where, v, name,
-                                   id=f"{func.__module__.rsplit('.', 1)[-1]}.{func.__name__}-{where}-{i}")
-
-
-@pytest.mark.parametrize(("func", "args", "kwargs", "where", "value", "name"), list(_cases()))
+@pytest.mark.parametrize(("func", "args", "kwargs", "where", "value", "name"),
+                         list(fuzz_params(CASES, lambda f: f"{f.__module__.rsplit('.', 1)[-1]}.{f.__name__}")))
 def test_bad_input_raises_value_or_type_error_naming_the_argument(func, args, kwargs, where,
                                                                    value, name):
-    args, kwargs = list(args), dict(kwargs)
-    if isinstance(where, int):
-        args[where] = value
-    else:
-        kwargs[where] = value
-    with pytest.raises((ValueError, TypeError)) as exc:
-        func(*args, **kwargs)
-    assert name in str(exc.value), str(exc.value)
+    check_bad_call(func, args, kwargs, where, value, name)
 
 
 @pytest.mark.parametrize(("func", "args", "kwargs"), [(f, a, k) for f, a, k, _ in CASES],
