@@ -53,3 +53,16 @@ def book_build(tmp_path_factory: pytest.TempPathFactory):
                        if "WARNING:" in ln and not ln.startswith("[IPKernelApp]")]
     assert not sphinx_warnings, sphinx_warnings[:20]
     return out
+
+
+# ----------------------------------------------------------------------------- scheduling
+# `make test` runs on 2 workers with `--dist loadgroup`: the group "kernels" (the book build
+# and everything that reads it) goes to one worker as one unit. The longest ungrouped tests
+# (the perturbed-numerics nbval runs, one per notebook) are moved to the front of the
+# collection so that the other worker starts them at once, in parallel with the book build,
+# instead of leaving them as a tail; the many short tests then fill both workers.
+_FIRST = ("test_notebook_nbval_perturbed_numerics",)
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    items.sort(key=lambda item: not item.name.startswith(_FIRST))

@@ -32,8 +32,9 @@ NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 SANITIZE = ROOT / "tests" / "nbval_sanitize.cfg"
 IDS = [p.stem for p in NOTEBOOKS]
 
-# Same xdist worker as the book build (tests/test_book.py): kernels start one at a time.
-pytestmark = pytest.mark.xdist_group("kernels")
+# Only the comparison with the book build's executed copies runs on the book build's xdist
+# worker (group "kernels", with tests/test_book.py). The perturbed pass needs no book: its four
+# nbval runs are scheduled first on the other worker (conftest.py), in parallel with the build.
 
 
 def _nbval(path: Path, env: dict[str, str] | None = None) -> subprocess.CompletedProcess[str]:
@@ -45,6 +46,7 @@ def _nbval(path: Path, env: dict[str, str] | None = None) -> subprocess.Complete
     )
 
 
+@pytest.mark.xdist_group("kernels")
 @pytest.mark.parametrize("notebook", NOTEBOOKS, ids=IDS)
 def test_notebook_outputs_match_stored(notebook: Path, book_build: Path) -> None:
     executed = book_build / "_build" / "jupyter_execute" / "notebooks" / notebook.name
