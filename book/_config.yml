@@ -45,6 +45,9 @@ repository:
 sphinx:
   local_extensions:
     rootstab_ext: _ext
+    rootstab_eqnum: _ext
+  extra_extensions:
+    - sphinx_exercise
   config:
     html_theme: sphinx_book_theme
     html_static_path: [vendor]
@@ -62,6 +65,10 @@ sphinx:
     numfig: true
     math_numfig: true
     math_eqref_format: "({number})"
+    # book/_ext/rootstab_eqnum.py: in these documents every labelled display must carry the
+    # paper's number (\tag{16}) or the book's own (\tag{1.A}), with the matching label
+    # (DEVELOPING.md, "Equation numbers"). A chapter is added when it is converted.
+    rootstab_tagged_chapters: []
     numfig_secnum_depth: 1
     bibtex_reference_style: author_year
     bibtex_default_style: plain
