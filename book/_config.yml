@@ -68,7 +68,10 @@ sphinx:
     # book/_ext/rootstab_eqnum.py: in these documents every labelled display must carry the
     # paper's number (\tag{16}) or the book's own (\tag{1.A}), with the matching label
     # (DEVELOPING.md, "Equation numbers"). A chapter is added when it is converted.
-    rootstab_tagged_chapters: []
+    rootstab_tagged_chapters:
+      - notebooks/02_manipulator
+      - notebooks/03_balancing_robot
+      - notebooks/04_three_mass
     numfig_secnum_depth: 1
     bibtex_reference_style: author_year
     bibtex_default_style: plain

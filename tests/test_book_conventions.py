@@ -30,6 +30,7 @@ from pathlib import Path
 
 import nbformat
 import pytest
+import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "book" / "_ext"))
@@ -117,17 +118,15 @@ def _asserts(code: str) -> bool:
     return False
 
 
-def chapter_problems(nb: nbformat.NotebookNode, chapter: int,
-                     other_labels: set[str] = frozenset()) -> list[str]:
-    """Everything chapter ``chapter``'s notebook ``nb`` lacks of the course standard.
+def equation_problems(nb: nbformat.NotebookNode, chapter: int,
+                      other_labels: set[str] = frozenset()) -> list[str]:
+    """What chapter ``chapter``'s notebook ``nb`` gets wrong in its equation numbers.
 
     ``other_labels``: equation labels defined elsewhere in the book (targets of ``{eq}``).
-    Returns one message per problem, empty if the chapter follows every rule.
+    Returns one message per problem, empty if every rule holds.
     """
     problems: list[str] = []
-    cells = nb.cells
-    markdown = [c.source for c in cells if c.cell_type == "markdown"]
-    text = "\n\n".join(markdown)
+    text = "\n\n".join(c.source for c in nb.cells if c.cell_type == "markdown")
 
     # --- equation numbers
     labels: list[str] = []
@@ -165,6 +164,19 @@ def chapter_problems(nb: nbformat.NotebookNode, chapter: int,
     for m in EQREF_RE.finditer(text):
         if m.group("label") not in known:
             problems.append(f"{{eq}} reference to {m.group('label')!r}: no display has this label")
+    return problems
+
+
+def chapter_problems(nb: nbformat.NotebookNode, chapter: int,
+                     other_labels: set[str] = frozenset()) -> list[str]:
+    """Everything chapter ``chapter``'s notebook ``nb`` lacks of the course standard.
+
+    The equation numbers (:func:`equation_problems`) and the skeleton. Returns one message per
+    problem, empty if the chapter follows every rule.
+    """
+    problems = equation_problems(nb, chapter, other_labels)
+    cells = nb.cells
+    text = "\n\n".join(c.source for c in cells if c.cell_type == "markdown")
 
     # --- skeleton
     top = "\n\n".join(c.source for c in cells[:TOP_CELLS] if c.cell_type == "markdown")
@@ -225,6 +237,29 @@ def test_chapter_follows_the_course_standard(stem: str) -> None:
     chapter = int(stem.split("_", 1)[0])
     problems = chapter_problems(nb, chapter, book_labels())
     assert not problems, f"{stem}:\n  " + "\n  ".join(problems)
+
+
+def _tagged_chapters() -> list[str]:
+    config = yaml.safe_load((ROOT / "book" / "_config.yml").read_text())
+    return list(config["sphinx"]["config"]["rootstab_tagged_chapters"])
+
+
+@pytest.mark.parametrize("docname", _tagged_chapters())
+def test_tagged_chapter_equation_numbers(docname: str) -> None:
+    """The chapters whose equations carry the papers' numbers (``rootstab_tagged_chapters``,
+    enforced in the build by book/_ext/rootstab_eqnum.py) keep them right: checked here too,
+    without a build."""
+    path = ROOT / "book" / f"{docname}.ipynb"
+    nb = nbformat.read(path, as_version=4)
+    chapter = int(Path(docname).name.split("_", 1)[0])
+    problems = equation_problems(nb, chapter, book_labels())
+    assert not problems, f"{docname}:\n  " + "\n  ".join(problems)
+
+
+def test_course_standard_chapters_are_tagged_chapters() -> None:
+    for stem in COURSE_STANDARD:
+        assert f"notebooks/{stem}" in _tagged_chapters(), (
+            f"{stem}: add 'notebooks/{stem}' to rootstab_tagged_chapters in book/_config.yml")
 
 
 def test_course_standard_names_existing_chapters() -> None:
