@@ -20,6 +20,10 @@ from rootstab_lib.checks import CheckResult, Outcome, check, check_paper, parse,
 from rootstab_lib.checks import golubev2003 as gc
 from rootstab_lib.papers import PAPERS, Printed, PrintedFormula, load_paper
 
+# One xdist worker computes each paper's registry once (it is cached per process): spread over
+# two workers, each would recompute the four registries (about 30 s of CPU).
+pytestmark = pytest.mark.xdist_group("checks")
+
 LIB = Path(__file__).resolve().parent.parent / "rootstab_lib"
 KEYS = list(records())
 
