@@ -220,6 +220,82 @@ def test_bendrikov_examples_expand_as_printed() -> None:
     assert M.SYSTEMS["ex32"].psi == (1, Fraction(12, 5), Fraction(136, 25))
 
 
+def test_bendrikov_3_1_expanded_as_printed() -> None:
+    """The paper prints the five [3;1] systems only expanded: the 15 coefficients a_1, a_2, a_3
+    of Φ (and b_1 of Ψ) of а)–д), computed from the factored forms, equal the printed ones."""
+    keys = ("ex31a", "ex31b", "ex31c", "ex31d", "ex31e")
+    recs = [(k, q) for k in keys for q in ("a1", "a2", "a3")]
+    assert len(recs) == 15
+    for k, q in recs + [(k, "b1") for k in keys]:
+        assert assert_printed(B.PRINTED[f"{k}.{q}"], COMPUTED[f"{k}.{q}"]).verdict == "reproduced"
+        i = int(q[1])
+        coeffs = M.SYSTEMS[k].phi if q[0] == "a" else M.SYSTEMS[k].psi
+        assert Fraction(B.PRINTED[f"{k}.{q}"].value) == coeffs[i]
+    # a corrupted printed value would be caught
+    bad = B.PRINTED["ex31a.a2"]
+    assert compare(bad, COMPUTED["ex31a.a2"] + 1).verdict == "differs"
+
+
+@pytest.mark.parametrize("key", sorted(B.STABILITY_CLAIMS))
+def test_bendrikov_stability_claims(key: str) -> None:
+    """Every printed stability statement against the exact stable set: right for а)–д) and
+    [12;0] ("stable for 0 < ρ < ρ_k1"); for [4;1] the printed bound ρ_k2 = 1222 and for [3;2]
+    the printed ρ_k2 = 2.666 differ (errata bendrikov-4-1-rho2, bendrikov-3-2-rho2)."""
+    c = C.check_stability_claim(key)
+    assert c.ok, c
+    assert c.right is (key not in ("ex41", "ex32"))
+    if key in ("ex41", "ex32"):
+        wrong = [b for b, _, v in c.verdicts if v == "differs"]
+        assert wrong == (["upper"] if key == "ex41" else ["lower"])
+        errs = {B.PRINTED[f"{key}.rho_k2"].erratum}
+        assert errs <= set(B.errata_by_key())
+
+
+def test_bendrikov_stability_claims_bad_key() -> None:
+    with pytest.raises(ValueError, match="key"):
+        C.check_stability_claim("ex99")
+    with pytest.raises(TypeError, match="key"):
+        C.check_stability_claim(3)  # type: ignore[arg-type]
+
+
+def test_bendrikov_tables_2_4_list_every_class_of_their_degree() -> None:
+    """Table 2 holds every class with f = 1, Table 3 every class with f = 2 (eq. (12)), Table 4
+    every class with f = 3 (eq. (13)) — independently of the closed formula, by the degree of
+    the symbolic eliminant."""
+    cov = C.table_coverage()
+    assert [cov[t].f for t in (2, 3, 4)] == [1, 2, 3]
+    for t in (2, 3, 4):
+        assert cov[t].complete, cov[t]
+        assert all(M.eliminant_degree(n, m) == cov[t].f for n, m in cov[t].printed)
+    assert len(cov[2].printed) == 5          # "systems of five classes, (n + m) = 3 or 4"
+    assert {n + m for n, m in cov[3].printed} == {5, 6}
+    assert {n + m for n, m in cov[4].printed} == {7, 8}
+
+
+@pytest.mark.parametrize(("key", "lo", "hi"), [
+    ("ex31a", -15, 10), ("ex31e", -5, 8), ("ex12_0", -1e6, 4e7), ("ex41", -300, 2500),
+    ("ex32", -2, 8)])
+def test_bendrikov_interval_checks(key: str, lo: float, hi: float) -> None:
+    """The exact intervals survive exact Routh at ± 1e-6 of each bound and a root scan."""
+    c = C.interval_checks(key, lo, hi, num=600)
+    assert c.routh_ok and c.scan_mismatches == 0 and c.ok
+
+
+def test_bendrikov_interval_checks_detect_a_wrong_interval(monkeypatch: pytest.MonkeyPatch) -> None:
+    """If the library's interval were wrong, both checks would say so (the checks can fail)."""
+    from rootstab_lib.rootlocus import StabilityInterval
+
+    rl = M.root_locus("ex32")
+    monkeypatch.setattr(type(rl), "stability_intervals",
+                        lambda self, exact=None: [StabilityInterval(sp.Rational(8, 3), sp.oo)])
+    c = C.interval_checks("ex32", -2, 8, num=400)
+    assert not c.routh_ok and c.scan_mismatches > 0
+    with pytest.raises(ValueError, match="lo, hi"):
+        C.interval_checks("ex32", 1, 1)
+    with pytest.raises(ValueError, match="num"):
+        C.interval_checks("ex32", 0, 1, num=1)
+
+
 @pytest.mark.parametrize(
     ("key", "interval"),
     [("ex31a", (-10, sp.oo)), ("ex31b", (0, sp.oo)), ("ex31c", (0, sp.oo)),
@@ -422,6 +498,10 @@ def test_bendrikov_3_2_double_crossing() -> None:
         assert _axis_gap("ex32", C.axis_distance(s.phi, s.psi, math.sqrt(x_bad))[0],
                          math.sqrt(x_bad)) > 1e-4
     assert count_rhp_roots(_F("ex32", Fraction(12, 100))) == 3
+    # the erratum states what the printed constant would give, at 4 decimals: check the text
+    w_bad = sorted(math.sqrt(v) for v in np.roots([1.0, float(t[1]), bad_c]).real)
+    proof = B.errata_by_key()["bendrikov-3-2-C"].proof
+    assert f"would give {w_bad[0]:.4f}, {w_bad[1]:.4f}." in proof
     _check_intervals_by_scan("ex32", [(34 / 15, math.inf)], -2, 8, n=1000)
 
 

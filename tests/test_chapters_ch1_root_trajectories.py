@@ -150,3 +150,61 @@ def test_widget_frames_are_json_clean() -> None:
     for fr in (ch1.family31_frame(-5.0), ch1.rho_slider_frame("ex41", 500.0),
                ch1.table_checker_frame("6;1")):
         json.dumps(fr.traces, allow_nan=False)
+
+
+# ------------------------------------------------------------------------------ the five [3;1]
+@pytest.mark.parametrize("case", list(ch1.CASES31))
+def test_cases31_frame_matches_library(case: str) -> None:
+    """Each of а)–д): centre, crossings and stable set are the library's, the message says so."""
+    from rootstab_lib.models import bendrikov1971 as M
+
+    fr = ch1.cases31_frame(case)
+    rl = M.root_locus(ch1.CASES31[case])
+    assert fr.data["a_star"] == rl.asymptotes().centre
+    assert fr.data["crossings"] == [(pt.omega, pt.rho) for pt in rl.critical_points()
+                                    if pt.omega > 0]
+    assert fr.data["intervals"] == rl.stability_intervals()
+    assert fr.message.startswith(M.SYSTEMS[ch1.CASES31[case]].label)
+    assert "−0" not in fr.message
+
+
+def test_cases31_frame_bad_input() -> None:
+    with pytest.raises(ValueError, match="case"):
+        ch1.cases31_frame("a")   # Latin a, not the Cyrillic а
+    assert safe_compute(ch1.cases31_frame, case="е").message.startswith("⚠")
+
+
+def test_family31_frame_no_negative_zero() -> None:
+    """z = −3 puts the centre at the origin: the message says a* = 0, never "−0"."""
+    fr = ch1.family31_frame(-3.0)
+    assert fr.data["a_star"] == 0.0 and math.copysign(1.0, fr.data["a_star"]) == 1.0
+    assert "a* = −(3+z)/2 = 0;" in fr.message and "−0" not in fr.message
+
+
+def test_table_checker_frame_nothing_to_test() -> None:
+    """No crossing at ω > 0 (case б)): no ρ_k formula can be tested — the message says so
+    instead of calling every formula right."""
+    fr = ch1.table_checker_frame("3;1", "1, 5, 6, 0", "1, 1")
+    assert fr.data["derived"] == [] and fr.data["rho_ok"] == []
+    assert "nothing to test" in fr.message and "right" not in fr.message
+
+
+@pytest.mark.parametrize("system", sorted(ch1.RHO_SLIDER))
+def test_rho_slider_ranges_hold_every_critical_rho(system: str) -> None:
+    """Per-system slider: every critical ρ lies strictly inside it, and the range is at most
+    twice the span of the critical ρ plus the margin (not −1 … 3000 for every system)."""
+    from rootstab_lib.models import bendrikov1971 as M
+
+    lo, hi, step, init = ch1.RHO_SLIDER[system]
+    rhos = [pt.rho for pt in M.root_locus(system).critical_points()]
+    assert lo < min(rhos) and max(rhos) < hi and lo <= init <= hi and 0 < step < (hi - lo) / 100
+    assert hi - lo <= 2 * (max(rhos) - min(rhos)) + 2
+    for rho in (lo, hi):   # the slider extremes compute
+        assert ch1.rho_slider_frame(system, rho).traces
+
+
+def test_cases31_frames_are_json_clean() -> None:
+    import json
+
+    for case in ch1.CASES31:
+        json.dumps(ch1.cases31_frame(case).traces, allow_nan=False)

@@ -6,9 +6,12 @@ notebook shows it with :func:`rootstab_lib.viz.live` and :func:`rootstab_lib.viz
 The mathematics is in :mod:`rootstab_lib.rootlocus` and the paper's systems and printed rows in
 :mod:`rootstab_lib.models.bendrikov1971`.
 
-* :func:`family31_frame` — the [3; 1] family with a movable zero, against Table 2's closed
-  forms;
-* :func:`rho_slider_frame` — the paper's systems ``ex32``, ``ex41`` at a chosen ρ;
+* :func:`cases31_frame` — the paper's five [3; 1] systems а)–д) of Fig. 1, one per frame;
+* :func:`family31_frame` — the one-parameter family p(p+1)(p+2) + ρ(p − z) with a movable
+  zero z, against Table 2's closed forms (it contains the paper's г) at z = −3 and д) at
+  z = −5, not а)–в), whose Φ differ);
+* :func:`rho_slider_frame` — the paper's systems ``ex32``, ``ex41`` at a chosen ρ (slider
+  ranges per system in :data:`RHO_SLIDER`);
 * :func:`table_checker_frame` — a printed row of Tables 2–4 tested on a concrete system.
 
 Examples
@@ -38,11 +41,88 @@ from rootstab_lib.papers.bendrikov1971 import PRINTED_ROWS
 from rootstab_lib.rootlocus import RootLocus
 from rootstab_lib.viz.frame import Frame, line, locus_traces, markers, root_locus_frame
 
-__all__ = ["family31_frame", "rho_slider_frame", "table_checker_frame"]
+__all__ = ["CASES31", "cases31_frame", "family31_frame", "RHO_SLIDER", "rho_slider_frame",
+           "table_checker_frame"]
+
+#: The paper's five [3; 1] systems of Fig. 1: case letter → key of
+#: :data:`rootstab_lib.models.bendrikov1971.SYSTEMS`.
+CASES31: dict[str, str] = {"а": "ex31a", "б": "ex31b", "в": "ex31c", "г": "ex31d",
+                           "д": "ex31e"}
+
+
+def _family31_traces(rl: RootLocus, z: float, a_star: float,
+                     omega_k: float | None) -> list[dict[str, Any]]:
+    """Locus, poles, zero, asymptotes and crossings of a [3; 1] system with zero z."""
+    traces = locus_traces(rl, 60.0, n_pts=80)
+    poles = np.roots(np.array(rl.phi, dtype=float)).real
+    traces.append(markers(list(np.sort(poles)), [0.0] * len(poles), name="poles (ρ = 0)",
+                          marker={"symbol": "x", "size": 10, "color": "black"}))
+    traces.append(markers([z], [0], name="zero", marker={"symbol": "circle-open", "size": 11,
+                                                          "color": "black"}))
+    ys = np.array([-6.0, 6.0])
+    traces.append(line([a_star, a_star], ys, name="asymptotes ρ > 0",
+                       line={"dash": "dot", "color": "#009E73"}))
+    traces.append(line([a_star - 6, a_star + 6], [0, 0], name="asymptotes ρ < 0",
+                       line={"dash": "dot", "color": "#CC79A7"}))
+    if omega_k is not None:
+        traces.append(markers([0, 0], [omega_k, -omega_k], name="critical points",
+                              marker={"size": 10, "color": "#E69F00"}))
+    return traces
+
+
+def cases31_frame(case: str) -> Frame:
+    """Widget: one of the paper's five [3; 1] systems а)–д) (Fig. 1 of Bendrikov 1971).
+
+    The root locus for both signs of ρ, the poles, the zero, the two asymptotes from the
+    centre :math:`a^*` (eq. (3)) and the crossings of the imaginary axis at ω > 0
+    (eqs. (5)–(6)); the message states :math:`a^*`, the crossings and the exact stable set.
+
+    Parameters
+    ----------
+    case : {"а", "б", "в", "г", "д"}
+        The case letter (Cyrillic, as printed).
+
+    Returns
+    -------
+    Frame
+        ``data``: ``"a_star"``, ``"crossings"`` (list of (ω, ρ) with ω > 0) and
+        ``"intervals"`` (exact stability intervals).
+
+    Raises
+    ------
+    ValueError
+        If ``case`` is not one of the five letters.
+
+    Examples
+    --------
+    >>> fr = cases31_frame("а")
+    >>> fr.data["a_star"], fr.data["crossings"]
+    (-3.0, [(1.0, -10.0)])
+    """
+    if case not in CASES31:
+        raise ValueError(f"case: must be one of {list(CASES31)}, got {case!r}")
+    key = CASES31[case]
+    rl = root_locus(key)
+    a_star = float(rl.asymptotes().centre) + 0.0          # + 0.0: never print "−0"
+    z = float(-Fraction(rl.psi[1]) / Fraction(rl.psi[0]))
+    crossings = [(pt.omega, pt.rho) for pt in rl.critical_points() if pt.omega > 0]
+    intervals = rl.stability_intervals()
+    traces = _family31_traces(rl, z, a_star, crossings[0][0] if crossings else None)
+    crit = ("; ".join(f"crossing at ω_k = {fmt(w)}, ρ_k = {fmt(r)}" for w, r in crossings)
+            or "no crossing at ω > 0")
+    msg = f"{SYSTEMS[key].label}: a* = {fmt(a_star)}; {crit}; {intervals_text(intervals)}"
+    return Frame(traces, message=msg,
+                 layout={"xaxis": {"range": [-8, 3], "title": "Re p"},
+                         "yaxis": {"range": [-6, 6], "title": "Im p"}},
+                 data={"a_star": a_star, "crossings": crossings, "intervals": intervals})
 
 
 def family31_frame(z: float) -> Frame:
     r"""Widget: the [3; 1] family F = p(p+1)(p+2) + ρ(p − z) with the zero at ``z``.
+
+    The poles stay at 0, −1, −2; only the zero moves.  Of the paper's five systems of Fig. 1
+    this family contains г) (z = −3) and д) (z = −5); at z = 0, −1, −2 the zero cancels a
+    pole (the paper's а)–в) have other poles: :func:`cases31_frame` shows them).
 
     Closed forms (Table 2, row [3; 1], with a = (1, 3, 2, 0), b = (1, −z)):
     centre of asymptotes :math:`a^* = -(3 + z)/2`,
@@ -84,7 +164,7 @@ def family31_frame(z: float) -> Frame:
         raise ValueError(f"z: the zero must lie in the left half-plane or at 0 (z ≤ 0), got {z}")
     zq = Fraction(z).limit_denominator(10 ** 6)
     rl = RootLocus([1, 3, 2, 0], [1, -zq])
-    a_star = -(3 + z) / 2
+    a_star = -(3 + z) / 2 + 0.0            # + 0.0: z = −3 gives 0, not −0
     notes = []
     if z in (0.0, -1.0, -2.0):
         notes.append(f"zero on the pole p = {fmt(z)}: that root stays there for every ρ")
@@ -99,20 +179,7 @@ def family31_frame(z: float) -> Frame:
         omega_k = rho_k = None
         crit = f"ω_k² = 2z/(3+z) = {fmt(2 * z / (3 + z))} ≤ 0: no crossing for ω > 0"
     intervals = rl.stability_intervals()
-    rho_max = 60.0
-    traces = locus_traces(rl, rho_max, n_pts=80)
-    traces.append(markers([0, -1, -2], [0, 0, 0], name="poles (ρ = 0)",
-                          marker={"symbol": "x", "size": 10, "color": "black"}))
-    traces.append(markers([z], [0], name="zero", marker={"symbol": "circle-open", "size": 11,
-                                                          "color": "black"}))
-    ys = np.array([-6.0, 6.0])
-    traces.append(line([a_star, a_star], ys, name="asymptotes ρ > 0",
-                       line={"dash": "dot", "color": "#009E73"}))
-    traces.append(line([a_star - 6, a_star + 6], [0, 0], name="asymptotes ρ < 0",
-                       line={"dash": "dot", "color": "#CC79A7"}))
-    if omega_k is not None:
-        traces.append(markers([0, 0], [omega_k, -omega_k], name="critical points",
-                              marker={"size": 10, "color": "#E69F00"}))
+    traces = _family31_traces(rl, z, a_star, omega_k)
     msg = f"z = {z:.6g}: a* = −(3+z)/2 = {fmt(a_star)}; {crit}; " \
           f"{intervals_text(intervals)}"
     if notes:
@@ -128,6 +195,14 @@ _SLIDER_SYSTEMS = ("ex32", "ex41")
 
 
 _SLIDER_VIEW = {"ex32": (6.0, [-4, 2], [-4, 4]), "ex41": (3000.0, [-30, 8], [-15, 15])}
+
+#: The ρ slider of each system: (min, max, step, initial value).  Each range holds every
+#: critical ρ of the system with some room on both sides ([3; 2]: 1/10, 13/85, 34/15;
+#: [4; 1]: 0, 132.03, 1226.97).
+RHO_SLIDER: dict[str, tuple[float, float, float, float]] = {
+    "ex32": (-0.5, 3.5, 0.01, 2.5),
+    "ex41": (-50.0, 1500.0, 1.0, 600.0),
+}
 
 
 def rho_slider_frame(system: str, rho: float) -> Frame:
@@ -213,7 +288,8 @@ def table_checker_frame(cls: str, phi: Any = None, psi: Any = None,
         ``data``: ``"printed"`` and ``"derived"`` (lists of (ω, ρ, d): trial frequency, its
         least-squares ρ and the relative distance of F's nearest root from jω),
         ``"printed_ok"``, ``"derived_ok"`` (bool: every d ≤ 1e-7) and ``"rho_ok"`` (one bool
-        per printed −ρ_k formula).
+        per printed −ρ_k formula; empty when the system has no crossing at ω > 0, so there is
+        nothing to test).
 
     Raises
     ------
@@ -268,12 +344,15 @@ def table_checker_frame(cls: str, phi: Any = None, psi: Any = None,
                          for w, r, d in ch) or "none"
 
     rho_checks = rho_formula_check(n, m, phi, psi) if derived_checks else []
+    # no crossing at ω > 0: nothing to test (all([]) would call every formula right)
     rho_ok = [all(d <= tol for d in [c.distance[k] for c in rho_checks])
-              for k in range(len(PRINTED_ROWS[(n, m)].rho))]
-    rho_txt = ", ".join(f"({k + 1}) {'right' if ok else 'WRONG'}" for k, ok in enumerate(rho_ok))
+              for k in range(len(PRINTED_ROWS[(n, m)].rho))] if rho_checks else []
+    rho_txt = (", ".join(f"({k + 1}) {'right' if ok else 'WRONG'}"
+                         for k, ok in enumerate(rho_ok))
+               or "nothing to test (this system has no crossing at ω > 0)")
     msg = (f"[{n};{m}] Φ={phi}, Ψ={psi}. Printed row: {lst(res.checks)}. "
            f"Derived: {lst(derived_checks)}. Printed −ρ_k formulas at the true ω_k: "
-           f"{rho_txt or '—'}")
+           f"{rho_txt}")
     return Frame(traces, message=msg,
                  layout={"xaxis": {"title": "critical frequency ω"},
                          "yaxis": {"type": "log", "title": "distance of nearest root from jω",

@@ -17,8 +17,9 @@ On the imaginary axis, :math:`p = j\omega`, :math:`x = \omega^2`, write
 
 (the paper's (5), (8)).  This module holds
 
-* :data:`SYSTEMS` — the paper's worked examples, built from the factored forms the paper
-  gives (the expanded coefficients are *computed*, then compared with the printed ones);
+* :data:`SYSTEMS` — the paper's worked examples, built from factored forms (the expanded
+  coefficients are *computed*, then compared with the printed ones: for the [3; 1] systems the
+  paper prints only the expanded form, so the factored form is checked against it);
 * the derivation the printed formulas are checked against: :func:`jomega_parts`,
   :func:`derived_T_coeffs` (the generic eliminant of :mod:`rootstab_lib.rootlocus`),
   :func:`corrected_ci` (eq. (9) corrected), :func:`eliminant_degree`,
@@ -613,8 +614,11 @@ def reproduce_printed() -> dict[str, float]:
     (3.0, 2.266667)
     """
     out: dict[str, float] = {}
-    # [3;1] cases
+    # [3;1] cases: the expanded coefficients (from the factored forms), the centre
     for k in ("ex31a", "ex31b", "ex31c", "ex31d", "ex31e"):
+        phi, psi = SYSTEMS[k].phi, SYSTEMS[k].psi
+        out[f"{k}.a1"], out[f"{k}.a2"], out[f"{k}.a3"] = (float(c) for c in phi[1:4])
+        out[f"{k}.b1"] = float(psi[1])
         out[f"{k}.a_star"] = float(root_locus(k).asymptotes().centre)
     pa = _crit("ex31a")
     out["ex31a.omega_k"], out["ex31a.rho_k"] = pa[0].omega, pa[0].rho

@@ -58,6 +58,15 @@ def _p(where: str, quantity: str, value: str, expected: str = "reproduced", erra
 #: [12; 0] system (15)–(16) (Fig. 2); ``ex41`` the conditionally stable [4; 1] system (Fig. 3);
 #: ``ex32`` the [3; 2] system (Fig. 4).
 PRINTED: dict[str, Printed] = {
+    # ---- the five [3;1] systems, printed expanded (a_1, a_2, a_3 of Φ; b_1 of Ψ = p + b_1) ----
+    **{f"{key}.{q}": _p(f"[3;1] case {case}), expanded", q.replace("a", "a_").replace("b", "b_"),
+                         v)
+       for key, case, coeffs in (("ex31a", "а", ("6", "11", "6", "0")),
+                                 ("ex31b", "б", ("5", "6", "0", "1")),
+                                 ("ex31c", "в", ("4", "3", "0", "2")),
+                                 ("ex31d", "г", ("3", "2", "0", "3")),
+                                 ("ex31e", "д", ("3", "2", "0", "5")))
+       for q, v in zip(("a1", "a2", "a3", "b1"), coeffs, strict=True)},
     # ---- the five [3;1] systems, text after eq. (9) and Fig. 1 ----
     "ex31a.a_star": _p("[3;1] case а)", "a* (centre of asymptotes)", "-3"),
     "ex31a.omega_k": _p("[3;1] case а)", "omega_k", "1"),
@@ -409,7 +418,8 @@ def _row_formulas() -> dict[str, PrintedFormula]:
 FORMULAS: dict[str, PrintedFormula] = {
     **_row_formulas(),
     "eq9.c_i": PrintedFormula(
-        "eq9.c_i", "eq. (9)", r"$c_i=(-1)^i\sum_{j=0}^{2i+1}(-1)^j a_{n-j}\,b_{(m+i)-(2i+1)}$",
+        "eq9.c_i", "unnumbered formula for c_i under eqs. (8)–(9)",
+        r"$c_i=(-1)^i\sum_{j=0}^{2i+1}(-1)^j a_{n-j}\,b_{(m+i)-(2i+1)}$",
         expr="(-1)**i * Sum((-1)**j * a(n - j) * b((m + i) - (2*i + 1)), (j, 0, 2*i + 1))",
         equals="the coefficient of x^i of T = U_Φ V_Ψ − U_Ψ V_Φ, every class n ≤ 8",
         expected="misprint", erratum="bendrikov-eq9-ci-index"),
@@ -424,7 +434,7 @@ FORMULAS: dict[str, PrintedFormula] = {
 ERRATA: list[Erratum] = [
     Erratum(
         key="bendrikov-eq9-ci-index",
-        where="eq. (9), general coefficient $c_i$ of $T(x)$",
+        where="general coefficient $c_i$ of $T(x)$ (the unnumbered formula under eqs. (8)–(9))",
         printed=r"$c_i=(-1)^i\sum_{j=0}^{2i+1}(-1)^j a_{n-j}\,b_{(m+i)-(2i+1)}$",
         correct=r"$c_i=(-1)^i\sum_{j=0}^{2i+1}(-1)^j a_{n-j}\,b_{(m+j)-(2i+1)}$ "
                 r"(index of $b$ runs with $j$, not $i$)",
@@ -432,21 +442,21 @@ ERRATA: list[Erratum] = [
               "T = U_Φ V_Ψ − U_Ψ V_Φ; its coefficients equal the corrected c_i for every class "
               "n ≤ 8, m ≤ n; the printed c_i already fail for [2;1] (c_0 = (a_2 − a_1) b_0 "
               "instead of a_2 b_0 − a_1 b_1). "
-              "Chapter 1, “The general coefficient c_i of the paper's (9)”.",
+              "Chapter 1, “The general coefficient c_i (under the paper's (8)–(9))”.",
         effect="The general formula (8)–(9) is unusable as printed; the paper's own (5) and "
                "Tables 2–4 use the correct indices.",
         test=_T + "test_bendrikov_eq9_ci_misprint",
     ),
     Erratum(
         key="bendrikov-negative-indices",
-        where="sentence after eq. (9)",
+        where="sentence after eqs. (8)–(9) and the definitions of f, r, l, s, t",
         printed="«для заданных n и m все индексы коэффициентов уравнений (5)–(9) отрицательны» "
                 "(all indices of the coefficients of (5)–(9) are negative)",
         correct="coefficients whose index is negative (or exceeds n, resp. m) are zero",
         proof="With that rule the sums (5), (9) reproduce the sympy elimination for every "
               "class (same test as the c_i check); read literally the sentence is false "
               "(a_n, b_m have nonnegative indices). "
-              "Chapter 1, “The general coefficient c_i of the paper's (9)”.",
+              "Chapter 1, “The general coefficient c_i (under the paper's (8)–(9))”.",
         effect="Needed to apply (5)/(9) at all; no numerical effect.",
         test=_T + "test_bendrikov_eq9_ci_misprint",
     ),
@@ -613,7 +623,7 @@ ERRATA: list[Erratum] = [
                 "($C = a_2b_2 - a_3b_1 = 0.72\\cdot5.44 + 0.832\\cdot2.4$)",
         proof="Exact rationals: C = 3.9168 + 1.9968 = 5.9136; roots x = 0.96 and 6.16 "
               "(discriminant 27.04 = 5.2²). The printed ω_k (0.979, 2.481) are the truncated "
-              "roots of the corrected equation; 5.9936 would give 0.9877, 2.4788. "
+              "roots of the corrected equation; 5.9936 would give 0.9876, 2.4788. "
               "Chapter 1, “A [3; 2] system with a double crossing”.",
         effect="None on the printed frequencies (computed with the right C).",
         test=_T + "test_bendrikov_3_2_double_crossing",
