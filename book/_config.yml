@@ -69,6 +69,7 @@ sphinx:
     # paper's number (\tag{16}) or the book's own (\tag{1.A}), with the matching label
     # (DEVELOPING.md, "Equation numbers"). A chapter is added when it is converted.
     rootstab_tagged_chapters:
+      - notebooks/01_root_trajectories
       - notebooks/02_manipulator
       - notebooks/03_balancing_robot
       - notebooks/04_three_mass
