@@ -17,6 +17,7 @@ import pytest
 import sympy as sp
 
 from rootstab_lib.checks import bendrikov1971 as C
+from rootstab_lib.checks import bendrikov1971_tables as CT
 from rootstab_lib.models import bendrikov1971 as M
 from rootstab_lib.papers import assert_printed, compare
 from rootstab_lib.papers import bendrikov1971 as B
@@ -241,7 +242,7 @@ def test_bendrikov_stability_claims(key: str) -> None:
     """Every printed stability statement against the exact stable set: right for а)–д) and
     [12;0] ("stable for 0 < ρ < ρ_k1"); for [4;1] the printed bound ρ_k2 = 1222 and for [3;2]
     the printed ρ_k2 = 2.666 differ (errata bendrikov-4-1-rho2, bendrikov-3-2-rho2)."""
-    c = C.check_stability_claim(key)
+    c = CT.check_stability_claim(key)
     assert c.ok, c
     assert c.right is (key not in ("ex41", "ex32"))
     if key in ("ex41", "ex32"):
@@ -253,16 +254,16 @@ def test_bendrikov_stability_claims(key: str) -> None:
 
 def test_bendrikov_stability_claims_bad_key() -> None:
     with pytest.raises(ValueError, match="key"):
-        C.check_stability_claim("ex99")
+        CT.check_stability_claim("ex99")
     with pytest.raises(TypeError, match="key"):
-        C.check_stability_claim(3)  # type: ignore[arg-type]
+        CT.check_stability_claim(3)  # type: ignore[arg-type]
 
 
 def test_bendrikov_tables_2_4_list_every_class_of_their_degree() -> None:
     """Table 2 holds every class with f = 1, Table 3 every class with f = 2 (eq. (12)), Table 4
     every class with f = 3 (eq. (13)) — independently of the closed formula, by the degree of
     the symbolic eliminant."""
-    cov = C.table_coverage()
+    cov = CT.table_coverage()
     assert [cov[t].f for t in (2, 3, 4)] == [1, 2, 3]
     for t in (2, 3, 4):
         assert cov[t].complete, cov[t]
@@ -277,7 +278,7 @@ def test_bendrikov_tables_2_4_list_every_class_of_their_degree() -> None:
     ("ex32", -2, 8)])
 def test_bendrikov_interval_checks(key: str, lo: float, hi: float) -> None:
     """The exact intervals survive exact Routh at ± 1e-6 of each bound and a root scan."""
-    c = C.interval_checks(key, lo, hi, num=600)
+    c = CT.interval_checks(key, lo, hi, num=600)
     assert c.routh_ok and c.scan_mismatches == 0 and c.ok
 
 
@@ -288,12 +289,12 @@ def test_bendrikov_interval_checks_detect_a_wrong_interval(monkeypatch: pytest.M
     rl = M.root_locus("ex32")
     monkeypatch.setattr(type(rl), "stability_intervals",
                         lambda self, exact=None: [StabilityInterval(sp.Rational(8, 3), sp.oo)])
-    c = C.interval_checks("ex32", -2, 8, num=400)
+    c = CT.interval_checks("ex32", -2, 8, num=400)
     assert not c.routh_ok and c.scan_mismatches > 0
     with pytest.raises(ValueError, match="lo, hi"):
-        C.interval_checks("ex32", 1, 1)
+        CT.interval_checks("ex32", 1, 1)
     with pytest.raises(ValueError, match="num"):
-        C.interval_checks("ex32", 0, 1, num=1)
+        CT.interval_checks("ex32", 0, 1, num=1)
 
 
 @pytest.mark.parametrize(
