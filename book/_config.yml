@@ -45,6 +45,14 @@ repository:
 sphinx:
   local_extensions:
     rootstab_ext: _ext
+    rootstab_api: _ext
+    rootstab_eqindex: _ext
+  extra_extensions:
+    # the API reference (book/api/, book/_ext/rootstab_api.py): autodoc + autosummary +
+    # numpydoc (pinned in requirements.txt)
+    - sphinx.ext.autodoc
+    - sphinx.ext.autosummary
+    - numpydoc
   config:
     html_theme: sphinx_book_theme
     html_static_path: [vendor]
@@ -72,3 +80,16 @@ sphinx:
       navigation_with_keys: false
       search_bar_text: "Search the book…"
     html_show_sourcelink: false
+    # API reference (book/api/): numpydoc renders the sections; class members are documented by
+    # autodoc (one entry each), not by numpydoc's autosummary tables; values of module data
+    # (long tuples of records) are not printed; signatures without type hints (the
+    # Parameters sections give the types).
+    numpydoc_show_class_members: false
+    numpydoc_class_members_toctree: false
+    numpydoc_xref_param_type: false
+    autodoc_member_order: bysource
+    autodoc_typehints: none
+    autodoc_default_options:
+      no-value: true
+    autosummary_generate: false
+    add_module_names: false

@@ -79,8 +79,8 @@ def gains_frame(scale: float = 1.0, spacing: float = 0.01, k4_zero: bool = False
     -------
     Frame
         ``data``: ``"poles"``, ``"gains"`` (k of (4.4)), ``"eig"`` (closed-loop eigenvalues),
-        ``"V_peak"`` (V), ``"ok"`` (recovered: did not fall, |α|, |β| < 0.01 at the end) and
-        ``"chi"`` (float or ``None``).
+        ``"V_peak"`` (V), ``"ok"`` (recovered: did not fall,
+        :math:`|\alpha|, |\beta| < 0.01` at the end) and ``"chi"`` (float or ``None``).
 
     Raises
     ------

@@ -450,7 +450,7 @@ def errata_records(paper: str) -> dict[str, list[str]]:
 def errata_report(paper: str) -> str:
     """Markdown of a paper's errata section for the book's errata appendix.
 
-    The errata of :mod:`rootstab_lib.papers.<paper>` rendered by
+    The errata of ``rootstab_lib.papers.<paper>`` rendered by
     :func:`rootstab_lib.papers.errata_markdown`, each with the registry records whose checks
     show it (``*records:*``; ``tests/test_checks.py`` re-checks each of them).
 

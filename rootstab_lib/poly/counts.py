@@ -629,7 +629,7 @@ def root_counts(coeffs: Any, *, tol: float | None = None) -> RootCounts:
     Method (exact, over the rationals): a regular Routh table gives the RHP count as its sign
     changes (Routh's theorem); otherwise ``D = gcd(f(p), f(-p))`` gathers the roots symmetric
     about the origin, and a Cauchy index by Sturm's theorem counts the rest
-    (:func:`rootstab_lib.poly.routh.exact_counts`).  Counts in a strip are obtained exactly
+    (``rootstab_lib.poly.routh.exact_counts``).  Counts in a strip are obtained exactly
     from the counts of the shifted polynomials ``f(p + delta)`` and ``f(p - delta)``.
 
     Parameters

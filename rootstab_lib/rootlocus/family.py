@@ -255,7 +255,7 @@ class RootLocus:
 
         Centre :math:`a^* = (-a_1/a_0 + b_1/b_0)/(n-m) = (\sum p_\nu - \sum z_\mu)/(n-m)`
         (eq. (3), :math:`b_1 = 0` for m = 0), the point from which the :math:`n-m` far branches
-        radiate.  Why: for large |p|, :math:`\Phi/\Psi = (a_0/b_0) p^{n-m}(1 + (a_1/a_0 -
+        radiate.  Why: for large :math:`|p|`, :math:`\Phi/\Psi = (a_0/b_0) p^{n-m}(1 + (a_1/a_0 -
         b_1/b_0)/p + \dots) = -\rho`, i.e. :math:`(p - a^*)^{n-m} \approx -\rho b_0/a_0`.
         The angles follow from the sign of :math:`-\rho b_0/a_0` (see :class:`Asymptotes`).
 

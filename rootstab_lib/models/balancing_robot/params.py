@@ -6,7 +6,7 @@ introduces: :math:`z'_c, \kappa` of (1.3), :math:`b, c, d, e, a_{\alpha\alpha}, 
 \Delta, \Delta_0` of (2.2), :math:`\bar z'_c` of criterion (4.6) and :math:`j = J_m/J_u` of
 :math:`f(\gamma)` (§1).
 
-The validators :func:`_num` and :func:`_check_params` are shared by every module of the
+The validators ``_num`` and ``_check_params`` are shared by every module of the
 package, so that every function rejects bad input with the same wording (the argument's name
 first).
 

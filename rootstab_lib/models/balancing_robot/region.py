@@ -157,7 +157,7 @@ class Strip:
 
     @property
     def max_tilt(self) -> float:
-        """Largest |α| (rad) of a stabilisable state at rest (β = α̇ = β̇ = φ̇ = 0)."""
+        """Largest :math:`|\\alpha|` (rad) of a stabilisable state at rest (β = α̇ = β̇ = φ̇ = 0)."""
         return self.u0 / abs(self.w[0])
 
     def contains(self, x: Any) -> Any:

@@ -57,7 +57,7 @@ class SimResult:
     Q : numpy.ndarray
         The torque on the flywheel (N·m).
     fell : bool
-        Whether |α| reached the fall angle (the run stops there).
+        Whether :math:`|\\alpha|` reached the fall angle (the run stops there).
     nfev : int
         Right-hand-side evaluations.
 
@@ -151,7 +151,7 @@ def simulate(params: RobotParams, gains: Any = None, x0: Any = None, t_final: fl
     rtol, atol : float, optional
         Tolerances of ``scipy.integrate.solve_ivp``, ``> 0``.
     fall_angle : float, optional
-        |α| (rad) at which the run stops, ``> 0``.
+        :math:`|\alpha|` (rad) at which the run stops, ``> 0``.
     t_eval : array_like, optional
         Output times (as ``solve_ivp``).
     method : str, optional

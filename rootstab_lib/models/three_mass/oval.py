@@ -259,7 +259,7 @@ def candidates(t: float) -> list[Candidate]:
 
     X runs over the real positive roots of the eliminants RA (kind A) and RB (kind B); for
     each, q is the common real root in q of O and Oq (resp. g2), found among the roots of
-    the lower-degree polynomial as the one where |O| is smallest, then both are polished by
+    the lower-degree polynomial as the one where :math:`|O|` is smallest, then both are polished by
     Newton's method on the 2×2 system.  Correct because every point with O = Oq = 0
     (resp. O = g2 = 0) has X a root of the resultant in q.
 
