@@ -16,4 +16,22 @@ parts:
     numbered: false
     chapters:
       - file: errata
+      - file: api/index
+        sections:
+          - file: api/poly
+          - file: api/rootlocus
+          - file: api/regions
+          - file: api/placement
+          - file: api/abscissa
+          - file: api/validation
+          - file: api/models_bendrikov1971
+          - file: api/models_manipulator
+          - file: api/models_balancing_robot
+          - file: api/models_three_mass
+          - file: api/papers
+          - file: api/checks
+          - file: api/viz
+          - file: api/chapters
+      - file: equation_index
+      - file: glossary
       - file: bibliography

@@ -202,7 +202,7 @@ def exact_counts(a: list[Fraction]) -> tuple[int, int, int]:
 
 @dataclass(frozen=True)
 class RouthTable:
-    """The Routh array of ``a0 p^n + ... + an`` (the result of :func:`routh_table`).
+    """The Routh array of ``a0 p^n + … + an`` (the result of :func:`routh_table`).
 
     Parameters
     ----------

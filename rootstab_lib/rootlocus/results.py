@@ -146,7 +146,7 @@ def _fmt_exact(v: Any) -> str:
 
 @dataclass(frozen=True)
 class StabilityInterval:
-    """An open interval ``(lower, upper)`` of ρ on which F is Hurwitz.
+    r"""An open interval ``(lower, upper)`` of ρ on which F is Hurwitz.
 
     ``lower``/``upper`` are exact (``sympy`` Rational, algebraic ``CRootOf``, ``±oo``) for an
     exact family, floats otherwise; ``lower_float``/``upper_float`` are float views.
