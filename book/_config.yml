@@ -93,3 +93,4 @@ sphinx:
       no-value: true
     autosummary_generate: false
     add_module_names: false
+    python_maximum_signature_line_length: 60

@@ -207,7 +207,9 @@ def test_synthetic_rows_tests_and_gaps(tree: Path) -> None:
     table = eqi.markdown_table(idx, "bendrikov1971")
     assert "| (16) | {eq}`ch1-eq-16`, *The critical frequencies* |" in table
     assert "{eq}`ch1-eq-9-printed` (printed)" in table
-    assert "{py:obj}`~rootstab_lib.rootlocus.family.tee`" in table
-    assert "{py:mod}`~rootstab_lib.rootlocus`" in table
+    assert "{py:obj}`tee <rootstab_lib.rootlocus.family.tee>`" in table
+    assert "{py:obj}`Locus.asym <rootstab_lib.rootlocus.family.Locus.asym>`" in table
+    assert "{py:mod}`rootlocus <rootstab_lib.rootlocus>`" in table
+    assert "| `test_tee` |" in table
     assert table.count("\n| (") == len(idx.rows("bendrikov1971"))
     assert "`ch1-eq-5` (notebooks/01_rt)" in eqi.gaps_markdown(idx)

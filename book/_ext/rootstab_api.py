@@ -141,8 +141,8 @@ def _auto_kind(obj: Any) -> str:
 def automodule_rst(modname: str, depth: int = 0, title: bool = False) -> list[str]:
     """RST documenting ``modname`` and (recursively) its public submodules."""
     lines: list[str] = []
-    if title:
-        text = f"``{modname}``"
+    if title:  # the last name only: the page (or the parent section) names the package
+        text = f"``{modname.rsplit('.', 1)[-1]}``"
         lines += [text, UNDERLINES[min(depth, len(UNDERLINES) - 1)] * len(text), ""]
     members = home_members(modname)
     if _collides(modname):
@@ -282,9 +282,15 @@ def _missing_reference(app: Sphinx, env: Any, node: nodes.Element,
     return None
 
 
+def _static(app: Sphinx, config: Any) -> None:
+    config.html_static_path.append(str(Path(__file__).parent / "static"))
+
+
 def setup(app: Sphinx) -> dict[str, Any]:
     if str(ROOT) not in sys.path:
         sys.path.insert(0, str(ROOT))
+    app.connect("config-inited", _static)
+    app.add_css_file("rootstab_api.css")
     app.setup_extension("sphinx.ext.autodoc")
     app.setup_extension("sphinx.ext.autosummary")
     app.add_directive("rootstab-apipackage", APIPackage)

@@ -394,25 +394,36 @@ def collect(root: Path = ROOT) -> Index:
 
 
 # ------------------------------------------------------------------------------------ render
+def _display_name(obj: str, kind: str) -> str:
+    """The short name a table shows: the function, ``Class.method`` or the module's last name."""
+    parts = obj.split(".")
+    if kind == "method" and len(parts) > 2:
+        return ".".join(parts[-2:])
+    return parts[-1]
+
+
 def markdown_table(index: Index, paper: str,
-                   link: Callable[[str, str], str] | None = None, max_tests: int = 4) -> str:
+                   link: Callable[[str, str], str] | None = None, max_objects: int = 6,
+                   max_tests: int = 3) -> str:
     """The MyST table of one paper's rows; ``link(obj, kind)`` renders a library object."""
     if link is None:
         def link(obj: str, kind: str) -> str:
             role = "py:mod" if kind == "module" else "py:obj"
-            return f"{{{role}}}`~{obj}`"
+            return f"{{{role}}}`{_display_name(obj, kind)} <{obj}>`"
     lines = ["| eq. | book | library | tests |", "|---|---|---|---|"]
     for row in index.rows(paper):
         book = "; ".join(
             f"{{eq}}`{d.label}`" + (f" ({d.variant})" if d.variant else "")
             + (f", *{_escape(d.section)}*" if d.section else "")
             for d in row["displays"]) or "—"
-        lib = "<br>".join(link(o, row["kinds"][o]) for o in row["objects"]) or "—"
+        objs = row["objects"]
+        lib = ", ".join(link(o, row["kinds"][o]) for o in objs[:max_objects]) or "—"
+        if len(objs) > max_objects:
+            lib += f" (+{len(objs) - max_objects} more)"
         tests = row["tests"]
-        shown = "<br>".join(f"`{t.split('::')[0].removeprefix('tests/')}::{t.split('::')[1]}`"
-                            for t in tests[:max_tests])
+        shown = ", ".join(f"`{t.split('::')[1]}`" for t in tests[:max_tests])
         if len(tests) > max_tests:
-            shown += f"<br>(+{len(tests) - max_tests} more)"
+            shown += f" (+{len(tests) - max_tests} more)"
         lines.append(f"| ({row['number']}) | {book} | {lib} | {shown or '—'} |")
     return "\n".join(lines) + "\n"
 
@@ -458,12 +469,13 @@ def setup(app: Any) -> dict[str, Any]:
     def link_for(obj: str, kind: str) -> str:
         # the API reference documents each object once, at its import home
         # (rootstab_api.homes); link that entry, shown without the "rootstab_lib." prefix
+        name = _display_name(obj, kind)
         if kind == "module":
-            return f"{{py:mod}}`{obj.removeprefix('rootstab_lib.')} <{obj}>`"
+            return f"{{py:mod}}`{name} <{obj}>`"
         home = api_home(obj)
         if home is None:
-            return f"`{obj.removeprefix('rootstab_lib.')}`"
-        return f"{{py:obj}}`{home.removeprefix('rootstab_lib.')} <{home}>`"
+            return f"`{name}`"
+        return f"{{py:obj}}`{name} <{home}>`"
 
     def api_home(obj: str) -> str | None:
         import rootstab_api as api

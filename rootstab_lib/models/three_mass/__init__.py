@@ -3,8 +3,8 @@ r"""The three-mass system with a 3/3 controller (Koryukin & Voevoda 2014).
 Three masses :math:`m_1, m_2, m_3` (numbered from the fixed base) on springs
 :math:`k_1, k_2, k_3` (``k1`` ties mass 1 to the base), no friction; the force acts on mass 1
 and the output is the displacement of mass 3 (eqs. (1)–(2) of Koryukin & Voevoda 2014).  With
-:math:`n_i = 1/m_i`, :math:`p_0 = n_2k_2,\ p_1 = n_1k_1,\ p_2 = n_3k_3,\ p_3 = n_2k_3,\
-p_4 = n_1k_2` the plant is
+:math:`n_i = 1/m_i`, :math:`p_0 = n_2k_2`, :math:`p_1 = n_1k_1`, :math:`p_2 = n_3k_3`,
+:math:`p_3 = n_2k_3`, :math:`p_4 = n_1k_2` the plant is
 
 .. math::
 

@@ -304,9 +304,10 @@ def links_residual(plant: ThreeMassPlant, f: Sequence[float]) -> tuple[float, fl
 def shape_parameter_t(masses: Any, stiffnesses: Any) -> np.ndarray:
     r"""The shape parameter :math:`t = b/a^2` of many plants at once (vectorised).
 
-    The same arithmetic as :attr:`ThreeMassPlant.t` (eq. (3): :math:`p_0 = n_2k_2,\ p_1 =
-    n_1k_1,\ p_2 = n_3k_3,\ p_3 = n_2k_3,\ p_4 = n_1k_2`, :math:`a = \sum p_i`,
-    :math:`b = p_0p_1 + p_0p_2 + p_2p_4 + p_3p_1 + p_3p_4 + p_2p_1`), elementwise, so each
+    The same arithmetic as :attr:`ThreeMassPlant.t` (eq. (3): :math:`p_0 = n_2k_2`,
+    :math:`p_1 = n_1k_1`, :math:`p_2 = n_3k_3`, :math:`p_3 = n_2k_3`, :math:`p_4 = n_1k_2`,
+    :math:`a = \sum p_i`, :math:`b = p_0p_1 + p_0p_2 + p_2p_4` :math:`{} + p_3p_1 + p_3p_4 +
+    p_2p_1`), elementwise, so each
     entry equals ``ThreeMassPlant(masses[i], stiffnesses[i]).t`` to the last bit.
 
     Parameters
