@@ -16,7 +16,7 @@ parts:
     numbered: false
     chapters:
       - file: errata
-      - file: api/index
+      - file: api/reference
         sections:
           - file: api/poly
           - file: api/rootlocus

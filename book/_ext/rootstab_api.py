@@ -8,7 +8,8 @@ Two directives, used by the pages under ``book/api/``:
     a new module or a new name of an ``__all__`` appears at the next build.
 ``.. rootstab-apisummary:: rootstab_lib.poly``
     One ``autosummary`` table (name, first line of its docstring) of every public name of the
-    module and its submodules: the API at a glance on ``api/index``.
+    module and its submodules: the API at a glance on ``api/reference`` (not ``api/index``:
+    the browser tests of tests/test_book.py skip every page named index.html).
 
 **Where a name is documented.** Every public object is documented once, at its *home*: the
 shallowest public module that exports it (its ``__all__``, or, for a module without
@@ -191,10 +192,18 @@ class APISummary(SphinxDirective):
         for m in all_modules():
             if not (m == modname or m.startswith(modname + ".")):
                 continue
+            mod = importlib.import_module(m)
             names = home_members(m)
-            if names:  # relative names: the summaries' own references resolve in module m
-                rst += [f".. currentmodule:: {m}", "", ".. autosummary::", "   :nosignatures:",
-                        ""] + [f"   {n}" for n in names] + [""]
+            # functions and classes get a summary line; data (a sympy Symbol, a dict of
+            # records) would get its type's docstring: listed by name only
+            code = [n for n in names if callable(getattr(mod, n))]
+            data = [n for n in names if n not in code]
+            rst += [f".. currentmodule:: {m}", ""]
+            if code:
+                rst += [".. autosummary::", "   :nosignatures:", ""] + [
+                    f"   {n}" for n in code] + [""]
+            if data:
+                rst += ["Data: " + ", ".join(f":py:obj:`{n}`" for n in data) + ".", ""]
         rst += [".. currentmodule:: None", ""]
         node = nodes.container()
         self.state.nested_parse(StringList(rst, source=f"<api summary {modname}>"), 0, node)
