@@ -77,6 +77,8 @@ CASES = [
     (placement.closed_loop_eigenvalues, [A2, B2, [1.0, 1.0]], {},
      {0: (BAD_MAT, "A"), 1: (BAD_MAT, "B"), 2: (BAD_SEQ[:6], "K")}),
     (rootlocus.RootLocus, [[1, 3, 2, 0], [1, 5]], {}, {0: (BAD_SEQ, "phi"), 1: (BAD_SEQ, "psi")}),
+    (rootlocus.RootLocus.from_tf, [[1, 5], [1, 3, 2, 0]], {},
+     {0: (BAD_SEQ + [[1, 2, 3, 4, 5]], "num"), 1: (BAD_SEQ + [[1]], "den")}),
     (rootlocus.critical_frequency_coefficients, [3, 1], {},
      {0: ([-1, 1.5, None, "x"], "n"), 1: ([-1, 1.5, None, "x"], "m")}),
     (rootlocus.critical_frequency_degree, [3, 1], {},

@@ -756,3 +756,108 @@ def test_exact_critical_point_with_rho_exactly_zero_has_float_zero() -> None:
     rl = RootLocus([1, 1, -1, -1, -1, -1], [-9])
     zero = [pt for pt in rl.critical_points() if pt.rho_exact == 0]
     assert len(zero) == 1 and zero[0].rho == 0.0 and zero[0].omega > 0
+
+
+# --------------------------------------------------------------------------------------------
+# RootLocus.from_tf: the loop 1 + K num/den = 0, num and den as control.tf takes them
+# --------------------------------------------------------------------------------------------
+# (num, den) loops: a DC-motor position servo with a lead compensator (s + 2)/(s + 10),
+# example д) of the paper as a loop, and a third-order plant with a zero.
+LOOPS = [
+    ([1, 2], expand_roots([0, -1, -5, -10])),
+    ([1, 5], [1, 3, 2, 0]),
+    ([-1, 3], expand_roots([-1, -2, -4])),   # a right-half-plane zero (a Padé delay)
+]
+
+
+@pytest.mark.parametrize(("num", "den"), LOOPS)
+def test_from_tf_is_den_plus_K_num(num, den) -> None:
+    """Φ = den, Ψ = num, exactly as RootLocus(den, num); the control.tf object gives the same
+    family in floats (and the same exact one with exact=True)."""
+    rl = RootLocus.from_tf(num, den)
+    ref = RootLocus(den, num)
+    assert rl.phi == ref.phi and rl.psi == ref.psi and rl.exact
+    assert rl.stability_intervals() == ref.stability_intervals()
+    G = control.tf(num, den)
+    fl = RootLocus.from_tf(G)
+    assert not fl.exact and fl.phi == tuple(float(v) for v in den)
+    assert fl.psi == tuple(float(v) for v in num)
+    assert RootLocus.from_tf(G, exact=True).stability_intervals() == rl.stability_intervals()
+
+
+@pytest.mark.filterwarnings("ignore::RuntimeWarning")  # raised inside control.margins
+@pytest.mark.parametrize(("num", "den"), LOOPS)
+def test_from_tf_gain_margin_is_the_first_positive_crossing_control_margin(num, den) -> None:
+    """The gain margin of control.margin is the upper end of the stable K-interval that holds
+    K -> 0+ (the first positive crossing ρ) and its phase-crossover ω is that crossing's ω; at that
+    gain control.root_locus_map puts a pair on the axis at ±jω, and control.feedback's poles are
+    stable just below it and not just above.  Tolerance 1e-8 relative: control finds the
+    crossover by a float root search of the phase, to about 1e-10 on these small problems."""
+    rl = RootLocus.from_tf(num, den)
+    (iv,) = [iv for iv in rl.stability_intervals() if iv.lower <= 0 < iv.upper]
+    assert 0 < iv.upper_float < math.inf
+    K = iv.upper_float
+    pt = min((p for p in rl.critical_points() if p.rho > 0), key=lambda p: p.rho)
+    assert pt.rho_exact == iv.upper
+    G = control.tf(num, den)
+    gm, _pm, wpc, _wgc = control.margin(G)
+    assert K == pytest.approx(gm, rel=1e-8) and pt.omega == pytest.approx(wpc, rel=1e-8)
+    loci = control.root_locus_map(G, gains=[K]).loci[0]
+    assert np.min(np.abs(loci - 1j * pt.omega)) <= 1e-6 * pt.omega
+    assert np.min(np.abs(loci + 1j * pt.omega)) <= 1e-6 * pt.omega
+    for k, stable in ((0.99 * K, True), (1.01 * K, False)):
+        assert bool(np.all(control.feedback(k * G).poles().real < 0)) is stable
+        assert rl.is_stable(k) is stable
+
+
+@given(int_family(max_n=5))
+def test_property_from_tf_matches_control_closed_loop_poles(fam) -> None:
+    """For random integer loops, from_tf(num, den) decides stability at sample gains K as the
+    poles of control.feedback(K G) do (gains where a pole is within 1e-6 of the axis are
+    skipped: there control's float poles cannot decide)."""
+    den, num = fam
+    rl = RootLocus.from_tf(num, den)
+    assert rl.phi == RootLocus(den, num).phi and rl.psi == RootLocus(den, num).psi
+    G = control.tf(num, den)
+    for K in (Fraction(1, 3), Fraction(7, 2), Fraction(40)):
+        if rl.coefficients(K)[0] == 0:
+            continue
+        poles = control.feedback(float(K) * G).poles()
+        if poles.size != rl.degrees[0] or np.min(np.abs(poles.real)) <= 1e-6 * max(
+                1.0, float(np.max(np.abs(poles)))):
+            continue
+        assert rl.is_stable(K) == bool(np.all(poles.real < 0)), (num, den, K, poles)
+
+
+def test_from_tf_scipy_transfer_function() -> None:
+    """Duck typing: scipy.signal's TransferFunction (1-D num/den) is accepted too."""
+    from scipy import signal
+
+    rl = RootLocus.from_tf(signal.TransferFunction([1, 5], [1, 3, 2, 0]), exact=True)
+    assert rl.stability_intervals() == [StabilityInterval(0, 3)]
+
+
+def test_bad_input_from_tf() -> None:
+    bad = [
+        (([1, 2, 3], [1, 1]), ValueError, "num: improper"),
+        (([[1], [1]], [1, 1]), ValueError, "num: must be one coefficient list"),
+        (([1], [[1, 1], [1, 2]]), ValueError, "den: must be one coefficient list"),
+        (([1, math.nan], [1, 2]), ValueError, "num"),
+        (([1], [1, math.inf]), ValueError, "den"),
+        (([], [1, 2]), ValueError, "num"),
+        (([1], []), ValueError, "den"),
+        (([1], None), TypeError, "den: missing"),
+        (([1], [5]), ValueError, "den: degree"),
+        (([1], [0, 1]), ValueError, "den: leading"),
+        (([1], control.tf([1], [1, 1])), TypeError, "den: a transfer function"),
+        ((control.tf([[[1]], [[1]]], [[[1, 1]], [[1, 2]]]),), ValueError, "num: only SISO"),
+        ((control.tf([1], [1, 1], 0.1),), ValueError, "num: must be continuous-time"),
+        ((control.tf([1, 2, 3], [1, 1]),), ValueError, "num: improper"),
+        ((control.tf([1], [1, 1]), [1, 1]), TypeError, "num: a transfer function"),
+        (("abc", [1, 2]), TypeError, "num"),
+        (([1, 2], "x"), TypeError, "den"),
+        (([1, 1j], [1, 2]), TypeError, "num"),
+    ]
+    for args, exc, msg in bad:
+        with pytest.raises(exc, match=msg):
+            RootLocus.from_tf(*args)

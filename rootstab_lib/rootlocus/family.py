@@ -165,6 +165,79 @@ class RootLocus:
         den, num = _tf_coeffs(G)
         return cls(den, num, exact=exact)
 
+    @classmethod
+    def from_tf(cls, num: Any, den: Any = None, *, exact: bool | None = None) -> RootLocus:
+        r"""The gain family of the loop :math:`1 + K\,\mathrm{num}(p)/\mathrm{den}(p) = 0`.
+
+        ``num, den`` are given as ``control.tf(num, den)`` takes them (highest power first),
+        so nobody has to remember that the family :math:`F = \Phi + \rho\Psi` of eq. (1) of
+        Bendrikov 1971 has :math:`\Phi` = den and :math:`\Psi` = num, ρ = K > 0 being
+        negative feedback.  A SISO transfer-function object (anything with ``.num`` and
+        ``.den``: python-control's or scipy.signal's ``TransferFunction``) may be passed alone
+        as ``num``.  Why this is the family: :math:`1 + K n/d = 0 \iff d + K n = 0` wherever
+        :math:`d \ne 0`, and the closed-loop poles are the roots of :math:`d + K n`.
+
+        Parameters
+        ----------
+        num : sequence of real numbers, or a SISO transfer-function object
+            Numerator coefficients (highest power first); or the transfer function itself,
+            with ``den`` omitted.  Exact numbers (ints, ``Fraction``) keep the family exact.
+        den : sequence of real numbers
+            Denominator coefficients (highest power first), degree >= deg num (proper loop).
+        exact : bool, optional
+            As in :class:`RootLocus` (a transfer-function object stores floats;
+            ``exact=True`` takes them as the exact binary rationals they are).
+
+        Returns
+        -------
+        RootLocus
+            The family with :math:`\Phi` = den, :math:`\Psi` = num.
+
+        Raises
+        ------
+        TypeError
+            ``den`` missing for coefficient lists, ``den`` given with a transfer-function
+            object, non-numeric coefficients.
+        ValueError
+            Empty, NaN/inf or nested (MIMO) coefficients, a zero leading coefficient, an
+            identically zero numerator, an improper loop (deg num > deg den), a MIMO or
+            discrete-time transfer-function object.
+
+        Examples
+        --------
+        Example д) of the paper as a loop: :math:`K(p + 5)/(p^3 + 3p^2 + 2p)`, stable for
+        0 < K < 3 (the gain margin 3, at ω = √5):
+
+        >>> rl = RootLocus.from_tf([1, 5], [1, 3, 2, 0])
+        >>> rl.phi, rl.psi
+        ((1, 3, 2, 0), (1, 5))
+        >>> rl.stability_intervals()
+        [StabilityInterval(lower=0, upper=3)]
+        >>> import control
+        >>> RootLocus.from_tf(control.tf([1, 5], [1, 3, 2, 0])).critical_points()[1].omega ** 2
+        5.0...
+        """
+        if den is None:
+            if hasattr(num, "num") and hasattr(num, "den"):
+                d, n = _tf_coeffs(num, "num")
+                return cls(d, n, exact=exact)
+            raise TypeError("den: missing (give num and den, or a transfer function as num)")
+        for name, v in (("num", num), ("den", den)):
+            if hasattr(v, "num") and hasattr(v, "den"):
+                raise TypeError(f"{name}: a transfer function is accepted only alone, as num")
+            if isinstance(v, list | tuple | np.ndarray) and any(
+                    isinstance(e, list | tuple | np.ndarray) for e in v):
+                raise ValueError(f"{name}: must be one coefficient list (SISO); "
+                                 "nested lists describe a MIMO system")
+        a, _ = _coeff_list(den, "den")
+        b, _ = _coeff_list(num, "num")
+        if len(b) > len(a):
+            raise ValueError(f"num: improper loop, deg num = {len(b) - 1} > deg den = "
+                             f"{len(a) - 1}")
+        if len(a) < 2:
+            raise ValueError("den: degree must be >= 1 (a constant den has no poles)")
+        return cls(den, num, exact=exact)
+
     @property
     def degrees(self) -> tuple[int, int]:
         """The class ``(n, m)``: degrees of Φ and Ψ.
@@ -747,24 +820,43 @@ def _batch_roots(C: np.ndarray, n: int, lead_scale: np.ndarray) -> np.ndarray:
     return out
 
 
-def _tf_coeffs(G: Any) -> tuple[np.ndarray, np.ndarray]:
-    """(den, num) coefficient lists of a continuous-time SISO python-control TF."""
+def _tf_coeffs(G: Any, name: str = "G") -> tuple[np.ndarray, np.ndarray]:
+    """(den, num) coefficient lists of a continuous-time SISO transfer function (python-control:
+    ``num[0][0]``; scipy.signal: a 1-D ``num``); ``name`` is the argument named in errors."""
     if getattr(G, "ninputs", 1) != 1 or getattr(G, "noutputs", 1) != 1:
-        raise ValueError("G: only SISO transfer functions define a family den + rho*num")
+        raise ValueError(f"{name}: only SISO transfer functions define a family den + rho*num")
     dt = getattr(G, "dt", 0)
     if dt not in (0, None) and dt is not False:
-        raise ValueError("G: must be continuous-time (dt = 0); Hurwitz stability is for s-domain")
-    num = np.atleast_1d(np.asarray(G.num[0][0], dtype=float))
-    den = np.atleast_1d(np.asarray(G.den[0][0], dtype=float))
-    for name, arr in (("G (numerator)", num), ("G (denominator)", den)):
+        raise ValueError(f"{name}: must be continuous-time (dt = 0); Hurwitz stability is for "
+                         "s-domain")
+
+    def siso(c: Any, part: str) -> np.ndarray:
+        while isinstance(c, list | tuple):  # python-control: outputs x inputs lists
+            if len(c) != 1:
+                raise ValueError(f"{name}: only SISO transfer functions define a family "
+                                 "den + rho*num")
+            c = c[0]
+        try:
+            arr = np.atleast_1d(np.asarray(c, dtype=float))
+        except (TypeError, ValueError):
+            raise TypeError(f"{name} ({part}): coefficients must be real numbers") from None
+        if arr.ndim == 2 and arr.shape[0] == 1:  # scipy.signal: one output row
+            arr = arr[0]
+        if arr.ndim != 1:
+            raise ValueError(f"{name}: only SISO transfer functions define a family "
+                             "den + rho*num")
+        return arr
+
+    num, den = siso(G.num, "numerator"), siso(G.den, "denominator")
+    for part, arr in (("numerator", num), ("denominator", den)):
         if not np.all(np.isfinite(arr)):
-            raise ValueError(f"{name}: coefficients must be finite")
+            raise ValueError(f"{name} ({part}): coefficients must be finite")
     num = num[np.argmax(num != 0):] if np.any(num) else num[:0]
     den = den[np.argmax(den != 0):] if np.any(den) else den[:0]
     if num.size == 0:
-        raise ValueError("G (numerator): G is identically zero")
+        raise ValueError(f"{name} (numerator): G is identically zero")
     if den.size == 0:
-        raise ValueError("G (denominator): identically zero")
+        raise ValueError(f"{name} (denominator): identically zero")
     if num.size > den.size:
-        raise ValueError("G: improper transfer function (deg num > deg den)")
+        raise ValueError(f"{name}: improper transfer function (deg num > deg den)")
     return den.astype(float), num.astype(float)
