@@ -43,6 +43,8 @@ repository:
   url: ""
 
 sphinx:
+  extra_extensions:
+    - sphinx_exercise
   local_extensions:
     rootstab_ext: _ext
   config:

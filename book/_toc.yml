@@ -12,6 +12,7 @@ parts:
       - file: notebooks/02_manipulator
       - file: notebooks/03_balancing_robot
       - file: notebooks/04_three_mass
+      - file: notebooks/05_your_own_system
   - caption: Appendices
     numbered: false
     chapters:
