@@ -43,8 +43,6 @@ repository:
   url: ""
 
 sphinx:
-  extra_extensions:
-    - sphinx_exercise
   local_extensions:
     rootstab_ext: _ext
     rootstab_eqnum: _ext

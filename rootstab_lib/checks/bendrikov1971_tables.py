@@ -338,7 +338,8 @@ def interval_checks(key: str, lo: float, hi: float, num: int = 2000,
     num : int
         Number of scan points.
     eps : rational, optional
-        Distance from a bound of the Routh tests (default 10⁻⁶ relative to max(1, |bound|)).
+        Distance from a bound b of the Routh tests (default 10⁻⁶ relative to
+        max(1, :math:`|b|`)).
 
     Returns
     -------

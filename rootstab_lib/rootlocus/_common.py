@@ -16,6 +16,7 @@ import sympy as sp
 
 from rootstab_lib.poly import (
     as_coeffs,
+    batch_companion_roots,
     polymul,
     polysub,
 )
@@ -180,3 +181,26 @@ def _simplest_between(lo: Fraction, hi: Fraction) -> Fraction:
     return fl + 1 / _simplest_between(1 / hi_f, 1 / lo_f)
 
 
+def _sort_nan_last(r: np.ndarray) -> np.ndarray:
+    key = np.where(np.isnan(r), np.inf, r.real)
+    return r[np.argsort(key, kind="stable")]
+
+
+def _batch_roots(C: np.ndarray, n: int, lead_scale: np.ndarray) -> np.ndarray:
+    """Roots of many degree-n polynomials (rows of C, highest first) via batched companions.
+
+    A row whose leading coefficient is lost to cancellation (below 1e-13 of ``lead_scale``,
+    the size of the terms it is the sum of) has dropped degree: the companion is built for
+    the lower degree and the lost root(s), gone to infinity, are nan.
+    """
+    K = C.shape[0]
+    out = np.full((K, n), np.nan + 1j * np.nan, dtype=complex)
+    scale = np.max(np.abs(C), axis=1)
+    lead_ok = np.abs(C[:, 0]) > 1e-13 * lead_scale
+    if np.any(lead_ok):
+        out[lead_ok] = batch_companion_roots(C[lead_ok])
+    for i in np.nonzero(~lead_ok)[0]:
+        c = np.trim_zeros(np.where(np.abs(C[i]) > 1e-13 * scale[i], C[i], 0.0), "f")
+        r = np.roots(c) if c.size > 1 else np.array([])
+        out[i, : r.size] = r
+    return out

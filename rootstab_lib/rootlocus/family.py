@@ -14,7 +14,6 @@ import sympy as sp
 from scipy.optimize import linear_sum_assignment
 
 from rootstab_lib.poly import (
-    batch_companion_roots,
     count_rhp_roots,
     is_hurwitz,
     is_hurwitz_batch,
@@ -24,14 +23,17 @@ from rootstab_lib.rootlocus._common import (
     _DPS,
     _P,
     _X,
+    _batch_roots,
     _coeff_list,
     _even_odd,
     _mpf_to_fraction,
     _scalar,
     _simplest_between,
+    _sort_nan_last,
     _t_ascending,
     _to_fraction,
 )
+from rootstab_lib.rootlocus._tf import _is_transfer_function, _tf_coeffs
 from rootstab_lib.rootlocus.results import (
     Asymptotes,
     CriticalPoint,
@@ -44,10 +46,6 @@ from rootstab_lib.validation import real_array
 # --------------------------------------------------------------------------------------------
 # the family
 # --------------------------------------------------------------------------------------------
-def _is_transfer_function(obj: Any) -> bool:
-    return type(obj).__name__ == "TransferFunction" and hasattr(obj, "num") and hasattr(obj, "den")
-
-
 class RootLocus:
     r"""The one-parameter family :math:`F(p) = \Phi(p) + \rho\Psi(p)` (the paper's eq. (1)).
 
@@ -793,70 +791,3 @@ class RootLocus:
             out[k] = cur[col]
             prev = np.where(np.isnan(out[k]), prev, out[k])
         return out
-
-
-def _sort_nan_last(r: np.ndarray) -> np.ndarray:
-    key = np.where(np.isnan(r), np.inf, r.real)
-    return r[np.argsort(key, kind="stable")]
-
-
-def _batch_roots(C: np.ndarray, n: int, lead_scale: np.ndarray) -> np.ndarray:
-    """Roots of many degree-n polynomials (rows of C, highest first) via batched companions.
-
-    A row whose leading coefficient is lost to cancellation (below 1e-13 of ``lead_scale``,
-    the size of the terms it is the sum of) has dropped degree: the companion is built for
-    the lower degree and the lost root(s), gone to infinity, are nan.
-    """
-    K = C.shape[0]
-    out = np.full((K, n), np.nan + 1j * np.nan, dtype=complex)
-    scale = np.max(np.abs(C), axis=1)
-    lead_ok = np.abs(C[:, 0]) > 1e-13 * lead_scale
-    if np.any(lead_ok):
-        out[lead_ok] = batch_companion_roots(C[lead_ok])
-    for i in np.nonzero(~lead_ok)[0]:
-        c = np.trim_zeros(np.where(np.abs(C[i]) > 1e-13 * scale[i], C[i], 0.0), "f")
-        r = np.roots(c) if c.size > 1 else np.array([])
-        out[i, : r.size] = r
-    return out
-
-
-def _tf_coeffs(G: Any, name: str = "G") -> tuple[np.ndarray, np.ndarray]:
-    """(den, num) coefficient lists of a continuous-time SISO transfer function (python-control:
-    ``num[0][0]``; scipy.signal: a 1-D ``num``); ``name`` is the argument named in errors."""
-    if getattr(G, "ninputs", 1) != 1 or getattr(G, "noutputs", 1) != 1:
-        raise ValueError(f"{name}: only SISO transfer functions define a family den + rho*num")
-    dt = getattr(G, "dt", 0)
-    if dt not in (0, None) and dt is not False:
-        raise ValueError(f"{name}: must be continuous-time (dt = 0); Hurwitz stability is for "
-                         "s-domain")
-
-    def siso(c: Any, part: str) -> np.ndarray:
-        while isinstance(c, list | tuple):  # python-control: outputs x inputs lists
-            if len(c) != 1:
-                raise ValueError(f"{name}: only SISO transfer functions define a family "
-                                 "den + rho*num")
-            c = c[0]
-        try:
-            arr = np.atleast_1d(np.asarray(c, dtype=float))
-        except (TypeError, ValueError):
-            raise TypeError(f"{name} ({part}): coefficients must be real numbers") from None
-        if arr.ndim == 2 and arr.shape[0] == 1:  # scipy.signal: one output row
-            arr = arr[0]
-        if arr.ndim != 1:
-            raise ValueError(f"{name}: only SISO transfer functions define a family "
-                             "den + rho*num")
-        return arr
-
-    num, den = siso(G.num, "numerator"), siso(G.den, "denominator")
-    for part, arr in (("numerator", num), ("denominator", den)):
-        if not np.all(np.isfinite(arr)):
-            raise ValueError(f"{name} ({part}): coefficients must be finite")
-    num = num[np.argmax(num != 0):] if np.any(num) else num[:0]
-    den = den[np.argmax(den != 0):] if np.any(den) else den[:0]
-    if num.size == 0:
-        raise ValueError(f"{name} (numerator): G is identically zero")
-    if den.size == 0:
-        raise ValueError(f"{name} (denominator): identically zero")
-    if num.size > den.size:
-        raise ValueError(f"{name}: improper transfer function (deg num > deg den)")
-    return den.astype(float), num.astype(float)
