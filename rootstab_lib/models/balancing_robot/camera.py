@@ -16,13 +16,8 @@ from typing import Any
 
 import numpy as np
 
-from rootstab_lib.models.balancing_robot.params import (
-    RobotParams,
-    _check_params,
-    _finite_array,
-    _gains,
-    _num,
-)
+from rootstab_lib.models.balancing_robot.params import RobotParams, _gains
+from rootstab_lib.validation import instance, real_array, real_scalar
 
 __all__ = ["camera_ratio", "flywheel_offset_speed"]
 
@@ -61,8 +56,8 @@ def camera_ratio(alpha: Any, delta2: float) -> Any:
     >>> round(float(camera_ratio(0.3, 0.01)), 6), round(-math.tan(0.3 - math.atan(0.01)), 6)
     (-0.298413, -0.298413)
     """
-    al = _finite_array("alpha", alpha)
-    delta2 = _num("delta2", delta2)
+    al = real_array(alpha, "alpha", nonempty=False)
+    delta2 = real_scalar(delta2, "delta2")
     return (-np.sin(al) + delta2 * np.cos(al)) / (np.cos(al) + delta2 * np.sin(al))
 
 
@@ -103,9 +98,9 @@ def flywheel_offset_speed(params: RobotParams, gains: Any, delta_u: float) -> fl
     >>> round(flywheel_offset_speed(p, k, 0.01), 2), round(p.c1 * 0.01 / p.c2, 4)   # vs (6.5)
     (15.22, -0.0105)
     """
-    p = _check_params(params)
+    p = instance(params, RobotParams, "params")
     k = _gains(gains)
-    delta_u = _num("delta_u", delta_u)
+    delta_u = real_scalar(delta_u, "delta_u")
     c1k5 = p.c1 * float(k[4])
     den = p.c2 - c1k5
     if abs(den) <= 4 * np.finfo(float).eps * max(p.c2, abs(c1k5)):   # zero up to round-off

@@ -20,14 +20,15 @@ Examples
 from __future__ import annotations
 
 import math
-import numbers
+from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from rootstab_lib.models.balancing_robot.params import RobotParams, _check_params
+from rootstab_lib.models.balancing_robot.params import RobotParams
 from rootstab_lib.poly import poly_from_roots
+from rootstab_lib.validation import complex_array, instance
 
 __all__ = ["Coefficients", "char_poly_coeffs", "coefficients", "kappa_gains", "linear_model",
            "mu_roots"]
@@ -131,7 +132,7 @@ def coefficients(params: RobotParams) -> Coefficients:
     >>> co.A > 0, co.d45 > 0                    # A > 0 as a_αφ > 0; (4.6) holds
     (True, True)
     """
-    p = _check_params(params)
+    p = instance(params, RobotParams, "params")
     g, R = p.g, p.R
     b, c, e = p.b, p.c, p.e
     D, aab, aaa, abb, aap = p.Delta, p.a_ab, p.a_aa, p.a_bb, p.a_ap
@@ -182,7 +183,7 @@ def mu_roots(params: RobotParams) -> tuple[float, float]:
     >>> [round(m, 3) for m in mu_roots(RobotParams())]      # §7: -7.3 and 11.5
     [-7.293, 11.519]
     """
-    p = _check_params(params)
+    p = instance(params, RobotParams, "params")
     g, R, b, c = p.g, p.R, p.b, p.c
     A2 = p.Delta0
     B1 = g * p.a_pp / R * (2 * c * p.a_ab - b * p.a_bb)
@@ -230,7 +231,7 @@ def linear_model(params: RobotParams, input: str = "voltage") -> tuple[np.ndarra
     >>> bool(np.isclose(A[2, 0], co.a31) and np.isclose(B[4, 0], co.b5))
     True
     """
-    p = _check_params(params)
+    p = instance(params, RobotParams, "params")
     if input not in ("voltage", "ubar"):
         raise ValueError(f"input: must be 'voltage' or 'ubar', got {input!r}")
     g, R, b, c = p.g, p.R, p.b, p.c
@@ -298,17 +299,11 @@ def char_poly_coeffs(poles: Any) -> np.ndarray:
 
 def _poles(poles: Any) -> np.ndarray:
     """The validator of every ``poles`` argument: 5 finite poles as a float or complex array."""
-    if isinstance(poles, (str, bytes)) or poles is None or not hasattr(poles, "__iter__"):
-        raise TypeError(f"poles: expected 5 numbers, got {type(poles).__name__}")
-    vals = list(poles)
-    for x in vals:
-        if isinstance(x, (bool, np.bool_, str, bytes)) or not isinstance(x, numbers.Number):
-            raise TypeError(f"poles: expected numbers, got {x!r}")
-    arr = np.array([complex(x) for x in vals])
+    if isinstance(poles, Iterator):
+        poles = list(poles)
+    arr = complex_array(poles, "poles", ndim=1)
     if arr.shape != (5,):
-        raise ValueError(f"poles: need exactly 5 poles, got {arr.size}")
-    if not np.all(np.isfinite(arr)):
-        raise ValueError("poles: must be finite")
+        raise ValueError(f"poles: need exactly 5 poles (got {arr.size})")
     if np.all(arr.imag == 0):
         return arr.real.copy()
     return arr

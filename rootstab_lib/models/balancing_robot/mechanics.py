@@ -30,12 +30,8 @@ from typing import Any, NamedTuple
 import numpy as np
 import sympy as sp
 
-from rootstab_lib.models.balancing_robot.params import (
-    RobotParams,
-    _check_params,
-    _finite_array,
-    _num,
-)
+from rootstab_lib.models.balancing_robot.params import RobotParams
+from rootstab_lib.validation import instance, positive, real_array, real_scalar
 
 __all__ = ["Derivation", "FGammaExtrema", "accelerations", "derivation", "energy", "f_gamma",
            "f_gamma_extrema", "mass_matrix", "reduce_trig"]
@@ -263,9 +259,9 @@ def mass_matrix(params: RobotParams, alpha: float, beta: float) -> np.ndarray:
     >>> bool(np.isclose(np.linalg.det(Mq), RobotParams().Delta0))     # Δ0 of §2
     True
     """
-    p = _check_params(params)
+    p = instance(params, RobotParams, "params")
     m11, m12, m13, m22, m23, m33, *_ = _numeric().mf(
-        _num("alpha", alpha), _num("beta", beta), 0.0, 0.0, 0.0, *_pvals(p))
+        real_scalar(alpha, "alpha"), real_scalar(beta, "beta"), 0.0, 0.0, 0.0, *_pvals(p))
     return np.array([[m11, m12, m13], [m12, m22, m23], [m13, m23, m33]])
 
 
@@ -300,11 +296,11 @@ def energy(params: RobotParams, alpha: Any, beta: Any, alpha_dot: Any, beta_dot:
     >>> round(float(energy(p, 0.0, 0.0, 0.0, 0.0, 0.0)), 4)    # (g/R)(b + c) at rest upright
     45.08
     """
-    p = _check_params(params)
+    p = instance(params, RobotParams, "params")
     vals = []
     for name, v in (("alpha", alpha), ("beta", beta), ("alpha_dot", alpha_dot),
                     ("beta_dot", beta_dot), ("phi_dot", phi_dot)):
-        arr = _finite_array(name, v)
+        arr = real_array(v, name, nonempty=False)
         vals.append(arr if arr.ndim else float(arr))
     return _numeric().E(*vals, *_pvals(p))
 
@@ -347,12 +343,12 @@ def accelerations(params: RobotParams, state: Any, Q: float = 0.0) -> np.ndarray
     >>> bool(accelerations(p, [0.01, 0, 0, 0, 0, 0])[0] > 0)     # and an unstable one
     True
     """
-    p = _check_params(params)
-    y = _finite_array("state", state).ravel()
+    p = instance(params, RobotParams, "params")
+    y = real_array(state, "state", nonempty=False).ravel()
     if y.shape != (6,):
         raise ValueError(f"state: need 6 values (alpha, beta, phi, alpha_dot, beta_dot, "
                          f"phi_dot), got {y.size}")
-    Q = _num("Q", Q)
+    Q = real_scalar(Q, "Q")
     return np.array(_accel(_numeric().mf, _pvals(p), y[0], y[1], y[3], y[4], y[5], Q))
 
 
@@ -405,10 +401,8 @@ def f_gamma(gamma: Any, j: float) -> Any:
     >>> f_gamma(-10.0, 300.0)
     0.725
     """
-    j = _num("j", j)
-    if not j > 0:
-        raise ValueError(f"j: J_m/J_u must be > 0, got {j}")
-    g = _finite_array("gamma", gamma)
+    j = positive(j, "j")
+    g = real_array(gamma, "gamma", nonempty=False)
     return (j + g) / (j + g ** 2) if g.ndim else float((j + g) / (j + g ** 2))
 
 
@@ -469,9 +463,7 @@ def f_gamma_extrema(j: float) -> FGammaExtrema:
     >>> round(ex.gamma2, 6), round(ex.fmax, 6)
     (0.499584, 1.000833)
     """
-    j = _num("j", j)
-    if not j > 0:
-        raise ValueError(f"j: J_m/J_u must be > 0, got {j}")
+    j = positive(j, "j")
     r = math.sqrt(j * (1 + j))
     g1, g2 = -j - r, -j + r
     # g2 = j / (j + r) avoids cancellation for large j

@@ -21,13 +21,8 @@ from typing import Any
 import numpy as np
 
 from rootstab_lib.models.balancing_robot.mechanics import _numeric, _pvals
-from rootstab_lib.models.balancing_robot.params import (
-    RobotParams,
-    _check_params,
-    _finite_array,
-    _num,
-    _positive,
-)
+from rootstab_lib.models.balancing_robot.params import RobotParams
+from rootstab_lib.validation import instance, integer, positive, real_array, real_scalar
 
 __all__ = ["beta_ddot_constant_tilt", "beta_prescribed_alpha", "hold_tilt_torque",
            "maneuver_increment", "phi_ddot_consistency"]
@@ -64,7 +59,7 @@ def hold_tilt_torque(params: RobotParams) -> Callable[[float, np.ndarray], float
     >>> bool(abs(r.alpha[-1] - 0.1) < 1e-6)
     True
     """
-    p = _check_params(params)
+    p = instance(params, RobotParams, "params")
     mf = _numeric().mf
     pv = _pvals(p)
 
@@ -108,8 +103,8 @@ def beta_ddot_constant_tilt(params: RobotParams, alpha: Any) -> Any:
     >>> round(float(beta_ddot_constant_tilt(RobotParams(), 0.2)), 3)   # < 0 for alpha > 0
     -8.012
     """
-    p = _check_params(params)
-    al = _finite_array("alpha", alpha)
+    p = instance(params, RobotParams, "params")
+    al = real_array(alpha, "alpha", nonempty=False)
     return -p.g * p.c * np.sin(al) / (p.R * (2 * p.c * (1 + np.cos(al)) + p.e))
 
 
@@ -149,8 +144,9 @@ def phi_ddot_consistency(params: RobotParams, alpha: float, beta: float, beta_dd
     >>> round(-p.g * p.c * 0.1 / (p.R * p.a_ap), 4)
     -8.4483
     """
-    p = _check_params(params)
-    alpha, beta, beta_ddot = _num("alpha", alpha), _num("beta", beta), _num("beta_ddot", beta_ddot)
+    p = instance(params, RobotParams, "params")
+    alpha, beta = real_scalar(alpha, "alpha"), real_scalar(beta, "beta")
+    beta_ddot = real_scalar(beta_ddot, "beta_ddot")
     I = p.b * math.sin(alpha) - p.c * beta * math.cos(alpha)
     A_ab = p.kappa * (1 + math.cos(alpha)) + p.c * beta * math.sin(alpha) + p.e
     return (A_ab * beta_ddot + p.g / p.R * I) / p.a_ap
@@ -202,15 +198,14 @@ def beta_prescribed_alpha(params: RobotParams, alpha0: float, omega: float, beta
     """
     from scipy.integrate import solve_ivp
 
-    p = _check_params(params)
-    alpha0, beta0, beta_dot0 = (_num("alpha0", alpha0), _num("beta0", beta0),
-                                _num("beta_dot0", beta_dot0))
-    omega = _positive("omega", omega)
-    T = math.pi / omega if t_final is None else _positive("t_final", t_final)
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
-        raise TypeError(f"n: must be an int, got {type(n).__name__}")
-    if n < 2:
-        raise ValueError(f"n: must be >= 2, got {n}")
+    p = instance(params, RobotParams, "params")
+    alpha0, beta0, beta_dot0 = (real_scalar(alpha0, "alpha0"), real_scalar(beta0, "beta0"),
+                                real_scalar(beta_dot0, "beta_dot0"))
+    omega = positive(omega, "omega")
+    T = math.pi / omega if t_final is None else positive(t_final, "t_final")
+    n = integer(n, "n", minimum=2)
+    if n > 1_000_000:
+        raise ValueError(f"n: {n} is out of the supported range (<= 1000000)")
     mf = _numeric().mf
     pv = _pvals(p)
 
@@ -262,9 +257,9 @@ def maneuver_increment(params: RobotParams, alpha0: float, omega: float,
     >>> round(maneuver_increment(RobotParams(), 0.01, 5.0, beta_dot0=0.1), 5)
     -0.12305
     """
-    p = _check_params(params)
-    alpha0, beta_dot0 = _num("alpha0", alpha0), _num("beta_dot0", beta_dot0)
-    omega = _positive("omega", omega)
+    p = instance(params, RobotParams, "params")
+    alpha0, beta_dot0 = real_scalar(alpha0, "alpha0"), real_scalar(beta_dot0, "beta_dot0")
+    omega = positive(omega, "omega")
     return (-2 * alpha0 / (4 * p.c + p.e) * (p.g * p.c / (p.R * omega ** 2) + 2 * p.kappa + p.e)
             + math.pi * beta_dot0 / omega)
 

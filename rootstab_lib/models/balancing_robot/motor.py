@@ -28,7 +28,8 @@ from rootstab_lib.models.balancing_robot.linear import (
     coefficients,
     kappa_gains,
 )
-from rootstab_lib.models.balancing_robot.params import RobotParams, _check_params
+from rootstab_lib.models.balancing_robot.params import RobotParams
+from rootstab_lib.validation import instance
 
 __all__ = ["K4ZeroDesign", "chi", "gains_k4_zero", "voltage_gains"]
 
@@ -67,7 +68,7 @@ def voltage_gains(params: RobotParams, poles: Any) -> np.ndarray:
     >>> round(float(k[3]), 2)
     0.53
     """
-    p = _check_params(params)
+    p = instance(params, RobotParams, "params")
     co = coefficients(p)
     kap = kappa_gains(p, poles)
     A = co.A
@@ -107,7 +108,7 @@ def chi(params: RobotParams, poles_bar: Any) -> float:
     >>> round(chi(RobotParams(), [-15, -16, -17, -18, -19]), 4)
     0.8344
     """
-    p = _check_params(params)
+    p = instance(params, RobotParams, "params")
     co = coefficients(p)
     if not co.d45 > 0:
         raise ValueError(f"params: criterion (4.6) fails (z'_c = {p.zc:.4g} <= bar z'_c = "

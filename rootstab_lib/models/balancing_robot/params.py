@@ -6,9 +6,10 @@ introduces: :math:`z'_c, \kappa` of (1.3), :math:`b, c, d, e, a_{\alpha\alpha}, 
 \Delta, \Delta_0` of (2.2), :math:`\bar z'_c` of criterion (4.6) and :math:`j = J_m/J_u` of
 :math:`f(\gamma)` (§1).
 
-The validators :func:`_num` and :func:`_check_params` are shared by every module of the
-package, so that every function rejects bad input with the same wording (the argument's name
-first).
+Every field is validated on construction by :func:`rootstab_lib.validation.physical_fields`
+(finite, in its physical range, in the supported range), so every function of the package can
+rely on a valid record; the functions check ``params`` with
+:func:`rootstab_lib.validation.instance`.
 
 Examples
 --------
@@ -19,55 +20,23 @@ Examples
 
 from __future__ import annotations
 
-import math
-import numbers
-from dataclasses import dataclass, fields, replace
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
 
+from rootstab_lib.validation import physical_fields, real_array
+
 __all__ = ["RobotParams"]
 
 
-def _num(name: str, v: Any) -> float:
-    """``v`` as a finite float; ``TypeError``/``ValueError`` naming ``name`` otherwise."""
-    if isinstance(v, bool) or not isinstance(v, numbers.Real):
-        raise TypeError(f"{name}: must be a real number, got {type(v).__name__}")
-    v = float(v)
-    if not math.isfinite(v):
-        raise ValueError(f"{name}: must be finite, got {v}")
-    return v
-
-
-def _finite_array(name: str, v: Any) -> np.ndarray:
-    """``v`` as a float array of finite values; ``TypeError``/``ValueError`` naming ``name``."""
-    if isinstance(v, (str, bytes)) or v is None:
-        raise TypeError(f"{name}: must be a real number or an array of them, got "
-                        f"{type(v).__name__}")
-    try:
-        arr = np.asarray(v, dtype=float)
-    except (TypeError, ValueError):
-        raise TypeError(f"{name}: must be a real number or an array of them, got "
-                        f"{type(v).__name__}") from None
-    if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name}: must be finite")
-    return arr
-
-
 def _gains(gains: Any) -> np.ndarray:
-    """The validator of ``gains``: 5 finite numbers k1…k5."""
-    k = _finite_array("gains", gains).ravel()
+    """The validator of ``gains``: 5 finite numbers k1…k5 (wording of
+    :mod:`rootstab_lib.validation`)."""
+    k = real_array(gains, "gains").ravel()
     if k.shape != (5,):
-        raise ValueError(f"gains: need 5 finite numbers k1..k5, got {k.size}")
+        raise ValueError(f"gains: need 5 finite numbers k1..k5 (got {k.size})")
     return k
-
-
-def _positive(name: str, v: Any) -> float:
-    """``v`` as a finite float > 0; ``TypeError``/``ValueError`` naming ``name``."""
-    v = _num(name, v)
-    if not v > 0:
-        raise ValueError(f"{name}: must be > 0, got {v}")
-    return v
 
 
 @dataclass(frozen=True)
@@ -117,7 +86,8 @@ class RobotParams:
         A field that is not a real number (``bool`` and ``str`` included), naming it.
     ValueError
         A non-finite or non-physical value (non-positive lengths, masses, moments, ``u0``,
-        ``g``; negative ``c2``; ``c1 = 0``), or ``gamma = -J_m/J_u`` (then
+        ``g``; negative ``c2``; ``c1 = 0``), a value out of the supported range
+        (:data:`rootstab_lib.validation.SUPPORTED_RANGE`), or ``gamma = -J_m/J_u`` (then
         :math:`a_{\alpha\varphi} = 0`: the flywheel has no influence on the tilt — the paper's
         :math:`\gamma^*`, §1).
 
@@ -128,7 +98,7 @@ class RobotParams:
     >>> RobotParams(R=-1)
     Traceback (most recent call last):
     ...
-    ValueError: R: must be > 0, got -1.0
+    ValueError: R: must be finite and > 0 (got -1.0)
     """
 
     l: float = 1.0
@@ -148,16 +118,9 @@ class RobotParams:
     g: float = 9.8
 
     def __post_init__(self) -> None:
-        positive = ("l", "m0", "J_m", "R", "M", "J", "a", "m", "J_u", "J_0", "u0", "g")
-        for f in fields(self):
-            v = _num(f.name, getattr(self, f.name))
-            object.__setattr__(self, f.name, v)
-            if f.name in positive and not v > 0:
-                raise ValueError(f"{f.name}: must be > 0, got {v}")
-        if self.c2 < 0:
-            raise ValueError(f"c2: back-EMF coefficient must be >= 0, got {self.c2}")
-        if self.c1 == 0:
-            raise ValueError("c1: must be nonzero (no control otherwise)")
+        physical_fields(self, positive=("l", "m0", "J_m", "R", "M", "J", "a", "m", "J_u", "J_0",
+                                        "u0", "g"),
+                        nonnegative=("c2",), nonzero=("c1",))
         if abs(self.a_ap) <= 1e-12 * (self.J_m + abs(self.gamma) * self.J_u):
             raise ValueError(f"gamma: gamma = -J_m/J_u = {self.gamma} makes a_alpha_phi = 0 "
                              "(the flywheel loses its influence on alpha, beta)")
@@ -262,11 +225,3 @@ class RobotParams:
     def j(self) -> float:
         """Inertia ratio j = J_m / J_u of f(γ)."""
         return self.J_m / self.J_u
-
-
-def _check_params(params: Any) -> RobotParams:
-    """``params`` itself if it is a :class:`RobotParams`, else ``TypeError`` naming it."""
-    if not isinstance(params, RobotParams):
-        raise TypeError(f"params: must be a RobotParams, got {type(params).__name__}")
-    return params
-

@@ -23,12 +23,8 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from rootstab_lib.models.balancing_robot.linear import linear_model, mu_roots
-from rootstab_lib.models.balancing_robot.params import (
-    RobotParams,
-    _check_params,
-    _finite_array,
-    _num,
-)
+from rootstab_lib.models.balancing_robot.params import RobotParams
+from rootstab_lib.validation import instance, integer, positive, real_array, real_scalar
 
 __all__ = ["RegionCoefficients", "RelayTrajectory", "Strip", "min_control_amplitude",
            "region_coefficients", "region_coefficients_paper", "relay_trajectory",
@@ -81,7 +77,7 @@ def region_coefficients_paper(params: RobotParams) -> RegionCoefficients:
     >>> [round(v, 2) for v in region_coefficients_paper(RobotParams())]  # §7 prints -3.6, -4.45
     [-58.7, -4.45]
     """
-    p = _check_params(params)
+    p = instance(params, RobotParams, "params")
     mu1, mu2 = mu_roots(p)
     ab = mu1 * p.R * p.a_pp / ((mu2 - mu1) * p.g * p.c * abs(p.c1) * p.a_ap * p.a_bb)
     aa = ab / p.a_bb * (p.a_ab - p.g * p.c / (mu1 * p.R))
@@ -123,7 +119,7 @@ def region_coefficients(params: RobotParams) -> RegionCoefficients:
     >>> [round(v, 3) for v in region_coefficients(RobotParams())]
     [-55.669, -4.224]
     """
-    p = _check_params(params)
+    p = instance(params, RobotParams, "params")
     _, mu2 = mu_roots(p)
     ab = -p.g * p.c * p.a_pp / (p.R * abs(p.a_ap * p.c1))
     aa = ab * ((p.b * p.a_bb - p.c * p.a_ab) / (p.c * p.a_bb) + p.g * p.c / (p.R * mu2 * p.a_bb))
@@ -184,7 +180,7 @@ class Strip:
         >>> stabilisable_strip(RobotParams()).contains([[0.01, 0, 0, 0, 0], [0.1, 0, 0, 0, 0]])
         array([ True, False])
         """
-        x = _finite_array("x", x)
+        x = real_array(x, "x", nonempty=False)
         if x.ndim == 0 or x.shape[-1] != 5:
             raise ValueError(f"x: need 5 values (alpha, beta, alpha_dot, beta_dot, phi_dot) "
                              f"on the last axis, got shape {x.shape}")
@@ -229,7 +225,7 @@ def stabilisable_strip(params: RobotParams) -> Strip:
     >>> bool(st.contains([0.03, 0, 0, 0, 0])), bool(st.contains([0.04, 0, 0, 0, 0]))
     (True, False)
     """
-    p = _check_params(params)
+    p = instance(params, RobotParams, "params")
     A, B = linear_model(p, "voltage")
     ev, W = np.linalg.eig(A.T)
     i = int(np.argmax(ev.real))
@@ -295,19 +291,15 @@ def min_control_amplitude(params: RobotParams, x0: Any, horizon: float = 16.0,
     from scipy.linalg import expm
     from scipy.optimize import linprog
 
-    p = _check_params(params)
-    x0 = _finite_array("x0", x0).ravel()
+    p = instance(params, RobotParams, "params")
+    x0 = real_array(x0, "x0", nonempty=False).ravel()
     if x0.shape != (5,):
         raise ValueError(f"x0: need 5 values (alpha, beta, alpha_dot, beta_dot, phi_dot), "
                          f"got {x0.size}")
-    horizon = _num("horizon", horizon)
-    if not horizon > 0:
-        raise ValueError(f"horizon: must be > 0, got {horizon}")
-    if isinstance(n_steps, bool) or not isinstance(n_steps, (int, np.integer)):
-        raise TypeError(f"n_steps: must be an int, got {type(n_steps).__name__}")
-    n_steps = int(n_steps)
-    if n_steps < 5:
-        raise ValueError(f"n_steps: must be >= 5, got {n_steps}")
+    horizon = positive(horizon, "horizon")
+    n_steps = integer(n_steps, "n_steps", minimum=5)
+    if n_steps > 100_000:
+        raise ValueError(f"n_steps: {n_steps} is out of the supported range (<= 100000)")
     A, B = linear_model(p, "voltage")
     h = horizon / n_steps
     E = expm(np.block([[A, B], [np.zeros((1, 6))]]) * h)
@@ -409,23 +401,17 @@ def relay_trajectory(mu2: float, u_minus: float, u_plus: float, xi0: float, xi_d
     >>> reached
     True
     """
-    mu2, um, up = (_num(n, v) for n, v in (("mu2", mu2), ("u_minus", u_minus),
-                                             ("u_plus", u_plus)))
-    if not mu2 > 0:
-        raise ValueError(f"mu2: must be > 0, got {mu2}")
+    mu2, up = positive(mu2, "mu2"), positive(u_plus, "u_plus")
+    um = real_scalar(u_minus, "u_minus")
     if not um < 0:
-        raise ValueError(f"u_minus: must be < 0, got {um}")
-    if not up > 0:
-        raise ValueError(f"u_plus: must be > 0, got {up}")
+        raise ValueError(f"u_minus: must be < 0 (got {um})")
     ubm, ubp = -um / mu2, -up / mu2
-    xi, xid = _num("xi0", xi0), _num("xi_dot0", xi_dot0)
-    t_final, dt, stop = _num("t_final", t_final), _num("dt", dt), _num("stop", stop)
-    if not t_final > 0:
-        raise ValueError(f"t_final: must be > 0, got {t_final}")
-    if not 0 < dt <= t_final:
-        raise ValueError(f"dt: must be in (0, t_final], got {dt}")
-    if not stop > 0:
-        raise ValueError(f"stop: must be > 0, got {stop}")
+    xi, xid = real_scalar(xi0, "xi0"), real_scalar(xi_dot0, "xi_dot0")
+    t_final, dt, stop = positive(t_final, "t_final"), positive(dt, "dt"), positive(stop, "stop")
+    if not dt <= t_final:
+        raise ValueError(f"dt: must be in (0, t_final] (got {dt})")
+    if t_final / dt > 1e7:
+        raise ValueError(f"dt: t_final / dt must be <= 1e7 steps (got {t_final / dt:g})")
     n = int(t_final / dt)
     xs, xds = [xi], [xid]
     reached = False

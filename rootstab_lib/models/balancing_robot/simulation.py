@@ -26,13 +26,14 @@ import numpy as np
 
 from rootstab_lib.models.balancing_robot.mechanics import _accel, _numeric, _pvals
 from rootstab_lib.models.balancing_robot.motor import voltage_gains
-from rootstab_lib.models.balancing_robot.params import (
-    RobotParams,
-    _check_params,
-    _finite_array,
-    _gains,
-    _num,
-    _positive,
+from rootstab_lib.models.balancing_robot.params import RobotParams, _gains
+from rootstab_lib.validation import (
+    instance,
+    nonnegative,
+    positive,
+    real_array,
+    real_scalar,
+    tolerance,
 )
 
 __all__ = ["SimResult", "design_poles", "max_recoverable_tilt", "recoverable_tilt_scan",
@@ -107,6 +108,12 @@ class SimResult:
         return self.y[5]
 
 
+#: Longest horizon (s) and most steps of one simulation: larger values would not terminate
+#: in reasonable time, so they are rejected up front (a ``ValueError``, never a hang).
+_MAX_T_FINAL = 1e4
+_MAX_STEPS = 1e7
+
+
 def _state0(x0: Any) -> np.ndarray:
     """The validator of ``x0``: a dict of named state values or 6 finite numbers."""
     if isinstance(x0, dict):
@@ -115,7 +122,7 @@ def _state0(x0: Any) -> np.ndarray:
         if bad:
             raise ValueError(f"x0: unknown keys {sorted(bad)}")
         x0 = [x0.get(k, 0.0) for k in keys]
-    arr = _finite_array("x0", x0).ravel()
+    arr = real_array(x0, "x0", nonempty=False).ravel()
     if arr.shape != (6,):
         raise ValueError("x0: need 6 values (alpha, beta, phi, alpha_dot, beta_dot, phi_dot)")
     return arr
@@ -182,20 +189,24 @@ def simulate(params: RobotParams, gains: Any = None, x0: Any = None, t_final: fl
     >>> simulate(p, k, {"alpha": 0.004}, 20.0).fell      # 0.23°: the voltage limit is too low
     True
     """
-    p = _check_params(params)
+    p = instance(params, RobotParams, "params")
     if gains is not None and torque is not None:
         raise ValueError("gains, torque: give at most one")
     y0 = _state0(np.zeros(6) if x0 is None else x0)
-    t_final = _num("t_final", t_final)
-    if not t_final > 0:
-        raise ValueError(f"t_final: must be > 0, got {t_final}")
+    t_final = positive(t_final, "t_final")
+    if t_final > _MAX_T_FINAL:
+        raise ValueError(f"t_final: {t_final:g} s is out of the supported range (<= "
+                         f"{_MAX_T_FINAL:g} s)")
     k = None if gains is None else _gains(gains)
     if torque is not None and not callable(torque):
         raise TypeError(f"torque: must be callable (t, y) -> float, got {type(torque).__name__}")
-    rtol, atol = _positive("rtol", rtol), _positive("atol", atol)
-    fall_angle = _positive("fall_angle", fall_angle)
+    rtol, atol = positive(rtol, "rtol"), positive(atol, "atol")
+    fall_angle = positive(fall_angle, "fall_angle")
     if not (isinstance(max_step, numbers.Real) and max_step == math.inf):
-        max_step = _positive("max_step", max_step)
+        max_step = positive(max_step, "max_step")
+        if t_final / max_step > _MAX_STEPS:
+            raise ValueError(f"max_step: t_final / max_step must be <= {_MAX_STEPS:g} steps "
+                             f"(got {t_final / max_step:g})")
     if not isinstance(method, str):
         raise TypeError(f"method: must be a str, got {type(method).__name__}")
     from scipy.integrate import solve_ivp
@@ -269,8 +280,8 @@ def recovers(params: RobotParams, gains: Any, alpha0: float, t_final: float = 20
     >>> recovers(p, k, 0.002), recovers(p, k, 0.004)
     (True, False)
     """
-    tol = _positive("tol", tol)
-    r = simulate(params, gains, {"alpha": _num("alpha0", alpha0)}, t_final)
+    tol = positive(tol, "tol")
+    r = simulate(params, gains, {"alpha": real_scalar(alpha0, "alpha0")}, t_final)
     if r.fell or r.t[-1] < t_final:
         return False
     y = r.y[:, -1]
@@ -318,12 +329,11 @@ def max_recoverable_tilt(params: RobotParams, gains: Any, hi: float = 0.6, t_fin
     >>> round(max_recoverable_tilt(p, k, hi=0.05, rel_tol=1e-2), 4)     # §7 set 2: 0.17°
     0.003
     """
-    p = _check_params(params)
+    p = instance(params, RobotParams, "params")
     gains = _gains(gains)
-    hi = _positive("hi", hi)
-    rel_tol = _num("rel_tol", rel_tol)
-    if not 0 < rel_tol < 1:
-        raise ValueError(f"rel_tol: must be in (0, 1), got {rel_tol}")
+    hi = positive(hi, "hi")
+    t_final = positive(t_final, "t_final")
+    rel_tol = tolerance(rel_tol, "rel_tol")
     lo = 0.0
     if not recovers(p, gains, 1e-6, t_final):
         return 0.0
@@ -365,12 +375,8 @@ def design_poles(scale: float, spacing: float) -> np.ndarray:
     >>> design_poles(1.0, 0.01)
     array([-1.  , -1.01, -1.02, -1.03, -1.04])
     """
-    scale = _num("scale", scale)
-    spacing = _num("spacing", spacing)
-    if not scale > 0:
-        raise ValueError(f"scale: must be > 0, got {scale}")
-    if spacing < 0:
-        raise ValueError(f"spacing: must be >= 0, got {spacing}")
+    scale = positive(scale, "scale")
+    spacing = nonnegative(spacing, "spacing")
     return -scale * (1.0 + spacing * np.arange(5))
 
 
@@ -410,9 +416,15 @@ def recoverable_tilt_scan(params: RobotParams, scales: Sequence[float], spacing:
     >>> round(float(a[0]), 4)
     0.003
     """
-    p = _check_params(params)
+    p = instance(params, RobotParams, "params")
     if isinstance(scales, (str, bytes)) or not hasattr(scales, "__iter__"):
-        raise TypeError(f"scales: must be a sequence of numbers, got {type(scales).__name__}")
+        raise TypeError(f"scales: must be a sequence of numbers (got {type(scales).__name__})")
+    scales = real_array(list(scales), "scales", ndim=1)
+    for sc in scales:  # every argument is checked before the first (slow) bisection
+        positive(sc, "scales")
+    spacing = nonnegative(spacing, "spacing")
+    t_final = positive(t_final, "t_final")
+    rel_tol = tolerance(rel_tol, "rel_tol")
     out = []
     for sc in scales:
         k = voltage_gains(p, design_poles(sc, spacing))

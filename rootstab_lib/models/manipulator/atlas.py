@@ -4,7 +4,6 @@
 from __future__ import annotations
 
 import math
-import numbers
 from typing import NamedTuple
 
 import numpy as np
@@ -12,7 +11,7 @@ import numpy as np
 from rootstab_lib.models.manipulator.crossings import LABELS, classify
 from rootstab_lib.models.manipulator.params import ManipulatorParams, Plant, _plant
 from rootstab_lib.models.manipulator.slopes import slopes
-from rootstab_lib.validation import real_scalar
+from rootstab_lib.validation import in_supported_range, integer, positive, real_scalar
 
 __all__ = [
     "RayKind",
@@ -204,18 +203,14 @@ def atlas_table(params: ManipulatorParams | Plant, gamma3_min: float = 1e-4,
     ['all', 'two', 'low', 'band', 'none']
     """
     pl = _plant(params)
-    for name, v in (("gamma3_min", gamma3_min), ("gamma3_max", gamma3_max)):
-        if isinstance(v, bool) or not isinstance(v, numbers.Real):
-            raise TypeError(f"{name}: must be a real number, got {type(v).__name__}")
-        if not (math.isfinite(v) and v > 0):
-            raise ValueError(f"{name}: must be finite and > 0, got {v!r}")
+    gamma3_min = in_supported_range(positive(gamma3_min, "gamma3_min"), "gamma3_min")
+    gamma3_max = in_supported_range(positive(gamma3_max, "gamma3_max"), "gamma3_max")
     if not gamma3_min < gamma3_max:
-        raise ValueError(f"gamma3_max: must exceed gamma3_min, got {gamma3_max!r} <= "
-                         f"{gamma3_min!r}")
-    if isinstance(n, bool) or not isinstance(n, numbers.Integral):
-        raise TypeError(f"n: must be an int, got {type(n).__name__}")
-    if n < 2:
-        raise ValueError(f"n: must be >= 2, got {n!r}")
+        raise ValueError(f"gamma3_max: must exceed gamma3_min (got {gamma3_max!r} <= "
+                         f"{gamma3_min!r})")
+    n = integer(n, "n", minimum=2)
+    if n > 1_000_000:
+        raise ValueError(f"n: {n} is out of the supported range (<= 1000000)")
     g = np.geomspace(gamma3_min, gamma3_max, n)
     code, l1_lt_l2 = _segment_kinds(pl, g)
     key = np.concatenate([code, l1_lt_l2[:, None]], axis=1)

@@ -4,7 +4,6 @@
 from __future__ import annotations
 
 import math
-import numbers
 from dataclasses import dataclass, fields
 from fractions import Fraction
 from typing import Any
@@ -13,8 +12,9 @@ import numpy as np
 import sympy as sp
 
 from rootstab_lib.models.manipulator.equation import ab_coefficients, check_gammas, phi_psi
-from rootstab_lib.models.manipulator.params import Plant, _all_exact, _plant, _real_values
+from rootstab_lib.models.manipulator.params import Plant, _all_exact, _plant
 from rootstab_lib.rootlocus import StabilityInterval
+from rootstab_lib.validation import positive, real_array
 
 __all__ = [
     "Crossings",
@@ -99,10 +99,7 @@ class Classification:
     B: Any
 
     def _expand(self, K: Any) -> tuple[np.ndarray, ...]:
-        try:
-            Ka = np.asarray(K, dtype=float)
-        except (TypeError, ValueError) as exc:
-            raise TypeError(f"K: must be real numbers, got {type(K).__name__}") from exc
+        Ka = real_array(K, "K", finite=False)  # K = inf is the limit ``K -> infinity``
         if np.any(np.isnan(Ka)):
             raise ValueError("K: must not be NaN")
         shape = np.shape(self.code) + (1,) * Ka.ndim
@@ -185,10 +182,7 @@ class Classification:
         >>> c.near_endpoint([K * 1.0001, 2 * K]).tolist()
         [True, False]
         """
-        if isinstance(rtol, bool) or not isinstance(rtol, numbers.Real):
-            raise TypeError(f"rtol: must be a real number, got {type(rtol).__name__}")
-        if not (math.isfinite(rtol) and rtol > 0):
-            raise ValueError(f"rtol: must be finite and > 0, got {rtol!r}")
+        rtol = positive(rtol, "rtol")
         Ka, code, Km, Kp = self._expand(K)
         out = np.zeros(np.broadcast(code, Ka).shape, bool)
         with np.errstate(invalid="ignore", divide="ignore"):
@@ -247,7 +241,7 @@ def crossings(params: Any, gamma1: Any, gamma2: Any, gamma3: Any) -> Crossings:
     (0.5298, 1.9758)
     """
     pl = _plant(params)
-    g1, g2, g3 = (_real_values(n, v) for n, v in
+    g1, g2, g3 = (real_array(v, n) for n, v in
                   (("gamma1", gamma1), ("gamma2", gamma2), ("gamma3", gamma3)))
     plf = Plant(*(float(getattr(pl, f.name)) for f in fields(pl)))
     a1, a2, a3, b1, b2, b3 = ab_coefficients(plf, g1, g2, g3)
@@ -314,11 +308,9 @@ def classify(params: Any, gamma1: Any, gamma2: Any, gamma3: Any) -> Classificati
     ['all', 'high', 'none']
     """
     pl = _plant(params)
-    g1, g2, g3 = np.broadcast_arrays(*(_real_values(n, v) for n, v in
+    g1, g2, g3 = np.broadcast_arrays(*(real_array(v, n) for n, v in
                                        (("gamma1", gamma1), ("gamma2", gamma2),
                                         ("gamma3", gamma3))))
-    if not (np.all(np.isfinite(g1)) and np.all(np.isfinite(g2)) and np.all(np.isfinite(g3))):
-        raise ValueError("gamma1, gamma2, gamma3: must be finite")
     if np.any(g3 <= 0):
         raise ValueError("gamma3: must be > 0 (condition (1.3))")
     c = crossings(pl, g1, g2, g3)

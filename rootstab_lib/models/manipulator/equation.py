@@ -3,8 +3,6 @@
 
 from __future__ import annotations
 
-import math
-import numbers
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import lru_cache
@@ -17,9 +15,9 @@ from rootstab_lib.models.manipulator.params import (
     ManipulatorParams,
     Plant,
     _all_exact,
-    _check_real,
     _plant,
 )
+from rootstab_lib.validation import real_array, real_scalar
 
 __all__ = [
     "ABCoefficients",
@@ -107,16 +105,8 @@ def ab_coefficients(params: ManipulatorParams | Plant, gamma1: Any, gamma2: Any,
             raise ValueError("gamma3: must differ from -1 (b3 of (1.8) is undefined)")
     else:
         J1, J2, s, b, t = (float(v) for v in (pl.J1, pl.J2, pl.sigma, pl.beta, pl.tau))
-        arrs = []
-        for name, g in (("gamma1", g1), ("gamma2", g2), ("gamma3", g3)):
-            try:
-                a = np.asarray(g, dtype=float)
-            except (TypeError, ValueError) as exc:
-                raise TypeError(f"{name}: must be real numbers, got {type(g).__name__}") from exc
-            if not np.all(np.isfinite(a)):
-                raise ValueError(f"{name}: must be finite")
-            arrs.append(a)
-        g1, g2, g3 = arrs
+        g1, g2, g3 = (real_array(g, name) for name, g in
+                      (("gamma1", g1), ("gamma2", g2), ("gamma3", g3)))
         if np.any(g3 == -1):
             raise ValueError("gamma3: must differ from -1 (b3 of (1.8) is undefined)")
     a1 = s / J2 + 1 / t
@@ -155,14 +145,11 @@ def check_gammas(gamma1: Any, gamma2: Any, gamma3: Any) -> None:
     ...
     ValueError: gamma3: must be > 0 (gamma3 = kappa3 > 0, condition (1.3)), got 0
     """
-    for n, v in (("gamma1", gamma1), ("gamma2", gamma2), ("gamma3", gamma3)):
-        if isinstance(v, bool) or not isinstance(v, numbers.Real):
-            raise TypeError(f"{n}: must be a real number, got {type(v).__name__}")
-        if isinstance(v, float) and not math.isfinite(v):
-            raise ValueError(f"{n}: must be finite, got {v!r}")
-    if not gamma3 > 0:
-        raise ValueError(f"gamma3: must be > 0 (gamma3 = kappa3 > 0, condition (1.3)), "
-                         f"got {gamma3!r}")
+    for n, v in (("gamma1", gamma1), ("gamma2", gamma2)):
+        real_scalar(v, n)
+    if not real_scalar(gamma3, "gamma3") > 0:
+        raise ValueError(f"gamma3: must be > 0 (gamma3 = kappa3 > 0, condition (1.3)) "
+                         f"(got {gamma3!r})")
 
 
 def characteristic_coefficients_batch(params: ManipulatorParams | Plant, gamma1: Any,
@@ -198,12 +185,7 @@ def characteristic_coefficients_batch(params: ManipulatorParams | Plant, gamma1:
     >>> c.tolist()
     [[1.0, 2.0, 5.0, 7.0, 2.0, 1.0], [1.0, 2.0, 1.0, 1.0, 0.0, 0.0]]
     """
-    try:
-        Ka = np.asarray(K, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise TypeError(f"K: must be real numbers, got {type(K).__name__}") from exc
-    if not np.all(np.isfinite(Ka)):
-        raise ValueError("K: must be finite")
+    Ka = real_array(K, "K")
     a1, a2, a3, b1, b2, b3 = ab_coefficients(params, gamma1, gamma2, gamma3)
     a2, a3, b2, b3, Ka = np.broadcast_arrays(a2, a3, b2, b3, Ka)
     out = np.empty(Ka.shape + (6,))
@@ -281,7 +263,7 @@ def characteristic_coefficients(params: ManipulatorParams | Plant, gamma1: float
     >>> characteristic_coefficients(Plant(2, 1, 1, 1, 1), 1, 1, 1, 4)
     [1, Fraction(2, 1), Fraction(5, 1), Fraction(7, 1), Fraction(2, 1), Fraction(1, 1)]
     """
-    _check_real("K", K, positive=False)
+    real_scalar(K, "K")
     phi, psi = phi_psi(params, gamma1, gamma2, gamma3)
     return [phi[0], phi[1]] + [phi[i + 2] + K * psi[i] for i in range(4)]
 

@@ -7,7 +7,8 @@ from typing import Any
 
 import numpy as np
 
-from rootstab_lib.models.manipulator.params import ManipulatorParams, _check_real
+from rootstab_lib.models.manipulator.params import ManipulatorParams
+from rootstab_lib.validation import instance, nonnegative, real_array, real_scalar
 
 __all__ = [
     "state_matrix",
@@ -55,11 +56,10 @@ def state_matrix(params: ManipulatorParams, kappa1: float, kappa2: float, kappa3
     >>> state_matrix(p, 1, 1, 1, 1).shape
     (5, 5)
     """
-    if not isinstance(params, ManipulatorParams):
-        raise TypeError(f"params: must be ManipulatorParams, got {type(params).__name__}")
+    instance(params, ManipulatorParams, "params")
     for n, v in (("kappa1", kappa1), ("kappa2", kappa2), ("kappa3", kappa3)):
-        _check_real(n, v, positive=False)
-    _check_real("nu", nu, allow_zero=True)
+        real_scalar(v, n)
+    nonnegative(nu, "nu")
     p = params
     J2, s, b = float(p.J2), float(p.sigma), float(p.beta)
     r2nu = float(p.rho) ** 2 * nu
@@ -112,12 +112,10 @@ def time_response(params: ManipulatorParams, kappa1: float, kappa2: float, kappa
     from scipy.linalg import expm
 
     Ax = state_matrix(params, kappa1, kappa2, kappa3, nu)
-    t = np.asarray(t, dtype=float)
-    if t.ndim != 1 or t.size == 0 or not np.all(np.isfinite(t)):
-        raise ValueError("t: must be a non-empty 1-D array of finite times")
-    x0 = np.asarray(x0, dtype=float)
-    if x0.shape != (5,) or not np.all(np.isfinite(x0)):
-        raise ValueError("x0: must be 5 finite numbers")
+    t = real_array(t, "t", ndim=1)
+    x0 = real_array(x0, "x0", ndim=1)
+    if x0.shape != (5,):
+        raise ValueError(f"x0: must be 5 finite numbers (got {x0.size})")
     w, V = np.linalg.eig(Ax)
     if np.linalg.cond(V) < 1e10:
         c = np.linalg.solve(V, x0)

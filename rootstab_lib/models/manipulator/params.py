@@ -7,13 +7,20 @@ The physical parameters of eq. (1.1), the reduced constants :math:`J_1, J_2, \\s
 
 from __future__ import annotations
 
-import math
 import numbers
 from dataclasses import dataclass, fields
 from fractions import Fraction
 from typing import Any
 
-import numpy as np
+from rootstab_lib.validation import (
+    in_supported_range,
+    instance,
+    physical_fields,
+    positive,
+    real_array,
+    real_scalar,
+    tolerance,
+)
 
 __all__ = [
     "ManipulatorParams",
@@ -29,16 +36,6 @@ __all__ = [
 # --------------------------------------------------------------------------------------------
 # parameters
 # --------------------------------------------------------------------------------------------
-def _check_real(name: str, v: Any, *, positive: bool = True, allow_zero: bool = False) -> Any:
-    if isinstance(v, bool) or not isinstance(v, numbers.Real):
-        raise TypeError(f"{name}: must be a real number, got {type(v).__name__}")
-    if isinstance(v, float) and not math.isfinite(v):
-        raise ValueError(f"{name}: must be finite, got {v!r}")
-    if positive and (v < 0 or (v == 0 and not allow_zero)):
-        raise ValueError(f"{name}: must be {'>= 0' if allow_zero else '> 0'}, got {v!r}")
-    return v
-
-
 @dataclass(frozen=True)
 class ManipulatorParams:
     r"""Physical parameters of the manipulator of Borovoy 1990 (eq. (1.1)), SI units.
@@ -84,7 +81,7 @@ class ManipulatorParams:
     >>> ManipulatorParams(M=1, m=0, J=1, rho=1, theta=0, c1=1, c2=1, tau=1, k=1)
     Traceback (most recent call last):
     ...
-    ValueError: m: must be > 0, got 0
+    ValueError: m: must be finite and > 0 (got 0.0)
     """
 
     M: float
@@ -98,9 +95,8 @@ class ManipulatorParams:
     k: float
 
     def __post_init__(self) -> None:
-        for f in fields(self):
-            zero_ok = f.name in ("theta", "c2")
-            _check_real(f.name, getattr(self, f.name), allow_zero=zero_ok)
+        physical_fields(self, positive=("M", "m", "J", "rho", "c1", "tau", "k"),
+                        nonnegative=("theta", "c2"), exact=True)
         if self.sigma == 0:
             raise ValueError("c2, theta: sigma = c2 + rho^2 theta must be > 0 (no damping at all)")
 
@@ -186,8 +182,7 @@ class Plant:
     tau: float
 
     def __post_init__(self) -> None:
-        for f in fields(self):
-            _check_real(f.name, getattr(self, f.name))
+        physical_fields(self, positive=[f.name for f in fields(self)], exact=True)
         if not self.J2 < self.J1:
             raise ValueError(f"J2: must satisfy 0 < J2 < J1 (condition (1.6)), got "
                              f"J2={self.J2!r}, J1={self.J1!r}")
@@ -220,10 +215,9 @@ class Plant:
         >>> Plant.dimensionless(Fraction(1, 2), 3)
         Plant(J1=1, J2=Fraction(1, 2), sigma=3, beta=1, tau=1)
         """
-        _check_real("j2_over_j1", j2_over_j1)
-        if not j2_over_j1 < 1:
-            raise ValueError(f"j2_over_j1: must be in (0, 1), got {j2_over_j1!r}")
-        _check_real("sigma_tau_over_j1", sigma_tau_over_j1)
+        tolerance(j2_over_j1, "j2_over_j1")  # the open interval (0, 1)
+        j2_over_j1 = real_scalar(j2_over_j1, "j2_over_j1", exact=True)
+        sigma_tau_over_j1 = _bounded_exact(sigma_tau_over_j1, "sigma_tau_over_j1")
         return cls(1, j2_over_j1, sigma_tau_over_j1, 1, 1)
 
     @property
@@ -237,7 +231,7 @@ def _plant(p: Any) -> Plant:
         return p
     if isinstance(p, ManipulatorParams):
         return p.plant()
-    raise TypeError(f"params: must be ManipulatorParams or Plant, got {type(p).__name__}")
+    return instance(p, (ManipulatorParams, Plant), "params")
 
 
 def gains_to_gammas(params: ManipulatorParams, kappa1: float, kappa2: float,
@@ -272,10 +266,9 @@ def gains_to_gammas(params: ManipulatorParams, kappa1: float, kappa2: float,
     >>> gains_to_gammas(p, 1, 1, 1)
     (Fraction(7, 2), 6, 1)
     """
-    if not isinstance(params, ManipulatorParams):
-        raise TypeError(f"params: must be ManipulatorParams, got {type(params).__name__}")
+    instance(params, ManipulatorParams, "params")
     for n, v in (("kappa1", kappa1), ("kappa2", kappa2), ("kappa3", kappa3)):
-        _check_real(n, v, positive=False)
+        real_scalar(v, n)
     s, b = params.sigma, params.beta
     sb = Fraction(s) / Fraction(b) if _all_exact(s, b) else s / b
     return sb + params.k * kappa2, params.k * kappa1 * (1 + kappa3), kappa3
@@ -310,10 +303,9 @@ def gammas_to_gains(params: ManipulatorParams, gamma1: float, gamma2: float,
     >>> gammas_to_gains(p, Fraction(7, 2), 6, 1)
     (Fraction(1, 1), Fraction(1, 1), 1)
     """
-    if not isinstance(params, ManipulatorParams):
-        raise TypeError(f"params: must be ManipulatorParams, got {type(params).__name__}")
+    instance(params, ManipulatorParams, "params")
     for n, v in (("gamma1", gamma1), ("gamma2", gamma2), ("gamma3", gamma3)):
-        _check_real(n, v, positive=False)
+        real_scalar(v, n)
     if gamma3 == -1:
         raise ValueError("gamma3: must differ from -1")
     ex = _all_exact(params.sigma, params.beta, params.k, gamma1, gamma2, gamma3)
@@ -349,9 +341,8 @@ def K_from_nu(params: ManipulatorParams, nu: Any) -> Any:
     >>> K_from_nu(p, 2.0)
     3.0
     """
-    if not isinstance(params, ManipulatorParams):
-        raise TypeError(f"params: must be ManipulatorParams, got {type(params).__name__}")
-    _real_values("nu", nu, finite=False)
+    instance(params, ManipulatorParams, "params")
+    real_array(nu, "nu", finite=False)
     return nu * params.J1 / (params.m * params.J2)
 
 
@@ -381,32 +372,15 @@ def nu_from_K(params: ManipulatorParams, K: Any) -> Any:
     >>> nu_from_K(p, 3.0)
     2.0
     """
-    if not isinstance(params, ManipulatorParams):
-        raise TypeError(f"params: must be ManipulatorParams, got {type(params).__name__}")
-    _real_values("K", K, finite=False)
+    instance(params, ManipulatorParams, "params")
+    real_array(K, "K", finite=False)
     return K * params.m * params.J2 / params.J1
 
 
-def _real_values(name: str, v: Any, *, finite: bool = True) -> np.ndarray:
-    """``v`` (real number or array) as a float array; TypeError/ValueError naming ``name``.
-
-    ``finite=False`` lets ±inf and NaN through (unit conversions of crossing gains, where
-    ``K_minus = inf`` / NaN mean "no such crossing")."""
-    if v is None or isinstance(v, (bool, str, bytes)):
-        raise TypeError(f"{name}: must be real numbers, got {type(v).__name__}")
-    try:
-        raw = np.asarray(v)
-    except (TypeError, ValueError):
-        raise TypeError(f"{name}: must be real numbers, got {type(v).__name__}") from None
-    if raw.dtype.kind in "USVcb" or raw.size == 0:
-        raise TypeError(f"{name}: must be non-empty real numbers, got {type(v).__name__}")
-    try:
-        a = raw.astype(float)
-    except (TypeError, ValueError):
-        raise TypeError(f"{name}: must be real numbers, got {type(v).__name__}") from None
-    if finite and not np.all(np.isfinite(a)):
-        raise ValueError(f"{name}: must be finite")
-    return a
+def _bounded_exact(x: Any, name: str) -> Any:
+    """``x`` finite, ``> 0`` and in the supported range; rational input stays exact."""
+    positive(x, name)
+    return in_supported_range(real_scalar(x, name, exact=True), name)
 
 
 def _all_exact(*vals: Any) -> bool:

@@ -19,8 +19,9 @@ from rootstab_lib.models.manipulator.equation import (
     characteristic_coefficients,
     characteristic_coefficients_batch,
 )
-from rootstab_lib.models.manipulator.params import ManipulatorParams, Plant, _plant, _real_values
+from rootstab_lib.models.manipulator.params import ManipulatorParams, Plant, _plant
 from rootstab_lib.poly import count_rhp_roots, count_rhp_roots_batch, is_hurwitz
+from rootstab_lib.validation import real_array
 
 __all__ = [
     "ClassificationCheck",
@@ -51,15 +52,8 @@ class ClassificationCheck(NamedTuple):
 
 
 def _arrays(gamma1: Any, gamma2: Any, gamma3: Any) -> tuple[np.ndarray, ...]:
-    out = []
-    for name, g in (("gamma1", gamma1), ("gamma2", gamma2), ("gamma3", gamma3)):
-        try:
-            a = np.asarray(g, dtype=float)
-        except (TypeError, ValueError) as exc:
-            raise TypeError(f"{name}: must be real numbers, got {type(g).__name__}") from exc
-        if not np.all(np.isfinite(a)):
-            raise ValueError(f"{name}: must be finite")
-        out.append(a)
+    out = [real_array(g, name) for name, g in
+           (("gamma1", gamma1), ("gamma2", gamma2), ("gamma3", gamma3))]
     return tuple(np.broadcast_arrays(*out))
 
 
@@ -112,7 +106,7 @@ def check_classification_exact(params: ManipulatorParams | Plant, gamma1: Any, g
     """
     pl = _plant(params)
     g1, g2, g3 = _arrays(gamma1, gamma2, gamma3)
-    Ks_ = np.asarray(K_samples, dtype=float)
+    Ks_ = real_array(K_samples, "K_samples")
     if Ks_.shape != g1.shape:
         raise ValueError(f"K_samples: must have the points' shape {g1.shape}, got {Ks_.shape}")
     cl = classify(pl, g1, g2, g3)
@@ -182,9 +176,7 @@ def check_classification_eig(params: ManipulatorParams | Plant, gamma1: Any, gam
     """
     pl = _plant(params)
     g1, g2, g3 = _arrays(gamma1, gamma2, gamma3)
-    Ka = np.asarray(K, dtype=float)
-    if Ka.ndim != 1:
-        raise ValueError(f"K: must be a 1-D array, got shape {Ka.shape}")
+    Ka = real_array(K, "K", ndim=1)
     cl = classify(pl, g1, g2, g3)
     pred = cl.contains(Ka).reshape(g1.size, Ka.size)
     near = cl.near_endpoint(Ka, near_rtol).reshape(g1.size, Ka.size)
@@ -229,9 +221,7 @@ def rhp_count_changes(params: ManipulatorParams | Plant, gamma1: float, gamma2: 
     >>> rhp_count_changes(Plant(2, 1, 1, 1, 1), 1.0, 2.75, 1.0, np.geomspace(1e-3, 1e3, 200))
     1
     """
-    Ka = _real_values("K", K)
-    if Ka.ndim != 1:
-        raise ValueError("K: must be a finite 1-D array")
+    Ka = real_array(K, "K", ndim=1)
     n = [count_rhp_roots(characteristic_coefficients(params, gamma1, gamma2, gamma3, float(k)))
          for k in Ka]
     return sum(a != b for a, b in zip(n[:-1], n[1:], strict=True))

@@ -11,7 +11,8 @@ from typing import Any
 
 import numpy as np
 
-from rootstab_lib.models.manipulator.params import ManipulatorParams, Plant, _plant, _real_values
+from rootstab_lib.models.manipulator.params import ManipulatorParams, Plant, _plant
+from rootstab_lib.validation import real_array
 
 __all__ = [
     "Slopes",
@@ -150,9 +151,9 @@ def slopes(params: ManipulatorParams | Plant, gamma3: Any) -> Slopes:
     [2.0, 3.0, 0.6667, 0.2222, 2.0, 2.0, 1.3333, 4.0]
     """
     pl = _plant(params)
-    g3 = _real_values("gamma3", gamma3)
-    if not np.all(np.isfinite(g3)) or np.any(g3 <= 0):
-        raise ValueError("gamma3: must be finite and > 0")
+    g3 = real_array(gamma3, "gamma3")
+    if np.any(g3 <= 0):
+        raise ValueError("gamma3: must be > 0 (condition (1.3))")
     J1, J2, s, t = float(pl.J1), float(pl.J2), float(pl.sigma), float(pl.tau)
     d = J1 - J2
     E = d + J1 * g3
