@@ -175,8 +175,12 @@ def _bounded(x: Any, name: str, *, strict: bool, exact: bool = False) -> Any:
     return x if exact and isinstance(x, numbers.Rational) and not isinstance(x, np.generic) else v
 
 
-def integer(x: Any, name: str, *, minimum: int | None = None) -> int:
-    """An integer (python or numpy, not bool), optionally ``>= minimum``.
+def integer(x: Any, name: str, *, minimum: int | None = None,
+            maximum: int | None = None) -> int:
+    """An integer (python or numpy, not bool), optionally ``>= minimum`` and ``<= maximum``.
+
+    ``maximum`` bounds iteration counts, grid sizes and working precisions, so that a huge
+    value is rejected up front instead of running (practically) forever.
 
     Parameters
     ----------
@@ -186,6 +190,8 @@ def integer(x: Any, name: str, *, minimum: int | None = None) -> int:
         Argument name used in the error message.
     minimum : int, optional
         Smallest allowed value.
+    maximum : int, optional
+        Largest supported value (a larger one is "out of the supported range").
 
     Returns
     -------
@@ -196,7 +202,7 @@ def integer(x: Any, name: str, *, minimum: int | None = None) -> int:
     TypeError
         not an integer.
     ValueError
-        below ``minimum``.
+        below ``minimum`` or above ``maximum``.
 
     Examples
     --------
@@ -208,6 +214,8 @@ def integer(x: Any, name: str, *, minimum: int | None = None) -> int:
     v = int(x)
     if minimum is not None and v < minimum:
         raise ValueError(f"{name}: must be >= {minimum} (got {v})")
+    if maximum is not None and v > maximum:
+        raise ValueError(f"{name}: {v} is out of the supported range (<= {maximum})")
     return v
 
 
@@ -398,7 +406,7 @@ def _array(x: Any, name: str, kinds: str) -> np.ndarray:
     except (TypeError, ValueError) as exc:  # ragged nested lists
         raise ValueError(f"{name}: must be a regular array of numbers ({exc})") from None
     if a.dtype.kind in "iu" and isinstance(x, (list, tuple)) and _has_bool(x):
-        raise TypeError(f"{name}: bool is not a number")
+        raise TypeError(f"{name}: entries must be real numbers (got bool)")
     if a.dtype.kind == "O":
         if any(v is None or _is_bool(v) or isinstance(v, (str, bytes)) for v in a.flat):
             raise TypeError(f"{name}: must be an array of numbers (got None/bool/str entries)")

@@ -203,9 +203,7 @@ def beta_prescribed_alpha(params: RobotParams, alpha0: float, omega: float, beta
                                 real_scalar(beta_dot0, "beta_dot0"))
     omega = positive(omega, "omega")
     T = math.pi / omega if t_final is None else positive(t_final, "t_final")
-    n = integer(n, "n", minimum=2)
-    if n > 1_000_000:
-        raise ValueError(f"n: {n} is out of the supported range (<= 1000000)")
+    n = integer(n, "n", minimum=2, maximum=1_000_000)
     mf = _numeric().mf
     pv = _pvals(p)
 

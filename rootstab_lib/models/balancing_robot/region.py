@@ -297,9 +297,7 @@ def min_control_amplitude(params: RobotParams, x0: Any, horizon: float = 16.0,
         raise ValueError(f"x0: need 5 values (alpha, beta, alpha_dot, beta_dot, phi_dot), "
                          f"got {x0.size}")
     horizon = positive(horizon, "horizon")
-    n_steps = integer(n_steps, "n_steps", minimum=5)
-    if n_steps > 100_000:
-        raise ValueError(f"n_steps: {n_steps} is out of the supported range (<= 100000)")
+    n_steps = integer(n_steps, "n_steps", minimum=5, maximum=100_000)
     A, B = linear_model(p, "voltage")
     h = horizon / n_steps
     E = expm(np.block([[A, B], [np.zeros((1, 6))]]) * h)

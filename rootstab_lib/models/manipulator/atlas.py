@@ -208,9 +208,7 @@ def atlas_table(params: ManipulatorParams | Plant, gamma3_min: float = 1e-4,
     if not gamma3_min < gamma3_max:
         raise ValueError(f"gamma3_max: must exceed gamma3_min (got {gamma3_max!r} <= "
                          f"{gamma3_min!r})")
-    n = integer(n, "n", minimum=2)
-    if n > 1_000_000:
-        raise ValueError(f"n: {n} is out of the supported range (<= 1000000)")
+    n = integer(n, "n", minimum=2, maximum=1_000_000)
     g = np.geomspace(gamma3_min, gamma3_max, n)
     code, l1_lt_l2 = _segment_kinds(pl, g)
     key = np.concatenate([code, l1_lt_l2[:, None]], axis=1)

@@ -143,7 +143,7 @@ def check_gammas(gamma1: Any, gamma2: Any, gamma3: Any) -> None:
     >>> check_gammas(1, 2, 0)
     Traceback (most recent call last):
     ...
-    ValueError: gamma3: must be > 0 (gamma3 = kappa3 > 0, condition (1.3)), got 0
+    ValueError: gamma3: must be > 0 (gamma3 = kappa3 > 0, condition (1.3)) (got 0)
     """
     for n, v in (("gamma1", gamma1), ("gamma2", gamma2)):
         real_scalar(v, n)

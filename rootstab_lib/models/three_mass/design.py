@@ -14,6 +14,7 @@ import numpy as np
 
 from rootstab_lib.models.three_mass.oval import NormalisedOptimum, optimal_normalised
 from rootstab_lib.models.three_mass.plant import ThreeMassPlant, recover_controller
+from rootstab_lib.validation import instance, integer, real_array
 
 __all__ = [
     "OptimumCurve",
@@ -148,8 +149,7 @@ def controller_scales(plant: ThreeMassPlant) -> np.ndarray:
     >>> controller_scales(ThreeMassPlant([1, 1, 1], [1, 1, 1])).round(1).tolist()[-3:]
     [2.2, 5.0, 11.2]
     """
-    if not isinstance(plant, ThreeMassPlant):
-        raise TypeError(f"plant: must be ThreeMassPlant, got {type(plant).__name__}")
+    instance(plant, ThreeMassPlant, "plant")
     a, N = plant.a, plant.gain
     return np.array([a**3 / N, a**3.5 / N, a**4 / N, a**4.5 / N, a**0.5, a, a**1.5])
 
@@ -192,8 +192,7 @@ def direct_minimisation(plant: ThreeMassPlant, *, n_starts: int = 8, seed: int =
     """
     from rootstab_lib.abscissa import minimize_abscissa
 
-    if not isinstance(plant, ThreeMassPlant):
-        raise TypeError(f"plant: must be a ThreeMassPlant, got {type(plant).__name__}")
+    instance(plant, ThreeMassPlant, "plant")
     return minimize_abscissa(plant.family(), n_starts=n_starts, seed=seed,
                              scale=controller_scales(plant), spread=spread, refine=refine,
                              **kw)
@@ -253,12 +252,7 @@ def optimum_curve(t: Any) -> OptimumCurve:
     >>> c.case.tolist(), round(float(c.x[1]), 5)
     ([1, 2], -0.15216)
     """
-    try:
-        ts = np.asarray(t, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise TypeError(f"t: must be real numbers, got {type(t).__name__}") from exc
-    if ts.ndim != 1:
-        raise ValueError(f"t: must be a 1-D array, got shape {ts.shape}")
+    ts = real_array(t, "t", ndim=1)
     xs = np.empty(ts.shape)
     cs = np.empty(ts.shape, dtype=int)
     for i, tv in enumerate(ts):
@@ -313,17 +307,15 @@ def cluster_spread(coeffs: Sequence[Any], root: Any, eps: Any, direction: Any,
     """
     import mpmath as mp
 
-    ea = np.asarray(eps, dtype=float)
-    d = np.asarray(direction, dtype=float)
+    ea = real_array(eps, "eps", ndim=1)
+    d = real_array(direction, "direction", ndim=1)
     n = len(coeffs) - 1
-    if ea.ndim != 1:
-        raise ValueError("eps: must be a 1-D array")
     if d.shape != (n,):
         raise ValueError(f"direction: must have {n} entries (one per non-leading coefficient)")
-    if not isinstance(cluster, int) or not 1 <= cluster <= n:
-        raise ValueError(f"cluster: must be an integer in 1..{n}, got {cluster!r}")
-    if not isinstance(dps, int) or dps < 15:
-        raise ValueError("dps: must be an integer >= 15")
+    cluster = integer(cluster, "cluster", minimum=1)
+    if cluster > n:
+        raise ValueError(f"cluster: must be an integer in 1..{n} (got {cluster!r})")
+    dps = integer(dps, "dps", minimum=15, maximum=10_000)
     out = []
     with mp.workdps(dps):
         c0 = mp.mpc(root)
@@ -362,7 +354,6 @@ def abscissa_curve(n: int = 121) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     >>> cs.tolist()
     [1, 1, 2]
     """
-    if not isinstance(n, int) or n < 3:
-        raise ValueError("n: must be an integer >= 3")
+    n = integer(n, "n", minimum=3)
     c = optimum_curve(np.linspace(1e-4, 1 / 3 - 1e-4, n))
     return c.t, c.x, c.case

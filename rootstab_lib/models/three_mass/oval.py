@@ -14,6 +14,7 @@ import numpy as np
 import sympy as sp
 
 from rootstab_lib.models.three_mass.symbolic import quadruple_pair_derivation
+from rootstab_lib.validation import integer, real_array, real_scalar
 
 __all__ = [
     "CandidateCurves",
@@ -225,15 +226,11 @@ def check_t(t: Any) -> float:
     >>> check_t(0.5)
     Traceback (most recent call last):
     ...
-    ValueError: t: a three-mass system has 0 < t < 1/3, got 0.5
+    ValueError: t: a three-mass system has 0 < t < 1/3 (got 0.5)
     """
-    if isinstance(t, bool) or not isinstance(t, int | float | np.integer | np.floating):
-        raise TypeError(f"t: must be a real number, got {type(t).__name__}")
-    tv = float(t)
-    if not math.isfinite(tv):
-        raise ValueError(f"t: must be finite, got {t!r}")
+    tv = real_scalar(t, "t")
     if not 0 <= tv < 1 / 3:
-        raise ValueError(f"t: a three-mass system has 0 < t < 1/3, got {t!r}")
+        raise ValueError(f"t: a three-mass system has 0 < t < 1/3 (got {t!r})")
     return tv
 
 
@@ -519,8 +516,7 @@ def refine_optimum(t: Any, dps: int = 50) -> RefinedOptimum:
     """
     import mpmath as mp
 
-    if not isinstance(dps, int) or dps < 15:
-        raise ValueError("dps: must be an integer >= 15")
+    dps = integer(dps, "dps", minimum=15, maximum=10_000)
     if isinstance(t, bool) or not isinstance(t, numbers.Real | sp.Rational | sp.Float):
         raise TypeError(f"t: must be a real number, got {type(t).__name__}")
     check_t(float(t))                      # NaN, inf and t outside [0, 1/3) are rejected
@@ -575,8 +571,7 @@ def threshold_t0(dps: int = 30) -> Any:
     """
     import mpmath as mp
 
-    if not isinstance(dps, int) or dps < 15:
-        raise ValueError("dps: must be an integer >= 15")
+    dps = integer(dps, "dps", minimum=15, maximum=10_000)
     d = quadruple_pair_derivation()
     _, _, q, _, t, X = d.symbols
     fs = sp.lambdify((X, q, t), [d.O, d.Oq, d.g2], "mpmath")
@@ -651,12 +646,7 @@ def candidate_curves(t: Any) -> CandidateCurves:
     >>> bool(c.g2_A[0] > 0), bool(c.g2_A[1] <= 0), round(float(c.x_A[1]), 5)
     (True, True, -0.15216)
     """
-    try:
-        ts = np.asarray(t, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise TypeError(f"t: must be real numbers, got {type(t).__name__}") from exc
-    if ts.ndim != 1:
-        raise ValueError(f"t: must be a 1-D array, got shape {ts.shape}")
+    ts = real_array(t, "t", ndim=1)
     xA, g2A, xB = (np.full(ts.shape, np.nan) for _ in range(3))
     for i, tv in enumerate(ts):
         cands = candidates(check_t(float(tv)))

@@ -3,12 +3,13 @@
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+
+from rootstab_lib.validation import in_supported_range, instance, real_array, real_scalar
 
 __all__ = [
     "shape_parameter_t",
@@ -19,25 +20,24 @@ __all__ = [
 
 
 
+def _positive_entries(value: Any, name: str, ndim: int | None = None) -> np.ndarray:
+    """``value`` as a float array of finite, positive entries in the supported range (the
+    wording of :mod:`rootstab_lib.validation`); a scalar or a string is a ``TypeError``."""
+    if isinstance(value, (str, bytes)) or np.ndim(value) == 0:
+        raise TypeError(f"{name}: must be a sequence of 3 positive numbers (got "
+                        f"{type(value).__name__})")
+    a = real_array(value, name, ndim=ndim)
+    if a.shape[-1] != 3:
+        raise ValueError(f"{name}: must have exactly 3 entries (mass 1 nearest the base) "
+                         f"(got shape {a.shape})")
+    if np.any(a <= 0):
+        raise ValueError(f"{name}: entries must be positive (physical) (got {a.tolist()})")
+    return in_supported_range(a, name)
+
+
 def _check_triple(value: Any, name: str) -> tuple[float, float, float]:
-    if isinstance(value, (str, bytes)) or not isinstance(value, Sequence | np.ndarray):
-        raise TypeError(f"{name}: must be a sequence of 3 positive numbers, got "
-                        f"{type(value).__name__}")
-    vals = list(value)
-    if len(vals) != 3:
-        raise ValueError(f"{name}: must have exactly 3 entries (mass 1 nearest the base), "
-                         f"got {len(vals)}")
-    out = []
-    for v in vals:
-        if isinstance(v, bool) or not isinstance(v, int | float | np.integer | np.floating):
-            raise TypeError(f"{name}: entries must be real numbers, got {type(v).__name__}")
-        fv = float(v)
-        if not math.isfinite(fv):
-            raise ValueError(f"{name}: entries must be finite, got {v!r}")
-        if fv <= 0:
-            raise ValueError(f"{name}: entries must be positive (physical), got {v!r}")
-        out.append(fv)
-    return out[0], out[1], out[2]
+    a = _positive_entries(value, name, ndim=1)
+    return float(a[0]), float(a[1]), float(a[2])
 
 
 @dataclass(frozen=True)
@@ -137,8 +137,12 @@ class ThreeMassPlant:
         >>> ThreeMassPlant.from_p((1, 1, 1, 1, 1), 1.0).masses
         (1.0, 1.0, 1.0)
         """
-        p0, p1, p2, p3, p4 = (float(v) for v in p)
-        if not all(math.isfinite(v) and v > 0 for v in (p0, p1, p2, p3, p4, n1)):
+        pa = real_array(p, "p", ndim=1)
+        if pa.shape != (5,):
+            raise ValueError(f"p: need 5 numbers p0..p4 (got {pa.size})")
+        p0, p1, p2, p3, p4 = pa.tolist()
+        n1 = real_scalar(n1, "n1")
+        if not all(v > 0 for v in (p0, p1, p2, p3, p4, n1)):
             raise ValueError("p, n1: must be finite positive numbers")
         k1, k2, k3 = p1 / n1, p4 / n1, p3 * p4 / (p0 * n1)
         n2, n3 = p0 * n1 / p4, p2 * p0 * n1 / (p3 * p4)
@@ -171,13 +175,11 @@ class ThreeMassPlant:
         >>> ThreeMassPlant([1, 1, 1], [1, 1, 1]).closed_loop([0, 0, 0, 0], [1, 0, 0, 0]).tolist()
         [1.0, 0.0, 5.0, 0.0, 6.0, 0.0, 1.0, 0.0, 0.0, 0.0]
         """
-        num = np.asarray(controller_num, dtype=float)
-        den = np.asarray(controller_den, dtype=float)
+        num = real_array(controller_num, "controller_num")
+        den = real_array(controller_den, "controller_den")
         if num.shape != (4,) or den.shape != (4,):
             raise ValueError("controller_num, controller_den: need 4 coefficients each "
                              "(b3, b2, b1, b0) and (1, c2, c1, c0)")
-        if not (np.all(np.isfinite(num)) and np.all(np.isfinite(den))):
-            raise ValueError("controller_num, controller_den: coefficients must be finite")
         if den[0] != 1.0:
             raise ValueError("controller_den: must be monic (c3 = 1)")
         return np.polyadd(np.polymul(self.denominator, den), self.gain * num)
@@ -248,8 +250,9 @@ def recover_controller(plant: ThreeMassPlant, f: Sequence[float]
     >>> bool(np.allclose(num, r.controller_num))
     True
     """
-    f = np.asarray(f, dtype=float)
-    if f.shape != (10,) or not np.all(np.isfinite(f)):
+    instance(plant, ThreeMassPlant, "plant")
+    f = real_array(f, "f")
+    if f.shape != (10,):
         raise ValueError("f: need 10 finite coefficients [1, K8, ..., K0]")
     if f[0] != 1.0:
         raise ValueError("f: must be monic")
@@ -332,21 +335,8 @@ def shape_parameter_t(masses: Any, stiffnesses: Any) -> np.ndarray:
     >>> shape_parameter_t([[1, 1, 1], [2, 3, 5]], [[1, 1, 1], [7, 11, 13]]).round(6).tolist()
     [0.24, 0.220655]
     """
-    arrs = []
-    for name, v in (("masses", masses), ("stiffnesses", stiffnesses)):
-        if isinstance(v, (str, bytes)):
-            raise TypeError(f"{name}: must be an array of positive numbers, got str")
-        try:
-            a = np.asarray(v, dtype=float)
-        except (TypeError, ValueError) as exc:
-            raise TypeError(f"{name}: must be an array of positive numbers, got "
-                            f"{type(v).__name__}") from exc
-        if a.ndim == 0 or a.shape[-1] != 3:
-            raise ValueError(f"{name}: the last axis must have length 3, got shape {a.shape}")
-        if not (np.all(np.isfinite(a)) and np.all(a > 0)):
-            raise ValueError(f"{name}: entries must be finite and > 0 (physical)")
-        arrs.append(a)
-    m, k = arrs
+    m, k = (_positive_entries(v, name) for name, v in
+            (("masses", masses), ("stiffnesses", stiffnesses)))
     if m.shape != k.shape:
         raise ValueError(f"stiffnesses: shape {k.shape} differs from masses' {m.shape}")
     n1, n2, n3 = 1 / m[..., 0], 1 / m[..., 1], 1 / m[..., 2]
