@@ -405,7 +405,7 @@ def _array(x: Any, name: str, kinds: str) -> np.ndarray:
         a = np.asarray(x)
     except (TypeError, ValueError) as exc:  # ragged nested lists
         raise ValueError(f"{name}: must be a regular array of numbers ({exc})") from None
-    if a.dtype.kind in "iu" and isinstance(x, (list, tuple)) and _has_bool(x):
+    if a.dtype.kind in "iufc" and isinstance(x, (list, tuple)) and _has_bool(x):
         raise TypeError(f"{name}: entries must be real numbers (got bool)")
     if a.dtype.kind == "O":
         if any(v is None or _is_bool(v) or isinstance(v, (str, bytes)) for v in a.flat):

@@ -234,7 +234,6 @@ def _routh_certified(B: np.ndarray, hurwitz_only: bool = False
     changes = np.zeros(N, dtype=int)
     regular = np.ones(N, dtype=bool)
     not_hurwitz = np.zeros(N, dtype=bool)
-    grow = 1 + 16 * _U
     with np.errstate(all="ignore"):
         for _ in range(L - 1):
             piv, ep = r1[0], e1[0]
@@ -245,26 +244,51 @@ def _routh_certified(B: np.ndarray, hurwitz_only: bool = False
             regular &= ~bad
             changes += (cur != prev) & regular
             prev = cur
-            safe = np.where(bad, 1.0, piv)
-            f = r0[0] / safe
-            af = np.abs(f)
-            ef = (e0[0] + af * ep) / np.where(bad, 1.0, apiv - ep) + _U * af
-            new, enew = [], []
-            for k in range(len(r0) - 1):
-                if k + 1 < len(r1):
-                    x1, ex1 = r1[k + 1], e1[k + 1]
-                    prod = f * x1
-                    new.append(r0[k + 1] - prod)
-                    enew.append((e0[k + 1] + af * ex1 + ef * (np.abs(x1) + ex1)
-                                 + 2 * _U * (np.abs(r0[k + 1]) + np.abs(prod))) * grow
-                                + _ETA)
-                else:
-                    new.append(r0[k + 1])
-                    enew.append(e0[k + 1])
+            new, enew = _routh_step(r0, r1, e0, e1, np.where(bad, 1.0, piv), ep,
+                                    np.where(bad, 1.0, apiv - ep))
             if not new:
                 break
             r0, r1, e0, e1 = r1, new, e1, enew
     return changes, regular, not_hurwitz
+
+
+_U2 = 2 * _U
+_GROW = 1 + 16 * _U
+
+
+def _routh_step(r0: list[Any], r1: list[Any], e0: list[Any], e1: list[Any], piv: Any, ep: Any,
+                den: Any) -> tuple[list[Any], list[Any]]:
+    """One elimination step of the certified Routh table: the next row and its error bounds.
+
+    The one kernel of :func:`_routh_certified` (entries are columns: numpy arrays, one value
+    per polynomial) and :func:`_routh_certified_row` (entries are Python floats): the same
+    IEEE operations in the same order, so both give the same verdicts.  ``r0, r1`` are the
+    two rows above (entries and bounds ``e0, e1``), ``piv = r1[0]`` with bound ``ep``,
+    ``den = |piv| - ep > 0`` (proved nonzero pivot).  New entry ``r0[k] - f r1[k]`` with
+    ``f = r0[0]/piv``; its bound adds the propagated data bounds (first order in the bounds
+    of ``r0[k]``, ``r1[k]`` and of ``f``) and the rounding of the product and the
+    difference, inflated by ``_GROW`` for the neglected higher-order terms, plus ``_ETA``
+    for underflow.
+    """
+    f = r0[0] / piv
+    af = abs(f)
+    ef = (e0[0] + af * ep) / den + _U * af
+    n1 = len(r1)
+    new = []
+    enew = []
+    for k in range(1, len(r0)):
+        if k < n1:
+            x1 = r1[k]
+            ex1 = e1[k]
+            prod = f * x1
+            y = r0[k]
+            new.append(y - prod)
+            enew.append((e0[k] + af * ex1 + ef * (abs(x1) + ex1)
+                         + _U2 * (abs(y) + abs(prod))) * _GROW + _ETA)
+        else:
+            new.append(r0[k])
+            enew.append(e0[k])
+    return new, enew
 
 
 def _routh_certified_row(c: list[float], hurwitz_only: bool = False) -> tuple[int, bool, bool]:
@@ -275,7 +299,7 @@ def _routh_certified_row(c: list[float], hurwitz_only: bool = False) -> tuple[in
     e1 = [rt * abs(x) for x in r1]
     sgn = prev = 1.0 if c[0] > 0 else -1.0
     changes, not_hurwitz = 0, False
-    grow, u, u2, eta, isfinite = 1 + 16 * _U, _U, 2 * _U, _ETA, math.isfinite
+    isfinite = math.isfinite
     for _ in range(len(c) - 1):
         piv, ep = r1[0], e1[0]
         apiv = abs(piv)
@@ -289,24 +313,7 @@ def _routh_certified_row(c: list[float], hurwitz_only: bool = False) -> tuple[in
             if hurwitz_only:
                 return changes, False, True
         prev = cur
-        f = r0[0] / piv
-        af = abs(f)
-        ef = (e0[0] + af * ep) / (apiv - ep) + u * af
-        n1 = len(r1)
-        new = []
-        enew = []
-        for k in range(1, len(r0)):
-            if k < n1:
-                x1 = r1[k]
-                ex1 = e1[k]
-                prod = f * x1
-                y = r0[k]
-                new.append(y - prod)
-                enew.append((e0[k] + af * ex1 + ef * (abs(x1) + ex1)
-                             + u2 * (abs(y) + abs(prod))) * grow + eta)
-            else:
-                new.append(r0[k])
-                enew.append(e0[k])
+        new, enew = _routh_step(r0, r1, e0, e1, piv, ep, apiv - ep)
         if not new:
             break
         r0, r1, e0, e1 = r1, new, e1, enew

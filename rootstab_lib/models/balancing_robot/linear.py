@@ -301,6 +301,8 @@ def _poles(poles: Any) -> np.ndarray:
     """The validator of every ``poles`` argument: 5 finite poles as a float or complex array."""
     if isinstance(poles, Iterator):
         poles = list(poles)
+    if isinstance(poles, (str, bytes)) or np.ndim(poles) == 0:
+        raise TypeError(f"poles: expected 5 numbers (got {type(poles).__name__})")
     arr = complex_array(poles, "poles", ndim=1)
     if arr.shape != (5,):
         raise ValueError(f"poles: need exactly 5 poles (got {arr.size})")

@@ -203,6 +203,9 @@ def beta_prescribed_alpha(params: RobotParams, alpha0: float, omega: float, beta
                                 real_scalar(beta_dot0, "beta_dot0"))
     omega = positive(omega, "omega")
     T = math.pi / omega if t_final is None else positive(t_final, "t_final")
+    if T > 1e4:  # would integrate (practically) forever at rtol 1e-10
+        raise ValueError(f"omega, t_final: the horizon {T:g} s (t_final, default pi/omega) is "
+                         "out of the supported range (<= 1e4 s)")
     n = integer(n, "n", minimum=2, maximum=1_000_000)
     mf = _numeric().mf
     pv = _pvals(p)

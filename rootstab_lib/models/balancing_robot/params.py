@@ -121,6 +121,15 @@ class RobotParams:
         physical_fields(self, positive=("l", "m0", "J_m", "R", "M", "J", "a", "m", "J_u", "J_0",
                                         "u0", "g"),
                         nonnegative=("c2",), nonzero=("c1",))
+        # The kinetic matrix is positive definite (Delta > 0, Delta0 > 0); when the parameters'
+        # scales are so far apart that float arithmetic cancels a determinant to (almost) 0,
+        # the model is out of the supported range (every formula of (2.2)-(4.4) divides by it).
+        for name, det, scale in (("Delta", self.Delta, self.a_aa * self.a_bb),
+                                 ("Delta0", self.Delta0, self.a_pp * self.Delta)):
+            if not det > 1e-8 * scale:
+                raise ValueError(f"params: the kinetic determinant {name} = {det:g} cancels in "
+                                 "float arithmetic; the parameter values are out of the "
+                                 "supported range (scales too far apart)")
         if abs(self.a_ap) <= 1e-12 * (self.J_m + abs(self.gamma) * self.J_u):
             raise ValueError(f"gamma: gamma = -J_m/J_u = {self.gamma} makes a_alpha_phi = 0 "
                              "(the flywheel loses its influence on alpha, beta)")

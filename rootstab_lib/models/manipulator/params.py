@@ -99,6 +99,15 @@ class ManipulatorParams:
                         nonnegative=("theta", "c2"), exact=True)
         if self.sigma == 0:
             raise ValueError("c2, theta: sigma = c2 + rho^2 theta must be > 0 (no damping at all)")
+        if not self.J2 < self.J1:  # m > 0, so only float rounding can make J1 = J2
+            raise ValueError("m, M, J, rho: rho^2 m is below the rounding of J + rho^2 M (J1 = J2 "
+                             "in float arithmetic): out of the supported range")
+        for name, v in (("J1", self.J1), ("J2", self.J2), ("sigma", self.sigma),
+                        ("beta", self.beta)):
+            try:
+                in_supported_range(v, name)
+            except ValueError as exc:
+                raise ValueError(f"params: the reduced constant of eq. (1.4) {exc}") from None
 
     @property
     def J1(self) -> Any:

@@ -21,7 +21,7 @@ from rootstab_lib.models.manipulator.equation import (
 )
 from rootstab_lib.models.manipulator.params import ManipulatorParams, Plant, _plant
 from rootstab_lib.poly import count_rhp_roots, count_rhp_roots_batch, is_hurwitz
-from rootstab_lib.validation import real_array
+from rootstab_lib.validation import positive, real_array
 
 __all__ = [
     "ClassificationCheck",
@@ -109,6 +109,7 @@ def check_classification_exact(params: ManipulatorParams | Plant, gamma1: Any, g
     Ks_ = real_array(K_samples, "K_samples")
     if Ks_.shape != g1.shape:
         raise ValueError(f"K_samples: must have the points' shape {g1.shape}, got {Ks_.shape}")
+    factors = tuple(positive(f, "factors") for f in real_array(factors, "factors", ndim=1))
     cl = classify(pl, g1, g2, g3)
     plx = Plant(*(Fraction(float(getattr(pl, f))) for f in ("J1", "J2", "sigma", "beta", "tau")))
     n = bad = 0
@@ -177,6 +178,7 @@ def check_classification_eig(params: ManipulatorParams | Plant, gamma1: Any, gam
     pl = _plant(params)
     g1, g2, g3 = _arrays(gamma1, gamma2, gamma3)
     Ka = real_array(K, "K", ndim=1)
+    near_rtol = positive(near_rtol, "near_rtol")
     cl = classify(pl, g1, g2, g3)
     pred = cl.contains(Ka).reshape(g1.size, Ka.size)
     near = cl.near_endpoint(Ka, near_rtol).reshape(g1.size, Ka.size)

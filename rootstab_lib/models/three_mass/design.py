@@ -14,7 +14,7 @@ import numpy as np
 
 from rootstab_lib.models.three_mass.oval import NormalisedOptimum, optimal_normalised
 from rootstab_lib.models.three_mass.plant import ThreeMassPlant, recover_controller
-from rootstab_lib.validation import instance, integer, real_array
+from rootstab_lib.validation import complex_array, instance, integer, real_array
 
 __all__ = [
     "OptimumCurve",
@@ -307,9 +307,12 @@ def cluster_spread(coeffs: Sequence[Any], root: Any, eps: Any, direction: Any,
     """
     import mpmath as mp
 
+    n = real_array(coeffs, "coeffs", ndim=1).size - 1  # mpf entries are checked as floats
+    if n < 1 or coeffs[0] == 0:
+        raise ValueError("coeffs: need degree >= 1 and a nonzero leading coefficient")
+    complex_array([root], "root")
     ea = real_array(eps, "eps", ndim=1)
     d = real_array(direction, "direction", ndim=1)
-    n = len(coeffs) - 1
     if d.shape != (n,):
         raise ValueError(f"direction: must have {n} entries (one per non-leading coefficient)")
     cluster = integer(cluster, "cluster", minimum=1)
@@ -354,6 +357,6 @@ def abscissa_curve(n: int = 121) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     >>> cs.tolist()
     [1, 1, 2]
     """
-    n = integer(n, "n", minimum=3)
+    n = integer(n, "n", minimum=3, maximum=100_000)
     c = optimum_curve(np.linspace(1e-4, 1 / 3 - 1e-4, n))
     return c.t, c.x, c.case

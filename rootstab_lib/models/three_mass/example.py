@@ -11,7 +11,7 @@ import numpy as np
 import sympy as sp
 
 from rootstab_lib.models.three_mass.oval import _F_coeffs
-from rootstab_lib.models.three_mass.plant import ThreeMassPlant, recover_controller
+from rootstab_lib.models.three_mass.plant import ThreeMassPlant, _check_triple, recover_controller
 from rootstab_lib.models.three_mass.symbolic import quadruple_pair_derivation
 
 __all__ = [
@@ -130,6 +130,8 @@ def worked_example(masses: Sequence[Any] = (1, 1, 1), stiffnesses: Sequence[Any]
     """
     import mpmath as mp
 
+    _check_triple(masses, "masses")  # validation up front (exact values are kept below)
+    _check_triple(stiffnesses, "stiffnesses")
     plant = ThreeMassPlant([float(m) for m in masses], [float(k) for k in stiffnesses])
     ms = [sp.nsimplify(m) for m in masses]
     ks = [sp.nsimplify(k) for k in stiffnesses]

@@ -297,7 +297,11 @@ def links_residual(plant: ThreeMassPlant, f: Sequence[float]) -> tuple[float, fl
     >>> [bool(abs(v) < 1e-12) for v in links_residual(r.plant, r.closed_loop)]
     [True, True]
     """
-    K = np.asarray(f, dtype=float)[::-1]
+    instance(plant, ThreeMassPlant, "plant")
+    f = real_array(f, "f", ndim=1)
+    if f.size < 10:
+        raise ValueError(f"f: need 10 coefficients [1, K8, ..., K0] (got {f.size})")
+    K = f[::-1]
     a, b = plant.a, plant.b
     return (a * a - b - a * K[7] + K[5], (a * a - b) * K[8] - a * K[6] + K[4])
 
