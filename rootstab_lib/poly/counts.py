@@ -257,7 +257,8 @@ _GROW = 1 + 16 * _U
 
 
 def _routh_step(r0: list[Any], r1: list[Any], e0: list[Any], e1: list[Any], piv: Any, ep: Any,
-                den: Any) -> tuple[list[Any], list[Any]]:
+                den: Any, u: float = _U, u2: float = _U2, grow: float = _GROW,
+                eta: float = _ETA) -> tuple[list[Any], list[Any]]:
     """One elimination step of the certified Routh table: the next row and its error bounds.
 
     The one kernel of :func:`_routh_certified` (entries are columns: numpy arrays, one value
@@ -268,11 +269,11 @@ def _routh_step(r0: list[Any], r1: list[Any], e0: list[Any], e1: list[Any], piv:
     ``f = r0[0]/piv``; its bound adds the propagated data bounds (first order in the bounds
     of ``r0[k]``, ``r1[k]`` and of ``f``) and the rounding of the product and the
     difference, inflated by ``_GROW`` for the neglected higher-order terms, plus ``_ETA``
-    for underflow.
+    for underflow.  (The constants are default arguments: local names, fast in the row loop.)
     """
     f = r0[0] / piv
     af = abs(f)
-    ef = (e0[0] + af * ep) / den + _U * af
+    ef = (e0[0] + af * ep) / den + u * af
     n1 = len(r1)
     new = []
     enew = []
@@ -284,7 +285,7 @@ def _routh_step(r0: list[Any], r1: list[Any], e0: list[Any], e1: list[Any], piv:
             y = r0[k]
             new.append(y - prod)
             enew.append((e0[k] + af * ex1 + ef * (abs(x1) + ex1)
-                         + _U2 * (abs(y) + abs(prod))) * _GROW + _ETA)
+                         + u2 * (abs(y) + abs(prod))) * grow + eta)
         else:
             new.append(r0[k])
             enew.append(e0[k])
