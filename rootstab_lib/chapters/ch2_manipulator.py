@@ -20,7 +20,6 @@ from typing import Any
 
 import numpy as np
 
-from rootstab_lib.chapters._common import finite_real
 from rootstab_lib.models.manipulator import (
     LABEL_TEXT,
     ManipulatorParams,
@@ -35,6 +34,7 @@ from rootstab_lib.models.manipulator import (
     stable_K_intervals,
 )
 from rootstab_lib.rootlocus import RootLocus
+from rootstab_lib.validation import integer, positive, real_scalar
 from rootstab_lib.viz.frame import Frame, line, markers
 
 __all__ = ["KIND_COLORS", "fig3_frame", "root_locus_frame", "stability_map_frame"]
@@ -86,10 +86,13 @@ def stability_map_frame(gamma3: float, j2_over_j1: float = 0.5,
     ...
     ValueError: gamma3: must be > 0 (condition (1.3))
     """
-    gamma3 = finite_real("gamma3", gamma3)
+    gamma3 = real_scalar(gamma3, "gamma3")
     if not gamma3 > 0:
         raise ValueError("gamma3: must be > 0 (condition (1.3))")
-    pl = Plant.dimensionless(float(j2_over_j1), float(sigma_tau_over_j1))
+    pl = Plant.dimensionless(real_scalar(j2_over_j1, "j2_over_j1"),
+                             real_scalar(sigma_tau_over_j1, "sigma_tau_over_j1"))
+    if ratio_max is not None:
+        ratio_max = positive(ratio_max, "ratio_max")
     sl = {k: float(v) for k, v in slopes(pl, gamma3).as_dict().items()}
     rmax = ratio_max or 1.3 * max(sl["l8"], sl["l6"], sl["l5"], 1e-9)
     traces: list[dict[str, Any]] = []
@@ -161,15 +164,17 @@ def fig3_frame(gamma3: float, j2_over_j1: float = 0.5, sigma_tau_over_j1: float 
     >>> round(fr.data["K8"], 12)
     0.6
     """
-    gamma3 = finite_real("gamma3", gamma3)
+    gamma3 = real_scalar(gamma3, "gamma3")
     if not gamma3 > 0:
         raise ValueError("gamma3: must be > 0 (condition (1.3))")
-    gamma1 = finite_real("gamma1", gamma1)
+    gamma1 = real_scalar(gamma1, "gamma1")
     if not gamma1 > 0:
         raise ValueError(f"gamma1: must be > 0, got {gamma1!r}")
     if not isinstance(normalised, bool):
         raise TypeError("normalised: must be a bool")
-    pl = Plant.dimensionless(float(j2_over_j1), float(sigma_tau_over_j1))
+    n = integer(n, "n", minimum=2, maximum=100_000)
+    pl = Plant.dimensionless(real_scalar(j2_over_j1, "j2_over_j1"),
+                             real_scalar(sigma_tau_over_j1, "sigma_tau_over_j1"))
     sl = {k: float(v) for k, v in slopes(pl, gamma3).as_dict().items()}
     K8 = float(crossings(pl, gamma1, sl["l8"] * gamma1, gamma3).K_plus)
     g2max = 1.25 * max(sl["l8"], sl["l1"], sl["l2"]) * gamma1
@@ -240,6 +245,9 @@ def root_locus_frame(params: ManipulatorParams, kappa1: float, kappa2: float, ka
     [(0.0, inf)]
     """
     g1, g2, g3 = gains_to_gammas(params, kappa1, kappa2, kappa3)
+    if K_max is not None:
+        K_max = positive(K_max, "K_max")
+    n = integer(n, "n", minimum=2, maximum=100_000)
     if not g3 > 0:
         raise ValueError("kappa3: must be > 0 (condition (1.3))")
     if g2 == 0:

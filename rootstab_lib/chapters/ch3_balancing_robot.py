@@ -24,7 +24,6 @@ from typing import Any
 
 import numpy as np
 
-from rootstab_lib.chapters._common import finite_real
 from rootstab_lib.models.balancing_robot import (
     RobotParams,
     design_poles,
@@ -39,6 +38,7 @@ from rootstab_lib.models.balancing_robot import (
     voltage_gains,
 )
 from rootstab_lib.placement import closed_loop_eigenvalues
+from rootstab_lib.validation import instance, nonnegative, positive, real_scalar
 from rootstab_lib.viz.frame import Frame, line, markers
 
 __all__ = ["GAINS_LAYOUT", "RobotDrawing", "f_gamma_frame", "gains_frame", "robot_drawing",
@@ -46,9 +46,7 @@ __all__ = ["GAINS_LAYOUT", "RobotDrawing", "f_gamma_frame", "gains_frame", "robo
 
 
 def _params(params: Any) -> RobotParams:
-    if not isinstance(params, RobotParams):
-        raise TypeError(f"params: must be a RobotParams, got {type(params).__name__}")
-    return params
+    return instance(params, RobotParams, "params")
 
 
 def gains_frame(scale: float = 1.0, spacing: float = 0.01, k4_zero: bool = False,
@@ -107,7 +105,7 @@ def gains_frame(scale: float = 1.0, spacing: float = 0.01, k4_zero: bool = False
         k = voltage_gains(p, poles)
     A, B = linear_model(p, "voltage")
     ev = closed_loop_eigenvalues(A, B, -k.reshape(1, 5))
-    alpha0 = finite_real("alpha0", alpha0)
+    alpha0 = real_scalar(alpha0, "alpha0")
     r = simulate(p, k, {"alpha": alpha0}, 15.0, rtol=1e-6, atol=1e-8)
     ok = (not r.fell) and max(abs(r.alpha[-1]), abs(r.beta[-1])) < 1e-2
     Vpeak = float(np.max(np.abs(r.V)))
@@ -170,10 +168,9 @@ def f_gamma_frame(j: float = 300.0, gamma: float = -10.0) -> Frame:
     >>> f_gamma_frame(300.0, -10.0).data["f"]
     0.725
     """
-    j = finite_real("j", j)
-    gamma = finite_real("gamma", gamma)
-    if not j > 0:
-        raise ValueError(f"j: J_m/J_u must be > 0, got {j}")
+    j = real_scalar(j, "j")
+    gamma = real_scalar(gamma, "gamma")
+    j = positive(j, "j")  # J_m / J_u
     ex = f_gamma_extrema(j)
     span = max(10 * abs(ex.gamma1), 10.0)
     xs = np.linspace(-math.asinh(span), math.asinh(span), 301)
@@ -234,9 +231,8 @@ def strip_frame(c2: float = 0.76, params: RobotParams | None = None) -> Frame:
     12.35
     """
     base = RobotParams() if params is None else _params(params)
-    c2 = finite_real("c2", c2)
-    if c2 < 0:
-        raise ValueError(f"c2: must be >= 0, got {c2}")
+    c2 = real_scalar(c2, "c2")
+    c2 = nonnegative(c2, "c2")
     p = base.replace(c2=c2)
     st = stabilisable_strip(p)
     aa, ab = region_coefficients(p)
@@ -343,8 +339,11 @@ def robot_drawing(params: RobotParams, alpha: float, beta: float, phi: float,
            [0. , 1.1]])
     """
     p = _params(params)
-    alpha, beta, phi = (finite_real(n, v) for n, v in (("alpha", alpha), ("beta", beta),
+    alpha, beta, phi = (real_scalar(v, n) for n, v in (("alpha", alpha), ("beta", beta),
                                                           ("phi", phi)))
+    board_length = positive(board_length, "board_length")
+    if wheel_radius is not None:
+        wheel_radius = positive(wheel_radius, "wheel_radius")
     R = p.R
     psi = alpha - beta
     G = np.array([-R * psi, R])

@@ -32,6 +32,7 @@ from rootstab_lib.models.three_mass import (
     oval_functions,
     threshold_t0,
 )
+from rootstab_lib.validation import in_supported_range, integer, positive
 from rootstab_lib.viz.frame import Frame, line, markers
 
 __all__ = ["OvalCurves", "WIDGET_LAYOUT", "oval_curves", "plant_widget_frame", "t_widget_frame"]
@@ -107,8 +108,8 @@ def oval_curves(t: float, *, X_max: float = 0.2, q_max: float = 0.6, n: int = 24
     import contourpy
 
     tv = check_t(t)
-    if not (X_max > 0 and q_max > 0 and n >= 10):
-        raise ValueError("X_max, q_max, n: must be positive (n >= 10)")
+    X_max, q_max = positive(X_max, "X_max"), positive(q_max, "q_max")
+    n = integer(n, "n", minimum=10, maximum=5000)
     fns = oval_functions()
     Xg, qg = np.meshgrid(np.linspace(0, X_max, n), np.linspace(0, q_max, n))
     out: dict[str, list[np.ndarray]] = {}
@@ -233,6 +234,9 @@ def plant_widget_frame(m1: float = 1.0, m2: float = 1.0, m3: float = 1.0, k1: fl
     >>> round(plant_widget_frame().data["abscissa"], 4)
     -0.3402
     """
+    m1, m2, m3, k1, k2, k3 = (in_supported_range(positive(v, name), name) for name, v in
+                              (("m1", m1), ("m2", m2), ("m3", m3), ("k1", k1), ("k2", k2),
+                               ("k3", k3)))
     res = max_stability_degree([m1, m2, m3], [k1, k2, k3])
     opt = res.normalised
     traces = _oval_traces(res.t, opt)

@@ -346,7 +346,7 @@ def results_table(results: list[CheckResult], *, printed: bool = True) -> str:
     Raises
     ------
     TypeError
-        If an element is not a :class:`CheckResult`.
+        If ``results`` is not a list of :class:`CheckResult` or ``printed`` not a bool.
 
     Examples
     --------
@@ -355,6 +355,10 @@ def results_table(results: list[CheckResult], *, printed: bool = True) -> str:
     |---|---|---|
     | (3.2) | verified | z² coefficient of the eliminant |
     """
+    if not isinstance(results, (list, tuple)):
+        raise TypeError(f"results: must be a list of CheckResult (got {type(results).__name__})")
+    if not isinstance(printed, bool):
+        raise TypeError(f"printed: must be a bool (got {type(printed).__name__})")
     head = ["where"] + (["printed"] if printed else []) + ["verdict", "check"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in results:
