@@ -45,7 +45,7 @@ from typing import Any
 import numpy as np
 
 from rootstab_lib import poly as _poly
-from rootstab_lib.validation import real_array
+from rootstab_lib.validation import instance, integer, positive, real_array
 
 __all__ = [
     "abscissa",
@@ -536,31 +536,32 @@ def minimize_abscissa(
     """
     from scipy.optimize import minimize
 
-    if not isinstance(family, AffinePolynomialFamily):
-        raise TypeError(f"family: must be an AffinePolynomialFamily, got "
-                        f"{type(family).__name__}")
+    instance(family, AffinePolynomialFamily, "family")
     if method not in ("bfgs", "nelder-mead"):
         raise ValueError(f"method: must be 'bfgs' or 'nelder-mead', got {method!r}")
     k = family.n_params
-    for nm, v in (("n_starts", n_starts), ("maxiter", maxiter), ("seed", seed)):
-        if isinstance(v, bool) or not isinstance(v, int | np.integer) or v < 0:
-            raise ValueError(f"{nm}: must be a non-negative integer, got {v!r}")
-    th_c = np.zeros(k) if center is None else np.asarray(center, dtype=float)
-    sc = np.broadcast_to(np.asarray(scale, dtype=float), (k,)).copy()
-    if th_c.shape != (k,) or not np.all(np.isfinite(th_c)):
+    # every argument is checked before the first optimisation; the counts are bounded so
+    # that the search terminates in reasonable time
+    n_starts = integer(n_starts, "n_starts", minimum=0, maximum=100_000)
+    maxiter = integer(maxiter, "maxiter", minimum=0, maximum=1_000_000)
+    seed = integer(seed, "seed", minimum=0)
+    refine = integer(refine, "refine", minimum=0, maximum=100_000)
+    refine_spread = positive(refine_spread, "refine_spread")
+    th_c = np.zeros(k) if center is None else real_array(center, "center")
+    sc = np.broadcast_to(real_array(scale, "scale"), (k,)).copy()
+    if th_c.shape != (k,):
         raise ValueError(f"center: must be {k} finite numbers")
-    if not np.all(np.isfinite(sc)) or np.any(sc <= 0):
+    if np.any(sc <= 0):
         raise ValueError("scale: must be positive and finite")
-    if not (isinstance(spread, int | float) and math.isfinite(spread) and spread > 0):
-        raise ValueError("spread: must be positive and finite")
+    spread = positive(spread, "spread")
     if starts is None:
         if n_starts < 1:
             raise ValueError("n_starts: must be >= 1")
         rng = np.random.default_rng(seed)
         U0 = rng.normal(0.0, spread, size=(n_starts, k))
     else:
-        S0 = np.atleast_2d(np.asarray(starts, dtype=float))
-        if S0.ndim != 2 or S0.shape[1] != k or not np.all(np.isfinite(S0)):
+        S0 = np.atleast_2d(real_array(starts, "starts"))
+        if S0.ndim != 2 or S0.shape[1] != k:
             raise ValueError(f"starts: must be finite with {k} columns")
         U0 = (S0 - th_c) / sc
     nev = 0
@@ -580,11 +581,6 @@ def minimize_abscissa(
         val, grad = abscissa_and_gradient(family, th)
         return val, grad * sc
 
-    if isinstance(refine, bool) or not isinstance(refine, int | np.integer) or refine < 0:
-        raise ValueError(f"refine: must be a non-negative integer, got {refine!r}")
-    if not (isinstance(refine_spread, int | float) and math.isfinite(refine_spread)
-            and refine_spread > 0):
-        raise ValueError("refine_spread: must be positive and finite")
     nm_opts = {"maxfev": 3 * maxiter, "xatol": 1e-10, "fatol": 1e-12, "adaptive": k >= 5}
     best_u, best_f = U0[0], math.inf
     runs = []

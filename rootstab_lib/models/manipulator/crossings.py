@@ -12,7 +12,7 @@ import numpy as np
 import sympy as sp
 
 from rootstab_lib.models.manipulator.equation import ab_coefficients, check_gammas, phi_psi
-from rootstab_lib.models.manipulator.params import Plant, _all_exact, _plant
+from rootstab_lib.models.manipulator.params import ManipulatorParams, Plant, _all_exact, _plant
 from rootstab_lib.rootlocus import StabilityInterval
 from rootstab_lib.validation import positive, real_array
 
@@ -347,16 +347,16 @@ def classify(params: Any, gamma1: Any, gamma2: Any, gamma3: Any) -> Classificati
     return Classification(code, Km, Kp, N0, c.D, c.B)
 
 
-def classify_by_rootlocus(pl: Plant, g1: float, g2: float, g3: float
-                           ) -> tuple[int, float, float]:
-    """(code, K_minus, K_plus) from RootLocus's float stability intervals (fallback).
+def classify_by_rootlocus(params: ManipulatorParams | Plant, gamma1: float, gamma2: float,
+                          gamma3: float) -> tuple[int, float, float]:
+    r"""(code, K_minus, K_plus) from RootLocus's float stability intervals (fallback).
 
     Parameters
     ----------
-    pl : Plant
+    params : ManipulatorParams or Plant
         The plant.
-    g1, g2, g3 : float
-        One point of eq. (1.5).
+    gamma1, gamma2, gamma3 : float
+        One point :math:`(\gamma_1, \gamma_2, \gamma_3)` of eq. (1.5).
 
     Returns
     -------
@@ -376,7 +376,7 @@ def classify_by_rootlocus(pl: Plant, g1: float, g2: float, g3: float
     """
     from rootstab_lib.rootlocus import RootLocus
 
-    phi, psi = phi_psi(pl, g1, g2, g3)
+    phi, psi = phi_psi(params, gamma1, gamma2, gamma3)
     iv = [(max(i.lower_float, 0.0), i.upper_float)
           for i in RootLocus(phi, psi, exact=False).stability_intervals() if i.upper_float > 0]
     nan = math.nan
