@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import functools
 import math
-import numbers
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -517,9 +516,7 @@ def refine_optimum(t: Any, dps: int = 50) -> RefinedOptimum:
     import mpmath as mp
 
     dps = integer(dps, "dps", minimum=15, maximum=10_000)
-    if isinstance(t, bool) or not isinstance(t, numbers.Real | sp.Rational | sp.Float):
-        raise TypeError(f"t: must be a real number, got {type(t).__name__}")
-    check_t(float(t))                      # NaN, inf and t outside [0, 1/3) are rejected
+    check_t(real_scalar(t, "t"))           # NaN, inf and t outside [0, 1/3) are rejected
     tr = sp.Rational(t)
     opt = optimal_normalised(float(tr))
     f = _mp_functions()
