@@ -31,9 +31,9 @@ def test_systems_have_the_paper_classes() -> None:
 
 
 def test_system_lookup_errors() -> None:
-    with pytest.raises(ValueError, match="system"):
+    with pytest.raises(ValueError, match="^key: unknown example system"):
         M.system("nope")
-    with pytest.raises(TypeError, match="system"):
+    with pytest.raises(TypeError, match="^key: must be a string"):
         M.system(3)  # type: ignore[arg-type]
 
 
@@ -49,8 +49,10 @@ def test_class_validation(n, m, exc, word) -> None:
 def test_printed_ci_index_validation() -> None:
     with pytest.raises(ValueError, match="i"):
         C.printed_ci(3, 1, -1)
-    with pytest.raises(ValueError, match="i"):
+    with pytest.raises(TypeError, match="^i: "):  # a wrong type is a TypeError (validation.integer)
         M.corrected_ci(3, 1, 1.5)  # type: ignore[arg-type]
+    with pytest.raises(ValueError, match="^i: "):
+        M.corrected_ci(3, 1, -1)
 
 
 def test_jomega_parts_against_library_ratios() -> None:

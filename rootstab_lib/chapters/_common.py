@@ -3,19 +3,8 @@
 from __future__ import annotations
 
 import math
-import numbers
 from collections.abc import Sequence
 from typing import Any
-
-
-def finite_real(name: str, v: Any) -> float:
-    """``v`` as a finite float; ``TypeError``/``ValueError`` naming ``name`` otherwise."""
-    if isinstance(v, bool) or not isinstance(v, numbers.Real):
-        raise TypeError(f"{name}: must be a real number, got {type(v).__name__}")
-    f = float(v)
-    if not math.isfinite(f):
-        raise ValueError(f"{name}: must be finite, got {v!r}")
-    return f
 
 
 def fmt(v: float) -> str:

@@ -29,7 +29,7 @@ from typing import Any
 
 import numpy as np
 
-from rootstab_lib.chapters._common import finite_real, fmt, intervals_text
+from rootstab_lib.chapters._common import fmt, intervals_text
 from rootstab_lib.checks.bendrikov1971 import (
     COUNTEREXAMPLES,
     axis_distance,
@@ -39,6 +39,7 @@ from rootstab_lib.checks.bendrikov1971 import (
 from rootstab_lib.models.bendrikov1971 import SYSTEMS, root_locus
 from rootstab_lib.papers.bendrikov1971 import PRINTED_ROWS
 from rootstab_lib.rootlocus import RootLocus
+from rootstab_lib.validation import real_scalar
 from rootstab_lib.viz.frame import Frame, line, locus_traces, markers, root_locus_frame
 
 __all__ = ["CASES31", "cases31_frame", "family31_frame", "RHO_SLIDER", "rho_slider_frame",
@@ -159,7 +160,7 @@ def family31_frame(z: float) -> Frame:
     >>> family31_frame(-3.0).data["omega_k"] is None
     True
     """
-    z = finite_real("z", z)
+    z = real_scalar(z, "z")
     if z > 0:
         raise ValueError(f"z: the zero must lie in the left half-plane or at 0 (z ≤ 0), got {z}")
     zq = Fraction(z).limit_denominator(10 ** 6)
@@ -243,7 +244,7 @@ def rho_slider_frame(system: str, rho: float) -> Frame:
     """
     if system not in _SLIDER_SYSTEMS:
         raise ValueError(f"system: must be one of {_SLIDER_SYSTEMS}, got {system!r}")
-    rho = finite_real("rho", rho)
+    rho = real_scalar(rho, "rho")
     rho_max, xr, yr = _SLIDER_VIEW[system]
     fr = root_locus_frame(root_locus(system), rho, rho_max=rho_max, xrange=xr, yrange=yr)
     fr.message = f"{SYSTEMS[system].label}, {fr.message}"

@@ -46,8 +46,9 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any
 
-import numpy as np
 import sympy as sp
+
+from rootstab_lib.validation import integer
 
 __all__ = [
     "ExampleSystem",
@@ -208,7 +209,7 @@ def system(key: str) -> ExampleSystem:
     'p*(p-1)*(p+10)**2'
     """
     if not isinstance(key, str):
-        raise TypeError(f"system: expected a string key, got {type(key).__name__}")
+        raise TypeError(f"key: must be a string naming an example system, got {type(key).__name__}")
     if key not in SYSTEMS:
         raise ValueError(f"key: unknown example system {key!r}; one of {sorted(SYSTEMS)}")
     return SYSTEMS[key]
@@ -248,14 +249,7 @@ def root_locus(key: str):  # noqa: ANN201 - returns rootstab_lib.rootlocus.RootL
 # Symbols and the printed formulas
 # ------------------------------------------------------------------------------------------
 def _check_class(n: Any, m: Any) -> tuple[int, int]:
-    for name, v in (("n", n), ("m", m)):
-        if isinstance(v, bool) or not isinstance(v, (int, np.integer)):
-            raise TypeError(f"{name}: must be an integer, got {type(v).__name__}")
-    n, m = int(n), int(m)
-    if m < 0:
-        raise ValueError(f"m: must be >= 0, got {m}")
-    if n < 1:
-        raise ValueError(f"n: must be >= 1, got {n}")
+    n, m = integer(n, "n", minimum=1), integer(m, "m", minimum=0)
     if m > n:
         raise ValueError(f"m: deg Ψ = {m} exceeds deg Φ = n = {n}")
     return n, m
@@ -337,8 +331,7 @@ def corrected_ci(n: int, m: int, i: int) -> sp.Expr:
     a0*b1 - a1*b0
     """
     a, b = coefficient_symbols(n, m)
-    if isinstance(i, bool) or not isinstance(i, int) or i < 0:
-        raise ValueError(f"i: must be a nonnegative integer, got {i!r}")
+    i = integer(i, "i", minimum=0)
     s = sum((-1) ** j * _coef(a, n - j) * _coef(b, (m + j) - (2 * i + 1))
             for j in range(2 * i + 2))
     return sp.expand((-1) ** i * s)
