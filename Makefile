@@ -43,7 +43,7 @@ $(VENDOR)/.installed: package.json package-lock.json
 	cp -r node_modules/mathjax/es5/. $(VENDOR)/mathjax/
 	cp -r node_modules/@jupyter-widgets/html-manager/dist/. $(VENDOR)/html-manager/
 	cp node_modules/requirejs/require.js $(VENDOR)/require.js
-	cp node_modules/plotly.js-dist-min/plotly.min.js $(VENDOR)/plotly.min.js
+	cp node_modules/plotly.js-basic-dist-min/plotly-basic.min.js $(VENDOR)/plotly.min.js
 	touch $@
 
 vendor: $(VENDOR)/.installed

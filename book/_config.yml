@@ -71,4 +71,10 @@ sphinx:
       show_toc_level: 2
       navigation_with_keys: false
       search_bar_text: "Search the book…"
+      # this dict replaces the one jupyter-book makes from `html:` above, so the footer is here
+      extra_footer: "Built offline: every script of these pages is served by the book itself."
     html_show_sourcelink: false
+    # pydata-sphinx-theme's layout reads `default_mode` from the page context; unset, the page
+    # starts in mode "" and the theme logs "Got invalid theme mode: . Resetting to auto."
+    html_context:
+      default_mode: auto

@@ -1,12 +1,30 @@
 """Sphinx extension of the rootstab book: every page works with no network.
 
+Light pages. A live ipywidget cannot respond in a static page (no kernel), so the book shows
+no frozen widget: the output of a live-widget cell (``application/vnd.jupyter.widget-view+json``)
+is replaced, in the HTML only, by a one-line note (:data:`LIVE_NOTE`) — the notebook is not
+touched, so nbval still runs the live cell — and the notebook's widget state is not written
+into the page, so the widget manager (require.js + the ipywidgets html-manager, 3.6 MB) is
+loaded on no page that shows no widget.
+
+The book's own static files (``book/_ext/static``, added to ``html_static_path``):
+``rootstab.css`` (every page: figures, tables, code and display math scroll inside their own
+box on narrow screens, never the page; the figure captions) and ``rootstab.js`` (every page):
+it stands in for ``window.Plotly`` until the page needs it, loads the vendored plotly.js
+(``_static/plotly.min.js``, npm ``plotly.js-basic-dist-min``: every trace of the book is a
+``scatter``) only when a figure comes near the viewport, and fits each figure to its column:
+the title (the verdict) moves to a caption under the figure that wraps and follows the slider,
+the legend goes above the plot area (never over the slider or the plot), slider tick labels
+are hidden when they would overlap; and output images keep a readable minimum width (their
+box scrolls instead). On the search page it takes result snippets from the page's text, not
+from its table of contents.
+
 On each HTML page (``html-page-context``, run after myst-nb and sphinx-thebe have added their
 scripts):
 
-* adds the vendored plotly.js (``_static/plotly.min.js``, npm ``plotly.js-dist-min``) to exactly
-  the pages holding a figure written by :func:`rootstab_lib.viz.show`, once, and *before*
-  require.js — loaded after it, plotly's UMD wrapper registers an AMD module instead of
-  ``window.Plotly``;
+* on a page that still shows an ipywidget (a widget manager script is present), adds the
+  vendored plotly.js eagerly, *before* require.js — loaded after it, plotly's UMD wrapper
+  registers an AMD module instead of ``window.Plotly``;
 * on pages with ipywidgets, configures require.js (a global ``require`` object read by
   require.js when it loads) so the vendored html-manager's module path points into
   ``_static/html-manager/``: webpack derives its public path (fonts) from that module URL, which
@@ -31,11 +49,17 @@ from __future__ import annotations
 
 import copy
 import json
+from pathlib import Path
 from typing import Any
 
 from sphinx.application import Sphinx
 
 MARKER = 'class="rootstab-plotly"'
+STATIC = Path(__file__).resolve().parent / "static"
+WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
+
+#: Shown in the static page in place of a live widget's output.
+LIVE_NOTE = "Runs with a kernel; the figure below responds here."
 
 MATHJAX2_SHIM = """(function () {
   var store;
@@ -71,9 +95,9 @@ def _page_scripts(app: Sphinx, pagename: str, templatename: str, context: dict[s
     if scripts is None:
         return
     scripts[:] = [js for js in scripts if not _is_thebe(js)]
-    if MARKER in context.get("body", ""):
-        app.add_js_file("plotly.min.js", priority=100)
     if any(str(js.filename or "").endswith("embed-amd.js") for js in scripts):
+        if MARKER in context.get("body", ""):
+            app.add_js_file("plotly.min.js", priority=100)
         base = context["pathto"]("_static/html-manager", 1)
         config = {"paths": {"@jupyter-widgets/html-manager/dist": base}}
         app.add_js_file(None, body=f"var require = {json.dumps(config)};", priority=499)
@@ -93,7 +117,42 @@ def _merge_streams_on_copies() -> None:
     render.coalesce_streams = coalesce_copies
 
 
+def _no_frozen_widgets() -> None:
+    """Render a widget view as :data:`LIVE_NOTE`; write no widget state into the page."""
+    from docutils import nodes
+    from myst_nb.core.render import NbElementRenderer
+
+    if getattr(NbElementRenderer.render_widget_view, "_rootstab_note", False):
+        return
+
+    def render_widget_view(self: Any, data: Any) -> list[Any]:
+        note = nodes.paragraph(text=LIVE_NOTE)
+        note["classes"] += ["rootstab-live-note"]
+        return [note]
+
+    finalise = NbElementRenderer.render_nb_finalise
+
+    def render_nb_finalise(self: Any, metadata: dict[str, Any]) -> None:
+        metadata = {k: v for k, v in metadata.items() if k != "widgets"}
+        finalise(self, metadata)
+
+    render_widget_view._rootstab_note = True  # type: ignore[attr-defined]
+    NbElementRenderer.render_widget_view = render_widget_view  # type: ignore[method-assign]
+    NbElementRenderer.render_widget_view_inline = render_widget_view  # type: ignore[method-assign]
+    NbElementRenderer.render_nb_finalise = render_nb_finalise  # type: ignore[method-assign]
+
+
+def _static_path(app: Sphinx, config: Any) -> None:
+    config.html_static_path.append(str(STATIC))
+    if not config.html_favicon:  # else the browser asks for /favicon.ico: a 404 on every page
+        config.html_favicon = str(STATIC / "favicon.svg")
+
+
 def setup(app: Sphinx) -> dict[str, Any]:
     _merge_streams_on_copies()
+    _no_frozen_widgets()
+    app.connect("config-inited", _static_path)
+    app.add_css_file("rootstab.css")
+    app.add_js_file("rootstab.js", priority=200)
     app.connect("html-page-context", _page_scripts, priority=900)
     return {"parallel_read_safe": True, "parallel_write_safe": True, "version": "0.1"}
