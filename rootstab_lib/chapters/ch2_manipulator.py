@@ -111,7 +111,8 @@ def stability_map_frame(gamma3: float, j2_over_j1: float = 0.5,
                                  "solid"}))
     msg = (f"γ3 = {gamma3:.3g}: stable for all K>0 below γ2 = l5γ1 (l5τ = {sl['l5']:.3g}); "
            f"never above l8τ = {sl['l8']:.3g}")
-    return Frame(traces, msg, layout={"xaxis": {"title": "γ1 (units with τ = β = J1 = 1)",
+    return Frame(traces, msg, title="Stability map (γ₁, γ₂)",
+                 layout={"xaxis": {"title": "γ1 (units with τ = β = J1 = 1)",
                                                "range": [0, 1]},
                                      "yaxis": {"title": "γ2", "range": [0, rmax]}},
                  data={"kinds": kinds, "starts": starts, "slopes": sl})
@@ -196,7 +197,7 @@ def fig3_frame(gamma3: float, j2_over_j1: float = 0.5, sigma_tau_over_j1: float 
             "yaxis": {"title": "K / K8", "range": [-3, 3]}} if normalised else
            {"xaxis": {"title": "γ2", "range": [0, g2max]},
             "yaxis": {"title": "K", "range": [-top, top]}})
-    return Frame(traces, msg, layout=lay,
+    return Frame(traces, msg, layout=lay, title="Fig. 3: K± versus γ₂",
                  data={"gamma2": g2, "K_plus": Kp, "K_minus": Km, "slopes": sl, "K8": K8})
 
 
@@ -268,6 +269,7 @@ def root_locus_frame(params: ManipulatorParams, kappa1: float, kappa2: float, ka
                                   marker={"size": 10}))
     txt = " ∪ ".join(f"({iv_.lower_float:.4g}, {iv_.upper_float:.4g})" for iv_ in iv) or "∅"
     msg = f"γ1={float(g1):.3g}, γ2={float(g2):.3g}, γ3={float(g3):.3g}: stable for K ∈ {txt}"
-    return Frame(traces, msg, layout={"xaxis": {"title": "Re λ"}, "yaxis": {"title": "Im λ"}},
+    return Frame(traces, msg, title="Root locus in the stiffness K",
+                 layout={"xaxis": {"title": "Re λ"}, "yaxis": {"title": "Im λ"}},
                  data={"intervals": [(iv_.lower_float, iv_.upper_float) for iv_ in iv],
                        "gammas": (float(g1), float(g2), float(g3))})

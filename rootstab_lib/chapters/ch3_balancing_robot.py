@@ -123,7 +123,7 @@ def gains_frame(scale: float = 1.0, spacing: float = 0.01, k4_zero: bool = False
            + (f", χ = {x:.3f}" if x is not None else "")
            + f"; peak |V| = {Vpeak:.3g} V; α0 = {np.degrees(alpha0):.2g}°: "
            + ("recovers" if ok else "FALLS / fails"))
-    return Frame(traces=traces, message=msg,
+    return Frame(traces=traces, message=msg, title="Poles, gains and the motion",
                  data={"poles": poles, "gains": k, "eig": ev, "V_peak": Vpeak, "ok": ok,
                        "chi": x})
 
@@ -196,7 +196,8 @@ def f_gamma_frame(j: float = 300.0, gamma: float = -10.0) -> Frame:
                         "ticktext": [f"{v:g}" for v in ticks],
                         "title": {"text": "γ (asinh scale)"}},
               "yaxis": {"title": {"text": "f(γ)"}}}
-    return Frame(traces=traces, message=msg, layout=layout, data={**ex._asdict(), "f": fg})
+    return Frame(traces=traces, message=msg, layout=layout, data={**ex._asdict(), "f": fg},
+                 title="f(γ) and its extrema")
 
 
 def strip_frame(c2: float = 0.76, params: RobotParams | None = None) -> Frame:
@@ -258,7 +259,7 @@ def strip_frame(c2: float = 0.76, params: RobotParams | None = None) -> Frame:
            f"{np.degrees(p.u0 / abs(aa)):.3g}°; paper's claim: 180°)")
     layout = {"xaxis": {"title": {"text": "α, rad"}, "range": [-0.5, 0.5]},
               "yaxis": {"title": {"text": "α̇, rad/s"}, "range": [-2.0, 2.0]}}
-    return Frame(traces=traces, message=msg, layout=layout,
+    return Frame(traces=traces, message=msg, layout=layout, title="Stabilisable strip",
                  data={"w": st.w, "s_plus": st.s_plus, "max_tilt": st.max_tilt,
                        "a_alpha": aa, "a_beta": ab})
 

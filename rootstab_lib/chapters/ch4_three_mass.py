@@ -197,7 +197,8 @@ def t_widget_frame(t: float) -> Frame:
     layout = {"xaxis2": {"title": {"text": "t = b/a²"}, "range": [0, 1 / 3]},
               "yaxis2": {"title": {"text": "optimal x (S units)"}, "range": [-0.35, 0.0]}}
     return Frame(traces, msg, layout, data={"t": tv, "case": opt.case, "x": opt.x,
-                                            "y": opt.y, "z": opt.z, "X": opt.X, "q": opt.q})
+                                            "y": opt.y, "z": opt.z, "X": opt.X, "q": opt.q},
+                 title="The oval and the optimal abscissa")
 
 
 def plant_widget_frame(m1: float = 1.0, m2: float = 1.0, m3: float = 1.0, k1: float = 1.0,
@@ -258,4 +259,5 @@ def plant_widget_frame(m1: float = 1.0, m2: float = 1.0, m3: float = 1.0, k1: fl
     return Frame(traces, msg, layout, data={"t": res.t, "case": res.case,
                                             "abscissa": res.abscissa,
                                             "controller_num": res.controller_num.tolist(),
-                                            "controller_den": res.controller_den.tolist()})
+                                            "controller_den": res.controller_den.tolist()},
+                 title="Optimal controller and closed-loop poles")

@@ -48,6 +48,8 @@ class Frame:
         argument.
     data : dict
         Numbers behind the figure (for tests and for the text under the figure).
+    title : str
+        A short fixed title (what the figure shows); the message carries the verdict.
 
     Examples
     --------
@@ -59,6 +61,7 @@ class Frame:
     message: str = ""
     layout: dict[str, Any] = field(default_factory=dict)
     data: dict[str, Any] = field(default_factory=dict)
+    title: str = ""
 
 
 #: Significant digits kept in figure data: 7 is far below what a screen resolves (a plot

@@ -64,6 +64,7 @@ from rootstab_lib.viz.frame import Frame
 
 __all__ = [
     "HTML_NOTE_LIVE",
+    "NOTATION",
     "PARAMETER_ERRORS",
     "animation_html",
     "figure",
@@ -86,12 +87,26 @@ HTML_NOTE_LIVE = (
     "shown — use the kernel-free twin below it)."
 )
 
+#: Parameter names in the book's notation: the default label of a slider or control.
+NOTATION: dict[str, str] = {
+    "rho": "ρ", "gamma": "γ", "gamma1": "γ₁", "gamma2": "γ₂", "gamma3": "γ₃",
+    "sigma_tau": "σ·τ", "sigma_tau_over_j1": "σ·τ/J₁", "j2_over_j1": "J₂/J₁",
+    "kappa1": "κ₁", "kappa2": "κ₂", "k1": "k₁", "c2": "c₂", "cls": "class [n; m]",
+}
+
+# The legend sits above the plot area (outside it, so it never covers the plot or the slider
+# below it); the book's page script moves the title (the message) into a caption that wraps.
 _BASE_LAYOUT: dict[str, Any] = {
     "template": "plotly_white",
-    "margin": {"l": 60, "r": 20, "t": 60, "b": 50},
+    "margin": {"l": 60, "r": 20, "t": 70, "b": 50},
     "height": 460,
-    "legend": {"orientation": "h", "y": -0.18},
+    "legend": {"orientation": "h", "x": 0, "xanchor": "left", "y": 1.02, "yanchor": "bottom"},
+    "title": {"y": 0.99, "yanchor": "top", "font": {"size": 13}},
 }
+
+
+def _notation(name: str) -> str:
+    return NOTATION.get(name, name)
 
 
 def safe_compute(compute: Callable[..., Frame], /, **params: Any) -> Frame:
@@ -171,6 +186,8 @@ def figure(frame: Frame, layout: Mapping[str, Any] | None = None) -> go.Figure:
     if frame.layout:
         fig.update_layout(frame.layout)
     fig.update_layout(title={"text": html.escape(frame.message) if frame.message else ""})
+    if frame.title:
+        fig.update_layout(meta={"rootstab": {"title": html.escape(frame.title)}})
     return fig
 
 
@@ -189,6 +206,7 @@ def static_slider(
     initial: Any = None,
     layout: Mapping[str, Any] | None = None,
     label: str | None = None,
+    title: str | None = None,
 ) -> go.Figure:
     """The kernel-free twin: every frame precomputed, a plotly slider switches between them.
 
@@ -207,7 +225,10 @@ def static_slider(
     layout : mapping, optional
         Layout shared by all frames (axis ranges: fix them, so frames are comparable).
     label : str, optional
-        Slider label (default: ``param``).
+        Slider label (default: ``param`` in the book's notation, :data:`NOTATION`).
+    title : str, optional
+        A short fixed title (default: the initial frame's ``title``); the frames' messages, the
+        verdicts, are the figure's title in Jupyter and a caption under it in the book.
 
     Returns
     -------
@@ -251,7 +272,8 @@ def static_slider(
         except ValueError:
             raise ValueError(f"initial: {initial!r} is not one of values") from None
     frames = [safe_compute(compute, **fixed, **{param: v}) for v in values]
-    fig = figure(Frame([], frames[i0].message, frames[i0].layout), layout)
+    short = title if title is not None else frames[i0].title
+    fig = figure(Frame([], frames[i0].message, frames[i0].layout, title=short), layout)
     owner: list[int] = []
     for k, fr in enumerate(frames):
         for tr in fr.traces:
@@ -267,7 +289,7 @@ def static_slider(
         })
     fig.update_layout(sliders=[{
         "active": i0,
-        "currentvalue": {"prefix": f"{label or param} = "},
+        "currentvalue": {"prefix": f"{label or _notation(param)} = "},
         "pad": {"t": 40},
         "steps": steps,
     }])
@@ -325,10 +347,11 @@ def live(
         elif isinstance(spec, tuple) and len(spec) in (3, 4):
             lo, hi, step = spec[:3]
             value = spec[3] if len(spec) == 4 else (lo + hi) / 2
-            ctrl[name] = W.FloatSlider(value=value, min=lo, max=hi, step=step, description=name,
+            ctrl[name] = W.FloatSlider(value=value, min=lo, max=hi, step=step,
+                                       description=_notation(name),
                                        continuous_update=False, readout_format=".4g")
         elif isinstance(spec, list):
-            ctrl[name] = W.Dropdown(options=spec, description=name)
+            ctrl[name] = W.Dropdown(options=spec, description=_notation(name))
         else:
             raise TypeError(f"controls[{name!r}]: must be a widget, a (min, max, step) tuple or a "
                             f"list of options, got {spec!r}")

@@ -20,15 +20,18 @@ __all__ = ["COLORS", "STYLE", "use_style"]
 #: Colour cycle of the book (colour-blind safe, Okabe–Ito).
 COLORS = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442", "#000000"]
 
-#: The matplotlib ``rcParams`` entries that :func:`use_style` sets.
+#: The matplotlib ``rcParams`` entries that :func:`use_style` sets.  Sized for the book's
+#: content column (about 760 px): a default figure is shown at its natural size, and the page
+#: never scales an output image below 66 % (its box scrolls instead, book/_ext/static), so
+#: 11 pt text (15 px at 100 dpi) never falls below 10 px, even on a 390 px phone screen.
 STYLE: dict[str, object] = {
-    "figure.figsize": (7.0, 4.2),
+    "figure.figsize": (6.8, 4.0),
     "figure.dpi": 100,
     "savefig.dpi": 100,
     "savefig.bbox": "tight",
-    "font.size": 10,
-    "axes.titlesize": 11,
-    "axes.labelsize": 10,
+    "font.size": 11,
+    "axes.titlesize": 12,
+    "axes.labelsize": 11,
     "axes.grid": True,
     "grid.alpha": 0.3,
     "axes.spines.top": False,
@@ -36,7 +39,7 @@ STYLE: dict[str, object] = {
     "axes.prop_cycle": mpl.cycler(color=COLORS),
     "lines.linewidth": 1.6,
     "legend.frameon": False,
-    "legend.fontsize": 9,
+    "legend.fontsize": 10,
     "image.cmap": "viridis",
     "svg.hashsalt": "rootstab",
 }
