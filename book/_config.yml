@@ -71,8 +71,12 @@ sphinx:
       show_toc_level: 2
       navigation_with_keys: false
       search_bar_text: "Search the book…"
-      # this dict replaces the one jupyter-book makes from `html:` above, so the footer is here
+      # this dict replaces the one jupyter-book makes from `html:` above (extra_footer,
+      # home_page_in_navbar): they are repeated here, or the footer is missing
       extra_footer: "Built offline: every script of these pages is served by the book itself."
+      home_page_in_toc: true
+      # one search box (the sidebar's): no top bar holding a second one
+      navbar_persistent: []
     html_show_sourcelink: false
     # pydata-sphinx-theme's layout reads `default_mode` from the page context; unset, the page
     # starts in mode "" and the theme logs "Got invalid theme mode: . Resetting to auto."

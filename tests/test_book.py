@@ -8,7 +8,15 @@ the browser checks open every page in headless Debian Chromium (driven by Playwr
   served by the book itself);
 * math is typeset: every math node holds a MathJax container and no raw ``$``/``\\(`` is left;
 * every image loads;
-* a kernel-free widget twin changes its figure when its slider is moved.
+* a kernel-free widget twin changes its figure when its slider is moved;
+* at 1366×900 and at 390×844, on a cold cache (one browser, a fresh context per page): every
+  page stays within its weight budget (bytes transferred, :data:`WEIGHT_BUDGET`) and within
+  the budget of what its ``load`` event waits for (:data:`LOAD_BUDGET`); its load time is
+  recorded, not asserted (no wall-clock assertions); no horizontal page overflow; no clipped
+  heading or caption; no raw TeX in the text; 0 console errors; and in every twin no legend,
+  axis title or tick label overlaps the slider, and the legend overlaps no plot area;
+* the course can be taken home: the served wheel and notebooks zip exist, and (slow) a fresh
+  virtual environment installs the wheel and executes a downloaded chapter.
 """
 
 from __future__ import annotations
@@ -16,8 +24,13 @@ from __future__ import annotations
 import functools
 import http.server
 import json
+import os
 import shutil
+import subprocess
+import sys
 import threading
+import urllib.request
+import zipfile
 from pathlib import Path
 from urllib.parse import urlparse
 
@@ -35,6 +48,11 @@ CHROMIUM_ARGS = [
     "--disable-background-networking", "--disable-component-update", "--disable-sync",
 ]
 PAGE_BUDGET = 5 * 1024 * 1024  # bytes of HTML per page (issue 2, budgets)
+WEIGHT_BUDGET = 6 * 1024 * 1024  # bytes transferred per page on a cold cache (issue 15)
+#: bytes transferred before the ``load`` event (what it waits for): the deterministic side of
+#: the "load event ≤ 4 s" budget of issue 15 (plotly.js and the figures come after it)
+LOAD_BUDGET = 4 * 1024 * 1024
+VIEWPORTS = {"desktop": {"width": 1366, "height": 900}, "phone": {"width": 390, "height": 844}}
 
 
 @pytest.fixture(scope="module")
@@ -171,23 +189,124 @@ def _external(requests: list[str]) -> list[str]:
     return bad
 
 
-def test_every_page_offline_typeset_images_load(built_book: Path, server: str, browser) -> None:
+_PAGE_FIT = """() => {
+  const W = document.documentElement.clientWidth;
+  const overflow = document.documentElement.scrollWidth > W + 1
+    ? document.documentElement.scrollWidth : 0;
+  const clipped = [...document.querySelectorAll('.bd-article h1, .bd-article h2, .bd-article h3, .rootstab-caption, .bd-footer-content')]
+    .filter(e => e.offsetParent !== null && e.scrollWidth > e.clientWidth + 1)
+    .map(e => e.tagName + ': ' + e.textContent.trim().slice(0, 60));
+  const walker = document.createTreeWalker(document.querySelector('article') || document.body,
+                                           NodeFilter.SHOW_TEXT);
+  const tex = [];
+  for (let t = walker.nextNode(); t; t = walker.nextNode()) {
+    if (t.parentElement.closest('pre, code, script, style, mjx-container, .highlight')) continue;
+    if (/\\$\\$|\\frac|\\begin\\{/.test(t.textContent)) tex.push(t.textContent.trim().slice(0, 80));
+  }
+  return {overflow, clipped, tex, footer: !!document.querySelector('.bd-footer-content .extra_footer'),
+          search: [...document.querySelectorAll('.search-button-field, form.bd-search')]
+                    .filter(e => e.offsetParent !== null && e.getBoundingClientRect().width > 0).length,
+          twins: document.querySelectorAll('.rootstab-plotly').length};
+}"""
+
+_TWIN_FIT = """(i) => {
+  const gd = document.querySelectorAll('.rootstab-plotly')[i];
+  const box = e => { const r = e.getBoundingClientRect();
+                     return {x: r.left, y: r.top, r: r.right, b: r.bottom, w: r.width, h: r.height}; };
+  const hit = (a, b) => a.w > 0 && a.h > 0 && b.w > 0 && b.h > 0 &&
+    a.x < b.r - 1 && b.x < a.r - 1 && a.y < b.b - 1 && b.y < a.b - 1;
+  const name = e => (e.getAttribute('class') || e.tagName) + ' "' + (e.textContent || '').slice(0, 30) + '"';
+  const legend = gd.querySelector('g.legend rect.bg');
+  const slider = gd.querySelector('g.slider-container');
+  const plots = [...gd.querySelectorAll('.draglayer .nsewdrag')];
+  const labels = [...gd.querySelectorAll('text.xtitle, text.x2title, text.ytitle, text.y2title, g.xtick text, g.x2tick text')];
+  const bad = [];
+  if (slider) for (const e of [legend, ...labels]) if (e && hit(box(e), box(slider))) bad.push('slider × ' + name(e));
+  if (legend) for (const e of [...plots, ...labels]) if (hit(box(legend), box(e))) bad.push('legend × ' + name(e));
+  const svg = gd.querySelector('svg.main-svg');
+  if (svg && box(svg).r > box(gd).r + 1) bad.push('figure wider than its box');
+  const t = gd.querySelector('.gtitle');
+  if (t && t.textContent && box(t).r > box(svg).r + 1) bad.push('clipped title ' + name(t));
+  return bad;
+}"""
+
+
+def _cold_open(browser, url: str, viewport: dict[str, int]):
+    """Open ``url`` in a fresh context (a cold cache); count bytes as they arrive."""
+    ctx = browser.new_context(viewport=viewport)
+    page = ctx.new_page()
+    cdp = ctx.new_cdp_session(page)
+    cdp.send("Network.enable")
+    cdp.send("Network.setCacheDisabled", {"cacheDisabled": True})
+    net = {"bytes": 0, "before_load": 0, "loaded": False}
+
+    def finished(e: dict) -> None:
+        net["bytes"] += e["encodedDataLength"]
+        if not net["loaded"]:
+            net["before_load"] += e["encodedDataLength"]
+
+    cdp.on("Network.loadingFinished", finished)
+    requests: list[str] = []
+    errors: list[str] = []
+    page.on("request", lambda r: requests.append(r.url))
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+    page.on("load", lambda: net.__setitem__("loaded", True))
+    page.set_default_timeout(90_000)
+    page.goto(url, wait_until="load")
+    try:
+        page.wait_for_load_state("networkidle", timeout=30_000)
+    except PlaywrightTimeoutError:
+        page.wait_for_timeout(2_000)
+    return ctx, page, net, requests, errors
+
+
+def test_every_page_fits_is_light_offline_and_clean(built_book: Path, server: str, browser,
+                                                    record_property) -> None:
+    """Every page at a desktop and at a phone width (issue 15); typeset and offline (issue 2)."""
     pages = _pages(built_book)
     assert len(pages) >= 4
-    problems = {}
-    for p in pages:
-        rel = p.relative_to(built_book).as_posix()
-        page, requests, errors = _open(browser, f"{server}/{rel}")
-        page.evaluate(_MATH_READY)
-        math = page.evaluate(_MATH_STATE)
-        broken = page.evaluate(_IMAGES)
-        ext = _external(requests)
-        if ext or math["untypeset"] or math["raw"] or broken or errors:
-            problems[rel] = {"external": ext[:5], "untypeset": math["untypeset"][:5],
-                             "raw_math": math["raw"][:5], "broken_images": broken[:5],
-                             "js_errors": errors[:5]}
-        page.close()
-    assert not problems, json.dumps(problems, indent=1)
+    problems: dict[str, dict[str, object]] = {}
+    figures: dict[str, dict[str, object]] = {}
+    for label, viewport in VIEWPORTS.items():
+        for p in pages:
+            rel = p.relative_to(built_book).as_posix()
+            ctx, page, net, requests, errors = _cold_open(browser, f"{server}/{rel}", viewport)
+            page.evaluate(_MATH_READY)
+            math = page.evaluate(_MATH_STATE)
+            broken = page.evaluate(_IMAGES)
+            fit = page.evaluate(_PAGE_FIT)
+            twins = []
+            for i in range(fit["twins"]):
+                page.locator(".rootstab-plotly").nth(i).scroll_into_view_if_needed()
+                page.wait_for_function(
+                    "(i) => { const g = document.querySelectorAll('.rootstab-plotly')[i];"
+                    " return g && g._fullLayout; }", arg=i, timeout=30_000)
+                twins += [f"twin {i}: {b}" for b in page.evaluate(_TWIN_FIT, i)]
+            load_s = page.evaluate("() => performance.getEntriesByType('navigation')[0]"
+                                   ".loadEventEnd / 1000")
+            nodes = page.evaluate("() => document.getElementsByTagName('*').length")
+            figures[f"{label} {rel}"] = {"MB": round(net["bytes"] / 2**20, 2),
+                                         "MB_before_load": round(net["before_load"] / 2**20, 2),
+                                         "load_s": round(load_s, 2), "dom_nodes": nodes}
+            ext = _external(requests)
+            found = {"external": ext[:5], "untypeset": math["untypeset"][:5],
+                     "raw_math": math["raw"][:5], "raw_tex": fit["tex"][:5],
+                     "broken_images": broken[:5], "console_errors": errors[:5],
+                     "page_overflow_px": fit["overflow"], "clipped": fit["clipped"][:5],
+                     "twin_overlaps": twins[:8],
+                     "over_weight_budget": net["bytes"] if net["bytes"] > WEIGHT_BUDGET else 0,
+                     "over_load_budget": (net["before_load"]
+                                          if net["before_load"] > LOAD_BUDGET else 0),
+                     "no_footer": not fit["footer"],
+                     "search_boxes": fit["search"] if fit["search"] > 1 else 0}
+            found = {k: v for k, v in found.items() if v}
+            if found:
+                problems[f"{label} {rel}"] = found
+            ctx.close()
+    record_property("page_figures", json.dumps(figures))
+    print(json.dumps(figures, indent=1))
+    assert not problems, json.dumps(problems, indent=1, ensure_ascii=False)
 
 
 _SLIDER_STATE = """() => {
@@ -210,9 +329,10 @@ def test_static_widget_twin_responds_to_its_slider(built_book: Path, server: str
     for p in twins:
         rel = p.relative_to(built_book).as_posix()
         page, requests, errors = _open(browser, f"{server}/{rel}")
+        # figures are drawn (and plotly.js loaded) when they come near the viewport
+        page.locator(".rootstab-plotly").first.scroll_into_view_if_needed()
         page.wait_for_function("() => { const g = document.querySelector('.rootstab-plotly');"
                                " return g && g._fullLayout; }", timeout=20000)
-        page.locator(".rootstab-plotly").first.scroll_into_view_if_needed()
         before = page.evaluate(_SLIDER_STATE)
         if before is None:
             page.close()
@@ -231,6 +351,68 @@ def test_static_widget_twin_responds_to_its_slider(built_book: Path, server: str
         assert not _external(requests), rel
         assert not errors, (rel, errors)
         page.close()
+
+
+def _served_downloads(built_book: Path) -> tuple[Path, Path]:
+    d = built_book / "_static" / "download"
+    wheels = sorted(d.glob("rootstab_lib-*-py3-none-any.whl"))
+    assert len(wheels) == 1, wheels
+    return wheels[0], d / "rootstab-notebooks.zip"
+
+
+def test_book_serves_the_library_wheel_and_the_notebooks(built_book: Path) -> None:
+    wheel, nbzip = _served_downloads(built_book)
+    with zipfile.ZipFile(wheel) as z:
+        names = z.namelist()
+    assert "rootstab_lib/__init__.py" in names and "rootstab_lib/viz/frontends.py" in names
+    assert not [n for n in names if "__pycache__" in n or n.startswith("tests/")]
+    with zipfile.ZipFile(nbzip) as z:
+        names = z.namelist()
+    for nb in (ROOT / "notebooks").glob("*.ipynb"):
+        assert f"rootstab-notebooks/{nb.name}" in names
+    assert "rootstab-notebooks/README.txt" in names
+    intro = (built_book / "intro.html").read_text()
+    # the landing page links both and says how to run a chapter (three lines)
+    assert f'href="_static/download/{wheel.name}"' in intro
+    assert 'href="_static/download/rootstab-notebooks.zip"' in intro
+    assert f"pip install &quot;{wheel.name}[book,control]&quot; jupyterlab" in intro
+
+
+@pytest.mark.slow
+def test_a_fresh_venv_installs_the_served_wheel_and_runs_a_downloaded_chapter(
+        built_book: Path, server: str, tmp_path: Path) -> None:
+    """What a reader does: download, ``pip install`` into a new venv, run a chapter.
+
+    The venv is made by ``python -m venv`` (no system site-packages); pip installs the wheel's
+    dependencies from the package index. The chapter is chapter 4 (the quickest to run),
+    downloaded from the page's own download button (``_sources``), executed by a kernel of the
+    new venv, out of the checkout (``PYTHONPATH`` unset), so ``rootstab_lib`` is the wheel's.
+    """
+    wheel, _ = _served_downloads(built_book)
+    local = tmp_path / "wheel" / wheel.name
+    local.parent.mkdir()
+    with urllib.request.urlopen(f"{server}/_static/download/{wheel.name}") as r:
+        local.write_bytes(r.read())
+    nb = tmp_path / "04_three_mass.ipynb"
+    with urllib.request.urlopen(f"{server}/_sources/notebooks/04_three_mass.ipynb") as r:
+        nb.write_bytes(r.read())
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
+    base = getattr(sys, "_base_executable", sys.executable)
+    venv = tmp_path / "venv"
+    subprocess.run([base, "-m", "venv", str(venv)], check=True, env=env, timeout=120)
+    py = venv / "bin" / "python"
+    subprocess.run([str(py), "-m", "pip", "install", "--quiet", f"{local}[book,control]",
+                    "ipykernel", "nbclient"], check=True, env=env, timeout=900)
+    where = subprocess.run([str(py), "-c", "import rootstab_lib; print(rootstab_lib.__file__)"],
+                           check=True, env=env, cwd=tmp_path, capture_output=True, text=True)
+    assert str(venv) in where.stdout
+    run = ("import nbformat, nbclient, sys; nb = nbformat.read(sys.argv[1], as_version=4); "
+           "nbclient.NotebookClient(nb, timeout=600, kernel_name='python3').execute(); "
+           "print('executed', sum(c.cell_type == 'code' for c in nb.cells))")
+    res = subprocess.run([str(py), "-c", run, str(nb)], env=env, cwd=tmp_path,
+                         capture_output=True, text=True, timeout=900)
+    assert res.returncode == 0, res.stderr[-4000:]
+    assert "executed" in res.stdout
 
 
 def test_a_failing_cell_fails_the_build(tmp_path: Path) -> None:

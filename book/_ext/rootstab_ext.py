@@ -37,6 +37,12 @@ scripts):
 * drops sphinx-thebe's scripts: the book does not use thebe (``launch_buttons.thebe: false``),
   yet they are added twice (a JS error on every page) and name a CDN.
 
+Take the course home: every HTML build also writes, into ``_static/download/``, a wheel of
+``rootstab_lib`` (built from the checkout by pip, no network) and a zip of the chapter notebooks
+(:func:`_downloads`); the substitutions ``{{ wheel_link }}``, ``{{ notebooks_link }}``,
+``{{ wheel }}`` and ``{{ pip_install }}`` name them in the pages, and ``rootstab.js`` adds the
+same three lines ("run this chapter locally") to every page's download menu.
+
 And one fix in myst-nb itself: its ``nb_merge_streams`` merges a cell's stream outputs *in
 place* (``myst_nb.core.render`` calls ``coalesce_streams`` on the notebook's own output nodes:
 the first stream gets every stream's text while the others stay), so the executed copy that
@@ -49,6 +55,12 @@ from __future__ import annotations
 
 import copy
 import json
+import shutil
+import subprocess
+import sys
+import tempfile
+import tomllib
+import zipfile
 from pathlib import Path
 from typing import Any
 
@@ -56,6 +68,17 @@ from sphinx.application import Sphinx
 
 MARKER = 'class="rootstab-plotly"'
 STATIC = Path(__file__).resolve().parent / "static"
+ROOT = Path(__file__).resolve().parents[2]
+DOWNLOAD = "_static/download"
+_VERSION = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["version"]
+WHEEL = f"rootstab_lib-{_VERSION}-py3-none-any.whl"
+NOTEBOOKS_ZIP = "rootstab-notebooks.zip"
+#: The three lines of "run a chapter locally" (also in the zip, as README.txt).
+RUN_LOCALLY = (
+    f'1. Download the library, {WHEEL}, and the notebooks, {NOTEBOOKS_ZIP} (unzip it).',
+    f'2. In a fresh virtual environment: pip install "{WHEEL}[book,control]" jupyterlab',
+    "3. jupyter lab 01_root_trajectories.ipynb (or any chapter), then Run → Run All Cells.",
+)
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 
 #: Shown in the static page in place of a live widget's output.
@@ -142,10 +165,48 @@ def _no_frozen_widgets() -> None:
     NbElementRenderer.render_nb_finalise = render_nb_finalise  # type: ignore[method-assign]
 
 
+def _link(name: str) -> str:
+    return f'<a class="reference download" href="{DOWNLOAD}/{name}" download>{name}</a>'
+
+
 def _static_path(app: Sphinx, config: Any) -> None:
     config.html_static_path.append(str(STATIC))
+    subs = dict(config.myst_substitutions or {})
+    subs.update(wheel=WHEEL, wheel_link=_link(WHEEL), notebooks_link=_link(NOTEBOOKS_ZIP),
+                pip_install=f'`pip install "{WHEEL}[book,control]" jupyterlab`')
+    config.myst_substitutions = subs
     if not config.html_favicon:  # else the browser asks for /favicon.ico: a 404 on every page
         config.html_favicon = str(STATIC / "favicon.svg")
+
+
+def _downloads(app: Sphinx, exception: BaseException | None) -> None:
+    """Write the wheel of ``rootstab_lib`` and the zip of the notebooks into the HTML output."""
+    if exception is not None or app.builder.format != "html":
+        return
+    dest = Path(app.outdir) / DOWNLOAD
+    dest.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory() as tmp:  # a clean copy: no build/ in the checkout
+        src = Path(tmp) / "src"
+        src.mkdir()
+        for f in ("pyproject.toml", "README.md"):
+            shutil.copy2(ROOT / f, src / f)
+        shutil.copytree(ROOT / "rootstab_lib", src / "rootstab_lib",
+                        ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
+        subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps",
+                        "--no-build-isolation", "--no-index", "-w", str(Path(tmp) / "w"),
+                        str(src)], check=True, capture_output=True)
+        shutil.copy2(Path(tmp) / "w" / WHEEL, dest / WHEEL)
+    with zipfile.ZipFile(dest / NOTEBOOKS_ZIP, "w", zipfile.ZIP_DEFLATED) as z:
+        for nb in sorted((ROOT / "notebooks").glob("*.ipynb")):
+            z.write(nb, f"rootstab-notebooks/{nb.name}")
+        z.writestr("rootstab-notebooks/README.txt", "\n".join(RUN_LOCALLY) + "\n")
+
+
+def _downloads_script(app: Sphinx, pagename: str, templatename: str, context: dict[str, Any],
+                      doctree: Any) -> None:
+    info = {"base": context["pathto"](DOWNLOAD, 1), "wheel": WHEEL, "zip": NOTEBOOKS_ZIP,
+            "lines": list(RUN_LOCALLY)}
+    app.add_js_file(None, body=f"window.rootstabDownloads = {json.dumps(info)};", priority=199)
 
 
 def setup(app: Sphinx) -> dict[str, Any]:
@@ -155,4 +216,6 @@ def setup(app: Sphinx) -> dict[str, Any]:
     app.add_css_file("rootstab.css")
     app.add_js_file("rootstab.js", priority=200)
     app.connect("html-page-context", _page_scripts, priority=900)
+    app.connect("html-page-context", _downloads_script)
+    app.connect("build-finished", _downloads)
     return {"parallel_read_safe": True, "parallel_write_safe": True, "version": "0.1"}

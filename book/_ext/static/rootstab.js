@@ -73,8 +73,13 @@
       orientation: "h", x: 0, xanchor: "left", y: 1.02, yanchor: "bottom"
     });
     layout.margin = Object.assign({}, layout.margin, {t: 24});
+    // the legend's rows take height from the plot: give them back
+    var entries = (data || []).filter(function (tr) {
+      return tr.visible !== false && tr.showlegend !== false && tr.name;
+    }).length;
+    var perRow = Math.max(1, Math.floor(width / 210));
+    layout.height = (layout.height || 460) + 19 * Math.ceil(entries / perRow);
     if (width < 600) {
-      layout.height = Math.max(layout.height || 460, 520);
       layout.margin.l = Math.min(layout.margin.l || 60, 50);
       layout.margin.r = Math.min(layout.margin.r || 20, 10);
     }
@@ -150,7 +155,29 @@
     S.htmlToText._rootstab = true;
   }
 
+  function runLocallyInDownloadMenu() {
+    var d = window.rootstabDownloads;
+    if (!d) { return; }
+    document.querySelectorAll(".dropdown-download-buttons .dropdown-menu").forEach(function (menu) {
+      var li = document.createElement("li");
+      li.className = "rootstab-run-locally";
+      var html = "<strong>Run a chapter locally</strong><ol>";
+      d.lines.forEach(function (line, i) {
+        var t = line.replace(/^\d+\.\s*/, "").replace(/&/g, "&amp;").replace(/</g, "&lt;");
+        if (i === 0) {
+          [d.wheel, d.zip].forEach(function (name) {
+            t = t.replace(name, '<a href="' + d.base + "/" + name + '" download>' + name + "</a>");
+          });
+        }
+        html += "<li>" + t + "</li>";
+      });
+      li.innerHTML = html + "</ol>";
+      menu.appendChild(li);
+    });
+  }
+
   document.addEventListener("DOMContentLoaded", function () {
+    runLocallyInDownloadMenu();
     readableImages();
     searchSnippetsFromText();
   });
