@@ -50,6 +50,11 @@ sphinx:
     html_static_path: [vendor]
     # Vendored browser scripts (npm, see package.json) instead of CDNs:
     mathjax_path: mathjax/tex-chtml.js
+    # typeset each formula when it comes near the viewport (MathJax's ui/lazy): halves the time
+    # to the load event and the DOM of a chapter; every formula still gets its mjx-container
+    mathjax3_config:
+      loader:
+        load: ["ui/lazy"]
     nb_ipywidgets_js:
       require.js: {}
       html-manager/embed-amd.js:

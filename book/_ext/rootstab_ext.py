@@ -37,6 +37,10 @@ scripts):
 * drops sphinx-thebe's scripts: the book does not use thebe (``launch_buttons.thebe: false``),
   yet they are added twice (a JS error on every page) and name a CDN.
 
+The theme's ``_static/scripts/fontawesome.js`` (1.4 MB, every page) only redraws the icons as
+SVG: its stylesheet already draws them from Font Awesome's webfont, so the build replaces the
+script by a one-line stub (:func:`_no_icon_script`).
+
 Take the course home: every HTML build also writes, into ``_static/download/``, a wheel of
 ``rootstab_lib`` (built from the checkout by pip, no network) and a zip of the chapter notebooks
 (:func:`_downloads`); the substitutions ``{{ wheel_link }}``, ``{{ notebooks_link }}``,
@@ -202,6 +206,17 @@ def _downloads(app: Sphinx, exception: BaseException | None) -> None:
         z.writestr("rootstab-notebooks/README.txt", "\n".join(RUN_LOCALLY) + "\n")
 
 
+def _no_icon_script(app: Sphinx, exception: BaseException | None) -> None:
+    """Replace the theme's 1.4 MB SVG icon script: its CSS draws the same icons (webfont)."""
+    if exception is not None or app.builder.format != "html":
+        return
+    script = Path(app.outdir) / "_static" / "scripts" / "fontawesome.js"
+    if script.is_file():
+        script.write_text("/* rootstab: the icons are drawn by the theme's stylesheet (Font "
+                          "Awesome webfont); the SVG icon script is not needed. */\n")
+        script.with_name("fontawesome.js.map").unlink(missing_ok=True)
+
+
 def _downloads_script(app: Sphinx, pagename: str, templatename: str, context: dict[str, Any],
                       doctree: Any) -> None:
     info = {"base": context["pathto"](DOWNLOAD, 1), "wheel": WHEEL, "zip": NOTEBOOKS_ZIP,
@@ -218,4 +233,5 @@ def setup(app: Sphinx) -> dict[str, Any]:
     app.connect("html-page-context", _page_scripts, priority=900)
     app.connect("html-page-context", _downloads_script)
     app.connect("build-finished", _downloads)
+    app.connect("build-finished", _no_icon_script)
     return {"parallel_read_safe": True, "parallel_write_safe": True, "version": "0.1"}

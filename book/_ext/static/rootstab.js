@@ -80,6 +80,15 @@
     var perRow = Math.max(1, Math.floor(width / 210));
     layout.height = (layout.height || 460) + 19 * Math.ceil(entries / perRow);
     if (width < 600) {
+      // fewer x ticks: no rotated tick labels reaching down into the slider
+      Object.keys(layout).forEach(function (k) {
+        if (/^xaxis\d*$/.test(k)) {
+          var d = layout[k].domain || [0, 1];
+          layout[k] = Object.assign({nticks: d[1] - d[0] < 0.6 ? 3 : 5}, layout[k]);
+        }
+      });
+      ["xaxis"].forEach(function (k) { if (!layout[k]) { layout[k] = {nticks: 5}; } });
+      if (slider) { slider.pad = Object.assign({}, slider.pad, {t: 56}); }
       layout.margin.l = Math.min(layout.margin.l || 60, 50);
       layout.margin.r = Math.min(layout.margin.r || 20, 10);
     }
