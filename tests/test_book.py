@@ -22,9 +22,11 @@ the browser checks open every page in headless Debian Chromium (driven by Playwr
 from __future__ import annotations
 
 import functools
+import html
 import http.server
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -375,7 +377,9 @@ def test_book_serves_the_library_wheel_and_the_notebooks(built_book: Path) -> No
     # the landing page links both and says how to run a chapter (three lines)
     assert f'href="_static/download/{wheel.name}"' in intro
     assert 'href="_static/download/rootstab-notebooks.zip"' in intro
-    assert f"pip install &quot;{wheel.name}[book,control]&quot; jupyterlab" in intro
+    text = html.unescape(re.sub(r"<[^>]+>", "", intro))
+    assert f'pip install "{wheel.name}[book,control]" jupyterlab' in text
+    assert "jupyter lab 01_root_trajectories.ipynb" in text
 
 
 @pytest.mark.slow

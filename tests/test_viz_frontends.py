@@ -172,3 +172,34 @@ def test_root_locus_frame_and_locus_traces_reject_wrong_types() -> None:
         W.locus_traces(rl, None)
     with pytest.raises(ValueError, match="rho_max"):
         W.locus_traces(rl, math.inf)
+
+
+def test_twin_labels_in_the_book_notation_short_title_and_legend_outside_the_plot() -> None:
+    from rootstab_lib.viz.frontends import NOTATION
+
+    def compute(rho: float, gamma3: float = 1.0) -> Frame:
+        return Frame([line([0, 1], [0, rho], name="y")], message=f"ρ={rho:g}: verdict",
+                     title="Short")
+
+    fig = static_slider(compute, "rho", [1.0, 2.0])
+    assert fig.layout.sliders[0].currentvalue.prefix == "ρ = "
+    assert static_slider(compute, "gamma3", [1.0], fixed={"rho": 1.0}).layout.sliders[
+        0].currentvalue.prefix == f"{NOTATION['gamma3']} = " == "γ₃ = "
+    assert static_slider(compute, "rho", [1.0], label="ρ (gain)").layout.sliders[
+        0].currentvalue.prefix == "ρ (gain) = "
+    # the verdict stays the message (title in Jupyter, a caption in the book); the short
+    # title rides in layout.meta; `title=` overrides the frame's
+    assert fig.layout.title.text == "ρ=2: verdict"
+    assert fig.layout.meta["rootstab"]["title"] == "Short"
+    assert static_slider(compute, "rho", [1.0], title="T &").layout.meta["rootstab"][
+        "title"] == "T &amp;"
+    # the legend is above the plot area (paper y > 1): it cannot cover the plot or the slider
+    assert fig.layout.legend.y > 1 and fig.layout.legend.yanchor == "bottom"
+    assert fig.layout.legend.orientation == "h"
+    # unknown names stay as they are
+    assert static_slider(_compute, "a", [1.0]).layout.sliders[0].currentvalue.prefix == "a = "
+    import ipywidgets
+
+    box = live(compute, {"gamma3": (0.0, 1.0, 0.5)}, fixed={"rho": 1.0})
+    assert isinstance(box.children[0], ipywidgets.FloatSlider)
+    assert box.children[0].description == "γ₃"

@@ -79,6 +79,21 @@
     }).length;
     var perRow = Math.max(1, Math.floor(width / 210));
     layout.height = (layout.height || 460) + 19 * Math.ceil(entries / perRow);
+    var xs = Object.keys(layout).filter(function (k) {
+      return /^xaxis\d*$/.test(k) && layout[k].domain;
+    }).sort();
+    if (width < 600 && xs.length >= 2) {
+      // side-by-side panels are stacked on a phone: each keeps the full width
+      var n = xs.length, gap = 0.16;
+      xs.forEach(function (k, i) {
+        var yk = "y" + k.slice(1);
+        layout[k] = Object.assign({}, layout[k], {domain: [0, 1]});
+        var top = 1 - i / n - (i > 0 ? gap / 2 : 0);
+        var bottom = 1 - (i + 1) / n + (i < n - 1 ? gap / 2 : 0);
+        layout[yk] = Object.assign({}, layout[yk], {domain: [bottom, top]});
+      });
+      layout.height += 300 * (n - 1);
+    }
     if (width < 600) {
       // fewer x ticks: no rotated tick labels reaching down into the slider
       Object.keys(layout).forEach(function (k) {
