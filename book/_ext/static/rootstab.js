@@ -163,7 +163,8 @@
   }
 
   function searchSnippetsFromText() {
-    var S = window.Search;
+    // searchtools.js declares `const Search`: a global binding, not a window property
+    var S = (typeof Search !== "undefined") ? Search : window.Search;
     if (!S || !S.htmlToText || S.htmlToText._rootstab) { return; }
     var orig = S.htmlToText;
     S.htmlToText = function (htmlString, anchor) {
