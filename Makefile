@@ -1,6 +1,8 @@
 # rootstab — build the book and run the tests from a clean clone.
 #   make book   create .venv, install pinned requirements + vendored browser scripts,
-#               execute the notebooks (cached) and build static HTML into book/_build/html
+#               execute the notebooks (cached) and build static HTML into book/_build/html,
+#               with a wheel of rootstab_lib and a zip of the notebooks in
+#               book/_build/html/_static/download/ (written by book/_ext/rootstab_ext.py)
 #   make test   the same environment, then every test (fresh execution, book build, browser)
 SHELL := /bin/bash
 PYTHON ?= python3
