@@ -355,6 +355,37 @@ def test_static_widget_twin_responds_to_its_slider(built_book: Path, server: str
         page.close()
 
 
+def test_search_snippets_come_from_the_matching_text(built_book: Path, server: str,
+                                                     browser) -> None:
+    """A search result's snippet is a passage of its page's text, not of its table of contents
+    (which, read as one string, never occurs in the page's text)."""
+    page, requests, errors = _open(browser, f"{server}/search.html?q=misprint")
+    page.wait_for_selector("#search-results li p.context", timeout=60_000)
+    page.wait_for_timeout(1_500)
+    results = page.evaluate("""async () => Promise.all(
+      [...document.querySelectorAll('#search-results li')].map(async e => {
+        const href = e.querySelector('a').href;
+        const snippet = (e.querySelector('p.context') || {}).textContent || '';
+        // the page's text as the search page sees it: its HTML, parsed, not yet typeset
+        const doc = new DOMParser().parseFromString(await (await fetch(href)).text(), 'text/html');
+        const a = doc.querySelector('article.bd-article');
+        if (a) a.querySelectorAll('.headerlink, script, style').forEach(x => x.remove());
+        return [href, snippet, a ? a.textContent : ''];
+      }))""")
+    page.close()
+    assert len(results) >= 3, results
+    checked = 0
+    for href, snippet, article in results:
+        words = snippet.strip().strip(".").split()[1:-1]  # the cut ends may be partial words
+        if len(words) < 5:
+            continue
+        assert "misprint" in snippet.lower(), (href, snippet)
+        assert " ".join(words) in " ".join(article.split()), (href, snippet)
+        checked += 1
+    assert checked >= 3
+    assert not errors and not _external(requests)
+
+
 def _served_downloads(built_book: Path) -> tuple[Path, Path]:
     d = built_book / "_static" / "download"
     wheels = sorted(d.glob("rootstab_lib-*-py3-none-any.whl"))
