@@ -1,6 +1,8 @@
 # rootstab — build the book and run the tests from a clean clone.
 #   make book   create .venv, install pinned requirements + vendored browser scripts,
-#               execute the notebooks (cached) and build static HTML into book/_build/html
+#               execute the notebooks (cached) and build static HTML into book/_build/html,
+#               with a wheel of rootstab_lib and a zip of the notebooks in
+#               book/_build/html/_static/download/ (written by book/_ext/rootstab_ext.py)
 #   make test   the same environment, then every test (fresh execution, book build, browser)
 SHELL := /bin/bash
 PYTHON ?= python3
@@ -43,7 +45,7 @@ $(VENDOR)/.installed: package.json package-lock.json
 	cp -r node_modules/mathjax/es5/. $(VENDOR)/mathjax/
 	cp -r node_modules/@jupyter-widgets/html-manager/dist/. $(VENDOR)/html-manager/
 	cp node_modules/requirejs/require.js $(VENDOR)/require.js
-	cp node_modules/plotly.js-dist-min/plotly.min.js $(VENDOR)/plotly.min.js
+	cp node_modules/plotly.js-basic-dist-min/plotly-basic.min.js $(VENDOR)/plotly.min.js
 	touch $@
 
 vendor: $(VENDOR)/.installed

@@ -61,6 +61,11 @@ sphinx:
     html_static_path: [vendor]
     # Vendored browser scripts (npm, see package.json) instead of CDNs:
     mathjax_path: mathjax/tex-chtml.js
+    # typeset each formula when it comes near the viewport (MathJax's ui/lazy): halves the time
+    # to the load event and the DOM of a chapter; every formula still gets its mjx-container
+    mathjax3_config:
+      loader:
+        load: ["ui/lazy"]
     nb_ipywidgets_js:
       require.js: {}
       html-manager/embed-amd.js:
@@ -90,6 +95,12 @@ sphinx:
       show_toc_level: 2
       navigation_with_keys: false
       search_bar_text: "Search the book…"
+      # this dict replaces the one jupyter-book makes from `html:` above (extra_footer,
+      # home_page_in_navbar): they are repeated here, or the footer is missing
+      extra_footer: "Built offline: every script of these pages is served by the book itself."
+      home_page_in_toc: true
+      # one search box (the sidebar's): no top bar holding a second one
+      navbar_persistent: []
     html_show_sourcelink: false
     # API reference (book/api/): numpydoc renders the sections; class members are documented by
     # autodoc (one entry each), not by numpydoc's autosummary tables; values of module data
@@ -105,3 +116,7 @@ sphinx:
     autosummary_generate: false
     add_module_names: false
     python_maximum_signature_line_length: 60
+    # pydata-sphinx-theme's layout reads `default_mode` from the page context; unset, the page
+    # starts in mode "" and the theme logs "Got invalid theme mode: . Resetting to auto."
+    html_context:
+      default_mode: auto
