@@ -419,25 +419,28 @@ def test_a_fresh_venv_installs_the_served_wheel_and_runs_a_downloaded_chapter(
     """What a reader does: download, ``pip install`` into a new venv, run a chapter.
 
     The venv is made by ``python -m venv`` (no system site-packages); pip installs the wheel's
-    dependencies from the package index. The chapter is chapter 4 (the quickest to run),
-    downloaded from the page's own download button (``_sources``), executed by a kernel of the
-    new venv, out of the checkout (``PYTHONPATH`` unset), so ``rootstab_lib`` is the wheel's.
+    dependencies from the package index. The chapter is the tutorial (chapter 5, the quickest
+    to run; it needs the ``control`` extra), downloaded from the page's own download button
+    (``_sources``), executed by a kernel of the new venv, out of the checkout (``PYTHONPATH``
+    unset), so ``rootstab_lib`` is the wheel's.
     """
     wheel, _ = _served_downloads(built_book)
     local = tmp_path / "wheel" / wheel.name
     local.parent.mkdir()
     with urllib.request.urlopen(f"{server}/_static/download/{wheel.name}") as r:
         local.write_bytes(r.read())
-    nb = tmp_path / "04_three_mass.ipynb"
-    with urllib.request.urlopen(f"{server}/_sources/notebooks/04_three_mass.ipynb") as r:
+    nb = tmp_path / "05_your_own_system.ipynb"
+    with urllib.request.urlopen(f"{server}/_sources/notebooks/05_your_own_system.ipynb") as r:
         nb.write_bytes(r.read())
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
     base = getattr(sys, "_base_executable", sys.executable)
     venv = tmp_path / "venv"
     subprocess.run([base, "-m", "venv", str(venv)], check=True, env=env, timeout=120)
     py = venv / "bin" / "python"
-    subprocess.run([str(py), "-m", "pip", "install", "--quiet", f"{local}[book,control]",
-                    "ipykernel", "nbclient"], check=True, env=env, timeout=900)
+    # --no-compile: byte-compiling the dependencies costs minutes and tests nothing here
+    subprocess.run([str(py), "-m", "pip", "install", "--quiet", "--no-compile",
+                    f"{local}[book,control]", "ipykernel", "nbclient"],
+                   check=True, env=env, timeout=900)
     where = subprocess.run([str(py), "-c", "import rootstab_lib; print(rootstab_lib.__file__)"],
                            check=True, env=env, cwd=tmp_path, capture_output=True, text=True)
     assert str(venv) in where.stdout
