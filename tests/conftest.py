@@ -28,41 +28,72 @@ settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "dev"))
 # ----------------------------------------------------------------------------- the book build
 # One build per test session, shared by tests/test_book.py (HTML, browser) and
 # tests/test_notebooks.py (the executed notebooks compared with the stored ones): `make test`
-# executes each notebook once. Every test that starts kernels is in the xdist group "kernels",
-# so this session fixture is built on that one worker only.
+# executes each notebook once. Under xdist the build is shared by the workers: the first worker
+# that needs it builds it under a file lock in the session's common temporary folder; a worker
+# that comes later waits for the lock and reuses the result (or its failure).
+import fcntl  # noqa: E402
+
 import pytest  # noqa: E402
 
 
-@pytest.fixture(scope="session")
-def book_build(tmp_path_factory: pytest.TempPathFactory):
-    """The test book, built with every notebook executed afresh; returns its output folder.
-
-    ``<out>/_build/html`` holds the pages, ``<out>/_build/jupyter_execute/notebooks`` the
-    executed notebooks (written by myst-nb).
-    """
+def _build_book(out):
     from bookbuild import build
 
-    out = tmp_path_factory.mktemp("book")
     res = build(out, execute="force")
     log = res.stdout + res.stderr
-    assert res.returncode == 0, f"jupyter-book build -W failed:\n{log[-8000:]}"
-    assert "build succeeded" in log
+    problems = []
+    if res.returncode != 0 or "build succeeded" not in log:
+        problems.append(f"jupyter-book build -W failed:\n{log[-8000:]}")
     # Sphinx warnings ("file: WARNING: ..."); -W already makes them fatal. The kernel's own
     # "[IPKernelApp] WARNING | ..." notices on stderr are not Sphinx warnings.
     sphinx_warnings = [ln for ln in log.splitlines()
                        if "WARNING:" in ln and not ln.startswith("[IPKernelApp]")]
-    assert not sphinx_warnings, sphinx_warnings[:20]
+    if sphinx_warnings:
+        problems.append("Sphinx warnings:\n" + "\n".join(sphinx_warnings[:20]))
+    return "\n".join(problems)
+
+
+@pytest.fixture(scope="session")
+def book_build(tmp_path_factory: pytest.TempPathFactory, request: pytest.FixtureRequest):
+    """The test book, built with every notebook executed afresh; returns its output folder.
+
+    ``<out>/_build/html`` holds the pages, ``<out>/_build/jupyter_execute/notebooks`` the
+    executed notebooks (written by myst-nb). Built once per session, also under xdist.
+    """
+    base = tmp_path_factory.getbasetemp()
+    if hasattr(request.config, "workerinput"):  # an xdist worker: share with the others
+        base = base.parent
+    out = base / "shared-book"
+    with open(base / "shared-book.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        status = base / "shared-book.status"
+        if not status.exists():
+            out.mkdir(exist_ok=True)
+            status.write_text(_build_book(out) or "ok")
+    result = status.read_text()
+    assert result == "ok", result
     return out
 
 
 # ----------------------------------------------------------------------------- scheduling
-# `make test` runs on 2 workers with `--dist loadgroup`: the group "kernels" (the book build
-# and everything that reads it) goes to one worker as one unit. The longest ungrouped tests
-# (the perturbed-numerics nbval runs, one per notebook) are moved to the front of the
-# collection so that the other worker starts them at once, in parallel with the book build,
-# instead of leaving them as a tail; the many short tests then fill both workers.
-_FIRST = ("test_notebook_nbval_perturbed_numerics",)
+# `make test` runs on 2 workers (`-n 2 --dist loadgroup`), which take tests from the front of
+# one queue. The queue is ordered so that the two workers stay busy until the end: first the
+# test that starts the book build (one worker builds for ~2-3 min), then the perturbed-numerics
+# nbval runs (the other worker runs them meanwhile), then the short tests, and last the tests
+# that read the built book (browser checks), which both workers then share.
+_BUILD_STARTER = "test_book_lists_every_page_of_the_toc"
+_EARLY = ("test_notebook_nbval_perturbed_numerics",)
+
+
+def _rank(item: pytest.Item) -> int:
+    if item.name == _BUILD_STARTER:
+        return 0
+    if item.name.startswith(_EARLY):
+        return 1
+    if {"book_build", "built_book"} & set(getattr(item, "fixturenames", ())):
+        return 3
+    return 2
 
 
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
-    items.sort(key=lambda item: not item.name.startswith(_FIRST))
+    items.sort(key=_rank)

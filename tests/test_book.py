@@ -40,9 +40,9 @@ import pytest
 from bookbuild import ROOT, build
 from playwright.sync_api import TimeoutError as PlaywrightTimeoutError
 
-# One xdist worker runs every test that starts Jupyter kernels, one after another: kernels
-# started at the same moment by two processes can race for the same ports and hang.
-pytestmark = [pytest.mark.book, pytest.mark.xdist_group("kernels")]
+# The book is built once per session and shared by the xdist workers (conftest.py); these
+# tests are scheduled last, so that both workers share the browser checks.
+pytestmark = pytest.mark.book
 
 CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
 CHROMIUM_ARGS = [
@@ -263,14 +263,15 @@ def _cold_open(browser, url: str, viewport: dict[str, int]):
     return ctx, page, net, requests, errors
 
 
+@pytest.mark.parametrize("label", list(VIEWPORTS))
 def test_every_page_fits_is_light_offline_and_clean(built_book: Path, server: str, browser,
-                                                    record_property) -> None:
+                                                    record_property, label: str) -> None:
     """Every page at a desktop and at a phone width (issue 15); typeset and offline (issue 2)."""
     pages = _pages(built_book)
     assert len(pages) >= 4
     problems: dict[str, dict[str, object]] = {}
     figures: dict[str, dict[str, object]] = {}
-    for label, viewport in VIEWPORTS.items():
+    for viewport in [VIEWPORTS[label]]:
         for p in pages:
             rel = p.relative_to(built_book).as_posix()
             ctx, page, net, requests, errors = _cold_open(browser, f"{server}/{rel}", viewport)

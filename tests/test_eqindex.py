@@ -48,9 +48,13 @@ def test_real_tree_known_rows_of_the_other_papers(index: eqi.Index) -> None:
     row = _row(index, "koryukin2014", "6")  # the links (6), cited by abscissa
     assert "ch4-eq-6" in {d.label for d in row["displays"]}
     assert any(o.startswith("rootstab_lib.abscissa") for o in row["objects"])
-    # a printed-vs-corrected variant keeps its paper number and says which it is
-    variants = {d.variant for d in _row(index, "bendrikov1971", "9")["displays"]}
-    assert "printed" in variants
+    # (9) as printed is displayed under the paper's number; the library's printed and corrected
+    # c_i (the misprint is proved by the checks registry) are both listed against it
+    # (printed-vs-corrected label variants are tested on the synthetic tree below)
+    row = _row(index, "bendrikov1971", "9")
+    assert "ch1-eq-9" in {d.label for d in row["displays"]}
+    assert {"rootstab_lib.checks.bendrikov1971.printed_ci",
+            "rootstab_lib.models.bendrikov1971.corrected_ci"} <= set(row["objects"])
 
 
 def test_real_tree_every_listed_name_exists_and_every_display_label_is_in_a_notebook(

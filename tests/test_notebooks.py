@@ -32,9 +32,9 @@ NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 SANITIZE = ROOT / "tests" / "nbval_sanitize.cfg"
 IDS = [p.stem for p in NOTEBOOKS]
 
-# Only the comparison with the book build's executed copies runs on the book build's xdist
-# worker (group "kernels", with tests/test_book.py). The perturbed pass needs no book: its four
-# nbval runs are scheduled first on the other worker (conftest.py), in parallel with the build.
+# The comparison reads the session's book build (conftest.py, shared by the xdist workers). The
+# perturbed pass needs no book: its nbval runs are scheduled early (conftest.py), so that one
+# worker runs them while the other builds the book.
 
 
 def _nbval(path: Path, env: dict[str, str] | None = None) -> subprocess.CompletedProcess[str]:
@@ -46,7 +46,6 @@ def _nbval(path: Path, env: dict[str, str] | None = None) -> subprocess.Complete
     )
 
 
-@pytest.mark.xdist_group("kernels")
 @pytest.mark.parametrize("notebook", NOTEBOOKS, ids=IDS)
 def test_notebook_outputs_match_stored(notebook: Path, book_build: Path) -> None:
     executed = book_build / "_build" / "jupyter_execute" / "notebooks" / notebook.name
