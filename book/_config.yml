@@ -58,6 +58,8 @@ sphinx:
     - numpydoc
   config:
     html_theme: sphinx_book_theme
+    # book/_templates/layout.html: the theme's head without the search index on every page
+    templates_path: [_templates]
     html_static_path: [vendor]
     # Vendored browser scripts (npm, see package.json) instead of CDNs:
     mathjax_path: mathjax/tex-chtml.js
