@@ -38,7 +38,6 @@ from urllib.parse import urlparse
 
 import pytest
 from bookbuild import ROOT, build
-from playwright.sync_api import TimeoutError as PlaywrightTimeoutError
 
 # The book is built once per session and shared by the xdist workers (conftest.py); these
 # tests are scheduled last, so that both workers share the browser checks.
@@ -163,6 +162,30 @@ _IMAGES = """async () => {
 }"""
 
 
+def _quiet(page, inflight: dict[str, int], quiet_ms: int = 150, timeout_ms: int = 30_000) -> None:
+    """Wait until no request of the page has been in flight for ``quiet_ms`` (Playwright's
+    "networkidle" waits a fixed 500 ms, which over ~60 page loads is half a minute of idling);
+    after ``timeout_ms`` go on anyway (a page that never goes quiet is busy with its own files:
+    a request to the outside fails at once on a closed network)."""
+    waited = still = 0
+    while still < quiet_ms and waited < timeout_ms:
+        page.wait_for_timeout(50)
+        waited += 50
+        still = still + 50 if inflight["n"] <= 0 else 0
+
+
+def _track(page) -> dict[str, int]:
+    inflight = {"n": 0}
+
+    def done(_r: object) -> None:
+        inflight["n"] -= 1
+
+    page.on("request", lambda _r: inflight.__setitem__("n", inflight["n"] + 1))
+    page.on("requestfinished", done)
+    page.on("requestfailed", done)
+    return inflight
+
+
 def _open(browser, url: str):
     page = browser.new_page()
     requests: list[str] = []
@@ -170,13 +193,9 @@ def _open(browser, url: str):
     page.on("request", lambda r: requests.append(r.url))
     page.on("pageerror", lambda e: errors.append(str(e)))
     page.set_default_timeout(90_000)  # CI machines are slow while the other worker runs tests
+    inflight = _track(page)
     page.goto(url, wait_until="load")
-    try:
-        # best effort: a request to the outside fails at once on a closed network, so a page
-        # that never goes idle is busy with its own files (MathJax fonts, widget views)
-        page.wait_for_load_state("networkidle", timeout=30_000)
-    except PlaywrightTimeoutError:
-        page.wait_for_timeout(2_000)
+    _quiet(page, inflight)
     return page, requests, errors
 
 
@@ -255,11 +274,9 @@ def _cold_open(browser, url: str, viewport: dict[str, int]):
     page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
     page.on("load", lambda: net.__setitem__("loaded", True))
     page.set_default_timeout(90_000)
+    inflight = _track(page)
     page.goto(url, wait_until="load")
-    try:
-        page.wait_for_load_state("networkidle", timeout=30_000)
-    except PlaywrightTimeoutError:
-        page.wait_for_timeout(2_000)
+    _quiet(page, inflight)
     return ctx, page, net, requests, errors
 
 
