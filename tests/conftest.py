@@ -83,6 +83,7 @@ def book_build(tmp_path_factory: pytest.TempPathFactory, request: pytest.Fixture
 # that read the built book (browser checks), which both workers then share.
 _BUILD_STARTER = "test_book_lists_every_page_of_the_toc"
 _EARLY = ("test_notebook_nbval_perturbed_numerics",)
+_LONGEST_OF_THE_BOOK = ("test_a_fresh_venv", "test_static_widget_twin")  # then the many short
 
 
 def _rank(item: pytest.Item) -> int:
@@ -91,7 +92,7 @@ def _rank(item: pytest.Item) -> int:
     if item.name.startswith(_EARLY):
         return 1
     if {"book_build", "built_book"} & set(getattr(item, "fixturenames", ())):
-        return 3
+        return 3 if item.name.startswith(_LONGEST_OF_THE_BOOK) else 4
     return 2
 
 

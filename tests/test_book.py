@@ -280,53 +280,76 @@ def _cold_open(browser, url: str, viewport: dict[str, int]):
     return ctx, page, net, requests, errors
 
 
+def _toc_files(entries: list[dict]) -> list[str]:
+    out = []
+    for e in entries:
+        out.append(e["file"])
+        out += _toc_files(e.get("sections", []))
+    return out
+
+
+def _book_pages() -> list[str]:
+    """Every page the browser checks open, known before the build (from book/_toc.yml, plus
+    Sphinx's module index): one test per page and viewport, so that the two xdist workers share
+    them evenly. ``test_browser_checks_cover_every_built_page`` proves the list complete."""
+    import yaml
+
+    toc = yaml.safe_load((ROOT / "book" / "_toc.yml").read_text())
+    files = [toc["root"]] + _toc_files([c for part in toc["parts"] for c in part["chapters"]])
+    return [f"{f}.html" for f in files] + ["py-modindex.html"]
+
+
+BOOK_PAGES = _book_pages()
+
+
+def test_browser_checks_cover_every_built_page(built_book: Path) -> None:
+    built = {p.relative_to(built_book).as_posix() for p in _pages(built_book)}
+    assert built == set(BOOK_PAGES), (sorted(built - set(BOOK_PAGES)),
+                                      sorted(set(BOOK_PAGES) - built))
+
+
+@pytest.mark.parametrize("rel", BOOK_PAGES)
 @pytest.mark.parametrize("label", list(VIEWPORTS))
 def test_every_page_fits_is_light_offline_and_clean(built_book: Path, server: str, browser,
-                                                    record_property, label: str) -> None:
+                                                    record_property, label: str,
+                                                    rel: str) -> None:
     """Every page at a desktop and at a phone width (issue 15); typeset and offline (issue 2)."""
-    pages = _pages(built_book)
-    assert len(pages) >= 4
-    problems: dict[str, dict[str, object]] = {}
-    figures: dict[str, dict[str, object]] = {}
-    for viewport in [VIEWPORTS[label]]:
-        for p in pages:
-            rel = p.relative_to(built_book).as_posix()
-            ctx, page, net, requests, errors = _cold_open(browser, f"{server}/{rel}", viewport)
-            page.evaluate(_MATH_READY)
-            math = page.evaluate(_MATH_STATE)
-            broken = page.evaluate(_IMAGES)
-            fit = page.evaluate(_PAGE_FIT)
-            twins = []
-            for i in range(fit["twins"]):
-                page.locator(".rootstab-plotly").nth(i).scroll_into_view_if_needed()
-                page.wait_for_function(
-                    "(i) => { const g = document.querySelectorAll('.rootstab-plotly')[i];"
-                    " return g && g._fullLayout; }", arg=i, timeout=30_000)
-                twins += [f"twin {i}: {b}" for b in page.evaluate(_TWIN_FIT, i)]
-            load_s = page.evaluate("() => performance.getEntriesByType('navigation')[0]"
-                                   ".loadEventEnd / 1000")
-            nodes = page.evaluate("() => document.getElementsByTagName('*').length")
-            figures[f"{label} {rel}"] = {"MB": round(net["bytes"] / 2**20, 2),
-                                         "MB_before_load": round(net["before_load"] / 2**20, 2),
-                                         "load_s": round(load_s, 2), "dom_nodes": nodes}
-            ext = _external(requests)
-            found = {"external": ext[:5], "untypeset": math["untypeset"][:5],
-                     "raw_math": math["raw"][:5], "raw_tex": fit["tex"][:5],
-                     "broken_images": broken[:5], "console_errors": errors[:5],
-                     "page_overflow_px": fit["overflow"], "clipped": fit["clipped"][:5],
-                     "twin_overlaps": twins[:8],
-                     "over_weight_budget": net["bytes"] if net["bytes"] > WEIGHT_BUDGET else 0,
-                     "over_load_budget": (net["before_load"]
-                                          if net["before_load"] > LOAD_BUDGET else 0),
-                     "no_footer": not fit["footer"],
-                     "search_boxes": fit["search"] if fit["search"] > 1 else 0}
-            found = {k: v for k, v in found.items() if v}
-            if found:
-                problems[f"{label} {rel}"] = found
-            ctx.close()
+    ctx, page, net, requests, errors = _cold_open(browser, f"{server}/{rel}", VIEWPORTS[label])
+    try:
+        page.evaluate(_MATH_READY)
+        math = page.evaluate(_MATH_STATE)
+        broken = page.evaluate(_IMAGES)
+        fit = page.evaluate(_PAGE_FIT)
+        twins = []
+        for i in range(fit["twins"]):
+            page.locator(".rootstab-plotly").nth(i).scroll_into_view_if_needed()
+            page.wait_for_function(
+                "(i) => { const g = document.querySelectorAll('.rootstab-plotly')[i];"
+                " return g && g._fullLayout; }", arg=i, timeout=30_000)
+            twins += [f"twin {i}: {b}" for b in page.evaluate(_TWIN_FIT, i)]
+        load_s = page.evaluate("() => performance.getEntriesByType('navigation')[0]"
+                               ".loadEventEnd / 1000")
+        nodes = page.evaluate("() => document.getElementsByTagName('*').length")
+    finally:
+        ctx.close()
+    figures = {"MB": round(net["bytes"] / 2**20, 2),
+               "MB_before_load": round(net["before_load"] / 2**20, 2),
+               "load_s": round(load_s, 2), "dom_nodes": nodes}
     record_property("page_figures", json.dumps(figures))
-    print(json.dumps(figures, indent=1))
-    assert not problems, json.dumps(problems, indent=1, ensure_ascii=False)
+    print(label, rel, json.dumps(figures))
+    ext = _external(requests)
+    found = {"external": ext[:5], "untypeset": math["untypeset"][:5],
+             "raw_math": math["raw"][:5], "raw_tex": fit["tex"][:5],
+             "broken_images": broken[:5], "console_errors": errors[:5],
+             "page_overflow_px": fit["overflow"], "clipped": fit["clipped"][:5],
+             "twin_overlaps": twins[:8],
+             "over_weight_budget": net["bytes"] if net["bytes"] > WEIGHT_BUDGET else 0,
+             "over_load_budget": (net["before_load"]
+                                  if net["before_load"] > LOAD_BUDGET else 0),
+             "no_footer": not fit["footer"],
+             "search_boxes": fit["search"] if fit["search"] > 1 else 0}
+    found = {k: v for k, v in found.items() if v}
+    assert not found, json.dumps(found, indent=1, ensure_ascii=False)
 
 
 _SLIDER_STATE = """() => {
