@@ -74,3 +74,40 @@ def test_optimum_agrees_with_a_brute_force_scan_of_the_oval(t: float) -> None:
         np.asarray(fns.g2(Xp, qp, t)) <= 0)
     assert ok.any()
     assert abs(Xp[ok].max() - o.X) < 2e-4
+
+
+# ----------------------------------------------------------------------------- the schematic
+def test_chain_schematic_labels_every_part() -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = ch4.chain_schematic()
+    try:
+        parts = ax.rootstab_parts
+        assert set(parts) == {"base", "k1", "k2", "k3", "m1", "m2", "m3", "actuator", "sensor",
+                              "controller"}
+        drawn = {t.get_text() for t in ax.texts}
+        assert set(parts.values()) <= drawn          # every part's label is on the figure
+        assert "u_1" in parts["actuator"] and "x_3" in parts["sensor"]
+        # the three masses left to right, each with a spring on its left
+        xs = {name: next(t.get_position()[0] for t in ax.texts if t.get_text() == parts[name])
+              for name in ("k1", "m1", "k2", "m2", "k3", "m3")}
+        order = sorted(xs, key=xs.get)
+        assert order == ["k1", "m1", "k2", "m2", "k3", "m3"]
+    finally:
+        plt.close(fig)
+
+
+def test_chain_schematic_draws_on_given_axes_and_rejects_others() -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots()
+    try:
+        assert ch4.chain_schematic(ax) == (fig, ax)
+        with pytest.raises(TypeError, match="ax"):
+            ch4.chain_schematic("not axes")
+    finally:
+        plt.close(fig)

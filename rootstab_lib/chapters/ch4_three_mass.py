@@ -7,6 +7,7 @@ Each ``*_frame`` function maps the widget's parameters to a
 * :func:`oval_curves` — the curves of the (X, q) plane (the paper's Figs. 1–3);
 * :func:`t_widget_frame` — a t slider → the oval picture and the optimal abscissa curve;
 * :func:`plant_widget_frame` — masses and stiffnesses → the optimal controller and its poles.
+* :func:`chain_schematic` — the labelled schematic of the chain (matplotlib).
 
 Examples
 --------
@@ -35,7 +36,8 @@ from rootstab_lib.models.three_mass import (
 from rootstab_lib.validation import in_supported_range, integer, positive
 from rootstab_lib.viz.frame import Frame, line, markers
 
-__all__ = ["OvalCurves", "WIDGET_LAYOUT", "oval_curves", "plant_widget_frame", "t_widget_frame"]
+__all__ = ["OvalCurves", "WIDGET_LAYOUT", "chain_schematic", "oval_curves", "plant_widget_frame",
+           "t_widget_frame"]
 
 
 @dataclass(frozen=True)
@@ -265,3 +267,125 @@ def plant_widget_frame(m1: float = 1.0, m2: float = 1.0, m3: float = 1.0, k1: fl
                                             "controller_num": res.controller_num.tolist(),
                                             "controller_den": res.controller_den.tolist()},
                  title="Optimal controller and closed-loop poles")
+
+
+# ----------------------------------------------------------------------------- the schematic
+def _spring(ax: Any, x0: float, x1: float, y: float, *, coils: int = 6, amp: float = 0.12,
+            color: str = "k") -> Any:
+    """A zig-zag spring from (x0, y) to (x1, y); returns its Line2D."""
+    lead = 0.15 * (x1 - x0)
+    xs = np.linspace(x0 + lead, x1 - lead, 2 * coils + 1)
+    ys = y + amp * np.array([0.0] + [(-1) ** k for k in range(2 * coils - 1)] + [0.0])
+    (ln,) = ax.plot([x0, *xs, x1], [y, *ys, y], color=color, lw=1.4)
+    return ln
+
+
+def chain_schematic(ax: Any = None) -> tuple[Any, Any]:
+    r"""A labelled schematic of the three-mass chain of Koryukin 2014 (eqs. (1)–(2)).
+
+    The fixed base (hatched wall), the springs :math:`k_1` (base–mass 1), :math:`k_2`,
+    :math:`k_3`, the masses :math:`m_1, m_2, m_3` (no friction), the **actuator** force
+    :math:`u_1` on mass 1, the **sensor** measuring the displacement :math:`x_3` of mass 3
+    (the output of :math:`G(s) = x_3/u_1`), and the 3/3 controller :math:`C(s)` of eq. (4)
+    closing the loop :math:`u_1 = -C(s)\,x_3` (negative feedback).
+
+    Parameters
+    ----------
+    ax : matplotlib Axes, optional
+        Axes to draw on; a new figure (7.2 × 3.0 in) is made otherwise.
+
+    Returns
+    -------
+    (Figure, Axes)
+        The drawn parts are stored in ``ax.rootstab_parts``, a dict from the part's name
+        (``"base"``, ``"k1"``, ``"k2"``, ``"k3"``, ``"m1"``, ``"m2"``, ``"m3"``, ``"actuator"``,
+        ``"sensor"``, ``"controller"``) to its label text.
+
+    Raises
+    ------
+    TypeError
+        If ``ax`` is given and is not a matplotlib Axes.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> fig, ax = chain_schematic()
+    >>> sorted(ax.rootstab_parts)[:4]
+    ['actuator', 'base', 'controller', 'k1']
+    >>> import matplotlib.pyplot as plt; plt.close(fig)
+    """
+    import matplotlib.pyplot as plt
+    from matplotlib.axes import Axes
+    from matplotlib.patches import FancyBboxPatch, Rectangle
+
+    if ax is None:
+        fig, ax = plt.subplots(figsize=(7.2, 3.0))
+    elif not isinstance(ax, Axes):
+        raise TypeError(f"ax: expected a matplotlib Axes, got {type(ax).__name__}")
+    else:
+        fig = ax.figure
+    parts: dict[str, str] = {}
+    blue, red, green = "#0072B2", "#D55E00", "#009E73"
+    y, w, h = 0.0, 0.9, 0.8          # axis of the chain, mass width and height
+    # the base: a hatched wall
+    ax.add_patch(Rectangle((-0.35, -0.7), 0.35, 1.4, facecolor="none", edgecolor="k",
+                           hatch="///", lw=0))
+    ax.plot([0, 0], [-0.7, 0.7], color="k", lw=2)
+    ax.text(-0.18, -0.95, "base", ha="center", va="top", fontsize=10)
+    parts["base"] = "base"
+    x_left = 0.0
+    centres = []
+    for i in range(3):
+        x_mass = x_left + 1.3
+        _spring(ax, x_left, x_mass, y)
+        label = f"$k_{i + 1}$"
+        ax.text((x_left + x_mass) / 2, y + 0.28, label, ha="center", va="bottom", fontsize=12)
+        parts[f"k{i + 1}"] = label
+        ax.add_patch(FancyBboxPatch((x_mass, y - h / 2), w, h, boxstyle="round,pad=0.02",
+                                    facecolor="#DCE9F5", edgecolor=blue, lw=1.5))
+        label = f"$m_{i + 1}$"
+        ax.text(x_mass + w / 2, y, label, ha="center", va="center", fontsize=13)
+        parts[f"m{i + 1}"] = label
+        ax.plot([x_mass + 0.1, x_mass + w - 0.1], [y - h / 2 - 0.06] * 2, "o", color="grey",
+                ms=5)        # wheels: no friction
+        centres.append(x_mass + w / 2)
+        x_left = x_mass + w
+    ax.plot([-0.35, x_left + 0.9], [y - h / 2 - 0.11] * 2, color="grey", lw=0.8)
+    # the actuator: a force u1 on mass 1, from above
+    xa = centres[0]
+    ax.annotate("", xy=(xa - 0.05, y + h / 2 + 0.05), xytext=(xa - 0.75, y + h / 2 + 0.05),
+                arrowprops={"arrowstyle": "-|>", "color": red, "lw": 2.2})
+    label = "actuator: force $u_1$"
+    ax.text(xa - 0.65, y + h / 2 + 0.2, label, ha="left", va="bottom", color=red,
+            fontsize=10)
+    parts["actuator"] = label
+    # the sensor: the displacement x3 of mass 3
+    xs_ = centres[2]
+    ax.annotate("", xy=(xs_ + 0.75, y - h / 2 - 0.45), xytext=(xs_, y - h / 2 - 0.45),
+                arrowprops={"arrowstyle": "-|>", "color": green, "lw": 1.8})
+    ax.plot([xs_, xs_], [y - h / 2 - 0.3, y - h / 2 - 0.6], color=green, lw=1.2)
+    label = "sensor: displacement $x_3$"
+    ax.text(xs_ + 0.1, y - h / 2 - 0.6, label, ha="center", va="top", color=green,
+            fontsize=10)
+    parts["sensor"] = label
+    # the controller closes the loop u1 = -C(s) x3 (above the chain)
+    yc = y + h / 2 + 1.05
+    xc = (centres[0] + centres[2]) / 2
+    ax.add_patch(FancyBboxPatch((xc - 1.5, yc - 0.25), 3.0, 0.5, boxstyle="round,pad=0.03",
+                                facecolor="white", edgecolor="k", lw=1.2, zorder=3))
+    label = "3/3 controller $-C(s)$ (4)"
+    ax.text(xc, yc, label, ha="center", va="center", fontsize=10, zorder=4)
+    parts["controller"] = label
+    ax.plot([centres[2] + 0.3, centres[2] + 0.3, xc + 1.32], [y + h / 2, yc, yc],
+            color=green, lw=1.2, ls="--")
+    ax.annotate("", xy=(xa - 0.75, y + h / 2 + 0.05), xytext=(xc - 1.32, yc),
+                arrowprops={"arrowstyle": "-|>", "color": red, "lw": 1.2, "ls": "--",
+                            "connectionstyle": "angle,angleA=180,angleB=90,rad=0"})
+    ax.set_xlim(-0.5, x_left + 1.0)
+    ax.set_ylim(-1.75, yc + 0.45)
+    ax.set_aspect("equal")
+    ax.axis("off")
+    ax.set_title("The three-mass chain: force on mass 1, output the displacement of mass 3",
+                 fontsize=11)
+    ax.rootstab_parts = parts
+    return fig, ax
