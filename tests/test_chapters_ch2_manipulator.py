@@ -92,3 +92,77 @@ def test_root_locus_frame_singular_gains() -> None:
             assert fr.traces and not fr.message.startswith("⚠")
     fr = ch2.root_locus_frame(p, -1.0, 0.5, 0.1)            # kappa1 < 0: gamma2 < 0, unstable
     assert fr.data["intervals"] == []
+
+
+# ------------------------------------------------------------------ the mechanism drawn
+def _schematic(**kw: float):
+    base = dict(M=3.0, m=1.0, J=0.5, rho=1.0, theta=1.0, c1=1.0, c2=1.0, tau=1.0, k=1.0)
+    base.update(kw)
+    return ManipulatorParams(**base), ch2.mechanism_schematic(ManipulatorParams(**base))
+
+
+def _patch(fig, gid: str):
+    (pa,) = [p for p in fig.axes[0].patches if p.get_gid() == gid]
+    return pa
+
+
+def test_mechanism_schematic_labels_the_symbols_of_eqs_1_1_and_1_2() -> None:
+    from matplotlib.figure import Figure
+
+    p, fig = _schematic()
+    assert isinstance(fig, Figure)
+    gids = {pa.get_gid() for pa in fig.axes[0].patches} - {None}
+    assert gids == {"rod", "effector", "rotor", "gear", "motor", "amplifier"}
+    text = " ".join(t.get_text() for t in fig.axes[0].texts)
+    for sym in ("$M$", "$m$", "$J$", r"\rho", "$F$", r"\theta", r"\nu", r"\varepsilon",
+                "c_1", "c_2", r"\tau", "$k$", r"\kappa_1", r"\kappa_2", r"\kappa_3", "$u$",
+                r"\varphi", "J_1", "J_2"):
+        assert sym in text, sym
+    for name in ("M", "m", "J", "rho", "theta", "c1", "c2", "tau", "k"):
+        assert f"{getattr(p, name):.3g}" in text, name     # the numbers beside their symbols
+    assert f"{float(p.J1):.3g}" in text and f"{float(p.J2):.3g}" in text
+
+
+def test_mechanism_schematic_is_drawn_from_the_parameters() -> None:
+    p, fig = _schematic(M=3.0, m=1.0)
+    rod, eff = _patch(fig, "rod"), _patch(fig, "effector")
+    ratio = rod.get_width() * rod.get_height() / (eff.get_width() * eff.get_height())
+    assert ratio == pytest.approx(p.M / p.m, rel=1e-12)          # block areas ~ M : m
+    p2, fig2 = _schematic(J=2.0)
+    r1, r2 = _patch(fig, "rotor").get_radius(), _patch(fig2, "rotor").get_radius()
+    assert (r2 / r1) ** 2 == pytest.approx((p2.J / p2.J1) / (p.J / p.J1), rel=1e-12)
+    # a heavier end effector moves the feedback line and the effector, not the rod's origin
+    _, fig3 = _schematic(M=1.0, m=3.0)
+    assert _patch(fig3, "rod").get_x() == rod.get_x()
+    assert _patch(fig3, "effector").get_width() > eff.get_width()
+
+
+@pytest.mark.parametrize("kw", [dict(), dict(M=5.0, m=1.0, J=1e-5, rho=1e-3, theta=20.0,
+                                              c1=0.05, c2=2.5e-3, tau=1e-3, k=5.0),
+                                dict(M=1.0, m=2.0, J=1.0), dict(M=1e3, m=1e-3, J=1e-9)])
+def test_mechanism_schematic_labels_do_not_overlap_and_stay_on_the_page(kw: dict) -> None:
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    _, fig = _schematic(**kw)
+    FigureCanvasAgg(fig)
+    r = fig.canvas.get_renderer()
+    boxes = [t.get_window_extent(r) for t in fig.axes[0].texts]
+    page = fig.bbox
+    for b in boxes:
+        assert page.x0 <= b.x0 and b.x1 <= page.x1 and page.y0 <= b.y0 and b.y1 <= page.y1
+    for i, a in enumerate(boxes):
+        for b in boxes[i + 1:]:
+            assert not a.overlaps(b), (a, b)
+
+
+def test_mechanism_schematic_draws_on_a_given_axes_and_rejects_bad_params() -> None:
+    from matplotlib.figure import Figure
+
+    fig = Figure()
+    ax = fig.add_subplot()
+    p, _ = _schematic()
+    assert ch2.mechanism_schematic(p, ax=ax) is fig and ax.texts
+    with pytest.raises(TypeError, match="params"):
+        ch2.mechanism_schematic(p.plant())
+    with pytest.raises(TypeError, match="params"):
+        ch2.mechanism_schematic({"M": 1.0})

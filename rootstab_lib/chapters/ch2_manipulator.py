@@ -37,7 +37,8 @@ from rootstab_lib.rootlocus import RootLocus
 from rootstab_lib.validation import integer, positive, real_scalar
 from rootstab_lib.viz.frame import Frame, line, markers
 
-__all__ = ["KIND_COLORS", "fig3_frame", "root_locus_frame", "stability_map_frame"]
+__all__ = ["KIND_COLORS", "fig3_frame", "mechanism_schematic", "root_locus_frame",
+           "stability_map_frame"]
 
 #: Colour of each kind of stable set (:data:`rootstab_lib.models.manipulator.LABELS`).
 KIND_COLORS = {"none": "#d9d9d9", "all": "#009E73", "all_but_point": "#009E73", "low": "#56B4E9",
@@ -281,3 +282,164 @@ def root_locus_frame(params: ManipulatorParams, kappa1: float, kappa2: float, ka
                  layout={"xaxis": {"title": "Re λ"}, "yaxis": {"title": "Im λ"}},
                  data={"intervals": [(iv_.lower_float, iv_.upper_float) for iv_ in iv],
                        "gammas": (float(g1), float(g2), float(g3))})
+
+
+def _spring(x0: float, x1: float, y: float, coils: int = 6, h: float = 0.16
+            ) -> tuple[np.ndarray, np.ndarray]:
+    """Zigzag polyline of a spring from (x0, y) to (x1, y)."""
+    lead = 0.15 * (x1 - x0)
+    xs = np.linspace(x0 + lead, x1 - lead, 2 * coils + 1)
+    ys = y + h * np.array([0.0] + [(-1) ** i for i in range(2 * coils - 1)] + [0.0])
+    return np.concatenate([[x0], xs, [x1]]), np.concatenate([[y], ys, [y]])
+
+
+def mechanism_schematic(params: ManipulatorParams, ax: Any = None) -> Any:
+    r"""The manipulator of Borovoy 1990 drawn: motor, gear, rod, force sensor, end effector.
+
+    A labelled schematic of the mechanism of eqs. (1.1)–(1.2) of Borovoy 1990 with the
+    symbols of the equations: the DC motor (rotor inertia :math:`J`, angle φ, torque
+    :math:`c_1u`, damping :math:`c_2\dot\varphi`), the gear :math:`x = \rho\varphi`,
+    :math:`\rho = r/Z`, with the gear force :math:`F`, the rod (mass :math:`M`, coordinate
+    :math:`x`, friction :math:`\theta\dot x`), the force sensor (stiffness ν, deformation ε)
+    carrying the end effector (mass :math:`m`), and the amplifier (τ, :math:`k`) closing the
+    loop through the control signal :math:`v` of (1.2). The parameters set the drawing: the
+    areas of the rod and end-effector blocks are proportional to :math:`M` and :math:`m`
+    (their sum fixed), the rotor disc's area to :math:`J`'s share of :math:`J_1`
+    (eq. (1.4)), and the numbers of ``params`` are printed beside their symbols.
+
+    Parameters
+    ----------
+    params : ManipulatorParams
+        The physical parameters (eq. (1.1)).
+    ax : matplotlib.axes.Axes, optional
+        Where to draw; default: a new figure of width 9.5 in.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure drawn on. Its axes carry ``ax.texts`` with the labels and
+        ``ax.patches`` with the blocks; the blocks are named by their ``gid`` (``"rod"``,
+        ``"effector"``, ``"rotor"``, ``"gear"``, ``"motor"``, ``"amplifier"``).
+
+    Raises
+    ------
+    TypeError
+        If ``params`` is not a :class:`~rootstab_lib.models.manipulator.ManipulatorParams`.
+
+    Examples
+    --------
+    >>> p = ManipulatorParams(M=1, m=2, J=1, rho=1, theta=1, c1=1, c2=1, tau=1, k=1)
+    >>> fig = mechanism_schematic(p)
+    >>> sorted(pa.get_gid() for pa in fig.axes[0].patches if pa.get_gid())[:3]
+    ['amplifier', 'effector', 'gear']
+    """
+    if not isinstance(params, ManipulatorParams):
+        raise TypeError(f"params: expected ManipulatorParams, got {type(params).__name__}")
+    from matplotlib.figure import Figure
+    from matplotlib.patches import Circle, FancyArrowPatch, Rectangle
+
+    if ax is None:
+        fig = Figure(figsize=(9.5, 3.3))
+        ax = fig.add_axes((0.0, 0.0, 1.0, 1.0))
+    fig = ax.figure
+    M, m, J1 = float(params.M), float(params.m), float(params.J1)
+    share_M = M / (M + m)
+    area = 4.0                                  # rod block + effector block, fixed total area
+    rod_h = 0.7
+    rod_w = max(area * share_M / rod_h, 1.6)
+    eff_side = min(max(np.sqrt(area * (1 - share_M)), 0.45), 1.5)
+    ink, blue, orange, grey = "#222222", "#0072B2", "#D55E00", "#666666"
+    fs = 9
+
+    def box(x: float, y: float, w: float, h: float, gid: str, **kw: Any) -> None:
+        ax.add_patch(Rectangle((x, y), w, h, gid=gid, lw=1.4, ec=ink, **kw))
+
+    def arrow(p0: tuple[float, float], p1: tuple[float, float], color: str = ink,
+              **kw: Any) -> None:
+        ax.add_patch(FancyArrowPatch(p0, p1, arrowstyle="-|>", mutation_scale=12, color=color,
+                                     lw=1.3, **kw))
+
+    def label(x: float, y: float, s: str, **kw: Any) -> None:
+        kw.setdefault("fontsize", fs)
+        kw.setdefault("ha", "center")
+        kw.setdefault("va", "center")
+        ax.text(x, y, s, **kw)
+
+    # ground, rod (a rack) with its friction
+    x_rod, y_rod = 3.2, 0.6
+    top = y_rod + rod_h
+    ax.add_patch(Rectangle((0.8, 0.22), 10.0, 0.1, hatch="////", fc="white", ec=grey, lw=0.6))
+    box(x_rod, y_rod, rod_w, rod_h, "rod", fc="#dbe9f6")
+    for tx in np.arange(x_rod + 0.08, x_rod + rod_w - 0.08, 0.14):
+        ax.plot([tx, tx + 0.07], [top, top + 0.07], color=ink, lw=0.8)
+    label(x_rod + rod_w / 2, y_rod + rod_h / 2, f"rod, position $x$\n$M$ = {M:.3g} kg",
+          fontsize=fs - 0.5)
+    label(x_rod + rod_w / 2, 0.45,
+          rf"friction $\theta\dot x$, $\theta$ = {float(params.theta):.3g} N·s/m",
+          fontsize=fs - 1.5, color=grey)
+
+    # gear: the pinion on the motor shaft rolls on the rack
+    g_r = 0.3
+    gx, gy = x_rod + 0.55, top + 0.06 + g_r
+    ax.add_patch(Circle((gx, gy), g_r, gid="gear", fc="#f2f2f2", ec=ink, lw=1.4))
+    ax.add_patch(Circle((gx, gy), 0.045, fc=ink, ec=ink))
+    label(gx + 0.2, gy + g_r + 0.22,
+          rf"gear: $x = \rho\varphi$, $\rho = r/Z$ = {float(params.rho):.3g} m/rad", ha="left")
+    arrow((gx + 0.02, top + 0.12), (gx + 0.55, top + 0.12), color=orange)
+    label(gx + 0.62, top + 0.14, "$F$", color=orange, ha="left", fontsize=fs - 1)
+
+    # motor: housing with the rotor disc (area ~ J / J1), shaft to the gear
+    mx, mw, mh = 0.8, 1.9, 1.1
+    my = gy - mh / 2
+    box(mx, my, mw, mh, "motor", fc="#eeeeee")
+    rc = (mx + 0.65, gy)
+    r_rot = 0.42 * np.sqrt(max(float(params.J) / J1, 0.03))
+    ax.add_patch(Circle(rc, r_rot, gid="rotor", fc="#bbbbbb", ec=ink, lw=1.0))
+    ax.plot([rc[0], gx], [gy, gy], color=ink, lw=2.0, zorder=0.5)
+    label(mx + 1.35, gy + 0.28, "DC motor", fontsize=fs - 0.5)
+    label(mx + 1.35, gy - 0.05, r"$\varphi$", fontsize=fs)
+    ax.add_patch(FancyArrowPatch((mx + 1.2, gy - 0.3), (mx + 1.5, gy - 0.3),
+                                 connectionstyle="arc3,rad=0.6", arrowstyle="-|>",
+                                 mutation_scale=9, color=ink, lw=1.0))
+    label(mx + mw / 2, my - 0.2, rf"rotor $J$ = {float(params.J):.3g} kg·m²", fontsize=fs - 1)
+    label(mx + mw / 2, my - 0.45, r"torque $c_1u - c_2\dot\varphi$", fontsize=fs - 1)
+
+    # force sensor (stiffness nu, deformation eps) carrying the end effector m
+    x_s0 = x_rod + rod_w
+    x_s1 = x_s0 + 1.3
+    y_s = y_rod + rod_h / 2
+    sx, sy = _spring(x_s0, x_s1, y_s)
+    ax.plot(sx, sy, color=blue, lw=1.4)
+    label((x_s0 + x_s1) / 2, y_s + 0.42, "force sensor", color=blue, fontsize=fs - 0.5)
+    label((x_s0 + x_s1) / 2, y_s - 0.4, r"$\nu$, $\varepsilon$", color=blue, fontsize=fs)
+    ey = max(y_s, 0.4 + eff_side / 2)
+    box(x_s1, ey - eff_side / 2, eff_side, eff_side, "effector", fc="#fde6d3")
+    label(x_s1 + eff_side / 2, ey + eff_side / 2 + 0.2, f"end effector\n$m$ = {m:.3g} kg",
+          va="bottom", fontsize=fs - 0.5)
+    arrow((x_s1, ey + eff_side / 2 + 0.08), (x_s1 + 0.5, ey + eff_side / 2 + 0.08))
+    label(x_s1 + 0.55, ey + eff_side / 2 + 0.08, r"$x + \varepsilon$", ha="left",
+          fontsize=fs - 1)
+
+    # amplifier and the feedback loop (1.2)
+    ay, ah = 2.75, 0.6
+    box(mx, ay, mw, ah, "amplifier", fc="#e8f4ea")
+    label(mx + mw / 2, ay + ah / 2,
+          f"amplifier\n$\\tau$ = {float(params.tau):.3g} s, $k$ = {float(params.k):.3g}",
+          fontsize=fs - 1)
+    arrow((mx + mw / 2, ay), (mx + mw / 2, my + mh))
+    label(mx + mw / 2 + 0.1, (ay + my + mh) / 2, "$u$", ha="left")
+    x_fb = x_s1 + eff_side + 0.35
+    ax.plot([x_s1 + eff_side, x_fb, x_fb], [ey, ey, ay + ah / 2], color=grey, lw=1.0, ls="--")
+    arrow((x_fb, ay + ah / 2), (mx + mw, ay + ah / 2), color=grey, ls="--")
+    label((mx + mw + x_fb) / 2, ay + ah / 2 + 0.2,
+          r"$v = \kappa_1[(x - x_*) - \kappa_3(\varepsilon - \varepsilon_*)]"
+          r" + \kappa_2(\dot x - \dot x_*)$   (measured $x$, $\dot x$, $\varepsilon$)",
+          fontsize=fs - 1)
+    label(mx + mw + 0.3, ay - 0.1, rf"$c_1$ = {float(params.c1):.3g} N·m/V, "
+          rf"$c_2$ = {float(params.c2):.3g} N·m·s/rad; (1.4): $J_1$ = {J1:.3g}, "
+          rf"$J_2$ = {float(params.J2):.3g} kg·m²", color=grey, fontsize=fs - 1.5, ha="left")
+    ax.set_xlim(0.6, max(10.9, x_fb + 0.3))
+    ax.set_ylim(0.1, 3.65)
+    ax.set_aspect("equal")
+    ax.set_axis_off()
+    return fig
