@@ -30,6 +30,11 @@ from rootstab_lib.papers.borovoy1990 import FORMULAS
 __all__ = ["symbols", "formula_outcomes", "printed_values"]
 
 
+def _tex(expr: Any) -> str:
+    """LaTeX of a sympy result for a note (rendered inside ``$…$`` in Markdown tables)."""
+    return sp.latex(expr).replace("|", r"\vert ")
+
+
 @lru_cache(maxsize=1)
 def symbols() -> dict[str, Any]:
     """Symbols and the (correct) expressions of (1.8), (3.2), (3.4), l1..l8 used by the checks.
@@ -112,9 +117,10 @@ def _check_all() -> dict[str, tuple[str, str]]:  # noqa: C901  (one check per fo
     u0 = [v for k, v in st.items() if str(k) == "u_0"][0]
     u_ok = _zero(u0 - der.sigma * sy["V"] / der.beta) and e0 == 0
     out["1-program"] = (M if u_ok else V,
-                        "a stationary solution x = Vt + x0 exists for every constant V = ẋ*; "
-                        "with x* = const it has u = 0")
-    out["1-stationary"] = (M if u_ok else V, f"solve(): u0 = {sp.simplify(u0)}, e0 = {e0}")
+                        r"a stationary solution $x = Vt + x_0$ exists for every constant "
+                        r"$V = \dot x_*$; with $x_* = \mathrm{const}$ it has $u = 0$")
+    out["1-stationary"] = (M if u_ok else V, f"solve(): $u_0 = {_tex(sp.simplify(u0))}$, "
+                                             f"$e_0 = {_tex(e0)}$")
     out["1.6"] = (V if _zero(der.J1 - der.J2 - sy["rho"] ** 2 * sy["m"]) else M,
                   "J1 − J2 = ρ²m > 0")
     out["1.7"] = (V if der.residual == 0 else M,
@@ -128,7 +134,7 @@ def _check_all() -> dict[str, tuple[str, str]]:  # noqa: C901  (one check per fo
                    "Δ2 of Ψ3 = b1b2 − b3 = β(l2γ1 − γ2)/(J1τ(1+γ3))")
     ratio = sp.simplify(b3 / a3)
     out["2-psi"] = (V if (ratio.is_positive and _zero(ratio - J2 / (J1 * (1 + g3)))) else M,
-                    f"near 0: a3λ² + Kb3 ≈ 0, λ² = −K·b3/a3, b3/a3 = {ratio} > 0")
+                    f"near 0: a3λ² + Kb3 ≈ 0, λ² = −K·b3/a3, $b_3/a_3 = {_tex(ratio)} > 0$")
     # §3 ----------------------------------------------------------------------------------
     F = Phi + K * Psi
     Fw = sp.expand(F.subs(lam, sp.I * w))
@@ -142,7 +148,7 @@ def _check_all() -> dict[str, tuple[str, str]]:  # noqa: C901  (one check per fo
     B_printed = parse(FORMULAS["3.2-B"], _paper_symbols(S))
     resid = sp.factor(sp.together(Q - (A * z**2 - B_printed * z + C)))
     okB = _zero(Q - (A * z**2 - B * z + C)) and not _zero(resid)
-    out["3.2-B"] = (M if okB else V, f"with printed B the eliminant has residual {resid}; "
+    out["3.2-B"] = (M if okB else V, f"with printed B the eliminant has residual ${_tex(resid)}$; "
                     "with a3 in place of a2 it is exact")
     out["3.2-C"] = (V if _zero(Q.subs(z, 0) - C) else M, "constant term of the eliminant")
     sD = sp.Symbol("sD", positive=True)
@@ -189,7 +195,9 @@ def _check_all() -> dict[str, tuple[str, str]]:  # noqa: C901  (one check per fo
            + (-2 * a3 * w + 4 * a1 * w**3 - 2 * K * b1 * w) ** 2)
     okD0 = _zero(sp.expand(sp.re(Fp) ** 2 + sp.im(Fp) ** 2) - sp.expand(D0p))
     out["4.1"] = (V if sp.simplify(rem) == 0 and okD0 else M,
-                  "Re dλ/dK = −Re(Ψ·conj F')/|F'|² equals (4.1) on Q(ω²) = 0; Δ0 = |F'(iω)|²")
+                  r"$\operatorname{Re} d\lambda/dK = "
+                  r"-\operatorname{Re}(\Psi\bar F')/\lvert F'\rvert^2$ equals"
+                  r" (4.1) on $Q(\omega^2) = 0$; $\Delta_0 = \lvert F'(i\omega)\rvert^2$")
     okd = all(_zero((B - 2 * A * x) - sg * sD) for x, sg in zip(zz, (1, -1), strict=True))
     out["4.2"] = (V if okd else M, "B − 2Az∓ = ±√D")
     # §5 ----------------------------------------------------------------------------------
@@ -242,7 +250,7 @@ def _check_all() -> dict[str, tuple[str, str]]:  # noqa: C901  (one check per fo
     ok62 = _zero(i3 - printed62) and _zero(dphi - rr * g1 * g3 / (2 * g2))
     out["6.2"] = (V if ok62 else M, "F(iΔρe^{iΔφ}) with K = O(Δρ²): the order-2 real part "
                   "gives K, the order-3 imaginary part is the printed equation; "
-                  f"Δφ = {dphi}")
+                  f"$\\Delta\\varphi = {_tex(dphi)}$")
     # gamma1 = 0: Δφ = O(Δρ³): Δφ -> ε³Δφ, K -> ε²κ + ε⁴κ2, orders up to ε⁵
     c = orders(F.subs(g1, 0).subs({lam: sp.I * eps * rr * (1 + sp.I * eps**3 * ph),
                                    K: kap * eps**2 + k2 * eps**4}))
@@ -250,8 +258,8 @@ def _check_all() -> dict[str, tuple[str, str]]:  # noqa: C901  (one check per fo
     i5 = sp.expand(sp.im(c(5)).subs(kap, kap0))
     dphi3 = sp.solve(i5, ph)[0]
     ok63 = _zero(dphi3 + rr**3 * t * E / (2 * b * g2))
-    out["6.3"] = (V if ok63 else M, f"γ1 = 0: the order-5 imaginary part gives Δφ = "
-                  f"{sp.factor(dphi3)}")
+    out["6.3"] = (V if ok63 else M, f"γ1 = 0: the order-5 imaginary part gives "
+                  f"$\\Delta\\varphi = {_tex(sp.factor(dphi3))}$")
     dl, ww = sp.symbols("delta W", positive=True)
     prod = sp.Poly(sp.expand((lam - dl) * (lam**2 + ww**2) ** 2), lam).all_coeffs()
     fam = sp.Poly(sp.expand(F), lam).all_coeffs()
@@ -285,13 +293,15 @@ def _check_all() -> dict[str, tuple[str, str]]:  # noqa: C901  (one check per fo
     out["7-l5l7"] = (V if ok57 else M, "l5 − l7 = 2d(1+γ3)(J1√D1 − dσ)/(J1E²); √D1 "
                      "increases with γ3, vanishing difference at L1")
     f72 = sp.factor(sp.together((S["l7"] - S["l2"]) / (L1 - g3)))
-    out["7-l7l2"] = (V if f72.is_positive else M, f"l7 − l2 = (L1 − γ3)·{f72}")
+    out["7-l7l2"] = (V if f72.is_positive else M,
+                     f"$l_7 - l_2 = (L_1 - \\gamma_3)\\cdot {_tex(f72)}$")
     L2c = (J1 / J2 - 1) / (1 + J1 / (s * t))
     L2p = parse(FORMULAS["7-L2"], _paper_symbols(S))
     f12 = sp.factor(sp.together((S["l1"] - S["l2"]) / (L2c - g3)))
     okL2 = f12.is_positive and not _zero(L2p - L2c)
-    out["7-L2"] = (M if okL2 else V, f"l1 − l2 = (L2 − γ3)·{f12} with L2 = (J1/J2 − 1)/"
-                   f"(1 + J1/(στ)); printed − correct = {sp.factor(L2p - L2c)}")
+    out["7-L2"] = (M if okL2 else V, f"$l_1 - l_2 = (L_2 - \\gamma_3)\\cdot {_tex(f12)}$ "
+                   f"with L2 = (J1/J2 − 1)/"
+                   f"(1 + J1/(στ)); printed − correct = ${_tex(sp.factor(L2p - L2c))}$")
     n, dn = _mod_q(S["l1"] - S["l5"], S)
     sq3 = sp.rem(sp.expand((J2 * q - (1 + g3) * d * s) ** 2), q**2 - D1, q)
     ok73 = _zero(n / dn - sq3 / (s * J2 * E**2))
@@ -329,7 +339,8 @@ def _check_all() -> dict[str, tuple[str, str]]:  # noqa: C901  (one check per fo
     Bl3 = sp.factor(sp.together(D.subs(g2, S["l3"] * g1)))
     ok2x = _zero(C - Cf) and Bl3.is_negative
     out["4-twice"] = (M if ok2x else V, "C = β²γ1γ2γ3/(J1J2τ²(1+γ3)): C < 0 (one positive "
-                      f"root of (3.2)) when γ1γ2 < 0; D(γ2 = l3γ1) = {Bl3} < 0 (no root)")
+                      f"root of (3.2)) when γ1γ2 < 0; "
+                      f"$D(\\gamma_2 = l_3\\gamma_1) = {_tex(Bl3)} < 0$ (no root)")
     # (9.1): all are consequences of §7 at 0 < γ3 < L1 (< L2 < L3)
     out["9.1"] = (V if ok72 and f12.is_positive and f72.is_positive and ok16 else M,
                   "γ3 < L1 < L2 < L3: l1 > l2 (L2), l7 > l2 (L1), l6 > l1 (L3), l2 ≥ l5 (7.1)")
