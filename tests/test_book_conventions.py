@@ -39,7 +39,7 @@ from rootstab_eqnum import LABEL_RE, find_tags, label_for_tag  # noqa: E402
 
 # Chapters (notebook stems in notebooks/) held to the course standard. Chapter 1 is added when
 # its rewrite (issue 11) is merged, chapters 2-4 by their own issues.
-COURSE_STANDARD: list[str] = ["01_root_trajectories"]
+COURSE_STANDARD: list[str] = ["01_root_trajectories", "03_balancing_robot"]
 
 MIN_EXERCISES = 6
 TOP_CELLS = 5  # "near the top": learning objectives and prerequisites within the first cells
