@@ -105,3 +105,52 @@ def test_robot_drawing_bad_input():
     with pytest.raises(TypeError, match="phi"):
         ch3.robot_drawing(P, 0.0, 0.0, "0")
     assert ch3.robot_drawing(P, 0.0, 0.0, 0.0, wheel_radius=0.2).wheel_r == 0.2
+
+
+# --- the schematic ---------------------------------------------------------------------------
+
+def test_robot_schematic_labels_and_geometry():
+    import matplotlib.pyplot as plt
+
+    alpha, beta, phi = 0.25, 0.5, 1.0
+    ax = ch3.robot_schematic(P, alpha, beta, phi)
+    try:
+        texts = {t.get_text(): np.asarray(t.xy, dtype=float) for t in ax.texts}
+        inset = ax.child_axes[0]                  # the contact region, magnified
+        it = {t.get_text(): np.asarray(t.xy, dtype=float) for t in inset.texts}
+        every = set(texts) | set(it)
+        for sym in ("α", "β", "φ", "O′", "B", "P", "G", "D", "E", "$R\\beta$"):
+            assert sym in every, sym
+        for words in ("board", "flywheel", "rod O′B", "cylinder", "$J_m$", "$m_0$", "$J_u$",
+                      "$\\gamma$", "$M$", "$a$"):
+            assert any(words in t for t in every), words
+        d = ch3.robot_drawing(P, alpha, beta, phi)
+        np.testing.assert_allclose(texts["B"], d.rod[1])
+        # O' and P: the rolled arc R*beta along the board (geometry (1.1))
+        np.testing.assert_allclose(np.linalg.norm(it["O′"] - it["P"]), P.R * beta, rtol=1e-12)
+        np.testing.assert_allclose(np.linalg.norm(it["P"] - d.G), P.R, rtol=1e-12)
+        np.testing.assert_allclose(np.linalg.norm(texts["B"] - texts["O′"]), P.l, rtol=1e-12)
+    finally:
+        plt.close(ax.figure)
+
+
+def test_robot_schematic_uses_the_params_and_given_axes():
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots()
+    try:
+        q = P.replace(l=0.6)
+        assert ch3.robot_schematic(q, ax=ax) is ax
+        pos = {t.get_text(): np.asarray(t.xy, dtype=float) for t in ax.texts}
+        np.testing.assert_allclose(np.linalg.norm(pos["B"] - pos["O′"]), 0.6, rtol=1e-12)
+    finally:
+        plt.close(fig)
+
+
+@pytest.mark.parametrize(("kw", "exc", "name"), [
+    ({"params": "robot"}, TypeError, "params"), ({"alpha": float("nan")}, ValueError, "alpha"),
+    ({"beta": "x"}, TypeError, "beta"), ({"phi": float("inf")}, ValueError, "phi"),
+])
+def test_robot_schematic_bad_input(kw, exc, name):
+    with pytest.raises(exc, match=name):
+        ch3.robot_schematic(**kw)

@@ -8,6 +8,7 @@ Each ``*_frame`` function maps the widget's parameters to a
 * :func:`f_gamma_frame` — the gear function :math:`f(\gamma)` of §1 and its extrema;
 * :func:`strip_frame` — the back-EMF coefficient :math:`c_2` → the stabilisable strip (5.14);
 * :func:`robot_drawing` — coordinates of the robot's parts for the animation (geometry (1.1)).
+* :func:`robot_schematic` — the labelled picture of the robot and its coordinates (§1).
 
 Examples
 --------
@@ -42,6 +43,7 @@ from rootstab_lib.validation import instance, nonnegative, positive, real_scalar
 from rootstab_lib.viz.frame import Frame, line, markers
 
 __all__ = ["GAINS_LAYOUT", "RobotDrawing", "f_gamma_frame", "gains_frame", "robot_drawing",
+           "robot_schematic",
            "strip_frame"]
 
 
@@ -359,3 +361,139 @@ def robot_drawing(params: RobotParams, alpha: float, beta: float, phi: float,
                         board=np.array([O - board_length / 2 * tng, O + board_length / 2 * tng]),
                         rod=np.array([O, B]), wheel_r=r,
                         spoke=np.array([B, B + r * np.array([-math.sin(th), math.cos(th)])]))
+
+
+def robot_schematic(params: RobotParams | None = None, alpha: float = 0.2, beta: float = 0.6,
+                    phi: float = 0.9, ax: Any = None) -> Any:
+    r"""A labelled matplotlib schematic of the robot-equilibrist of Golubev 2003, §1.
+
+    The parts are placed by :func:`robot_drawing` (the geometry (1.1) of Golubev 2003) for the
+    robot ``params`` in the configuration ``(alpha, beta, phi)``; the default angles are
+    exaggerated so that they can be seen (the §7 motions are a fraction of a degree).  Drawn
+    and labelled: the floor, the cylinder (centre G, radius :math:`R`, :math:`m_0, J_0`) with a
+    mark of its rotation :math:`\psi = \alpha - \beta`, the board DE with the contact point P
+    and the rolled arc :math:`R\beta` from P to O′, the rod O′B normal to the board with the
+    centre of mass C of board and rod (:math:`M, J`, height :math:`a`) and the flywheel
+    (:math:`m, J_m`, height :math:`l`; the motor rotor :math:`J_u` geared by :math:`\gamma`),
+    and the angles: :math:`\alpha` (tilt of the board and rod), :math:`\beta` (rolling of the
+    board on the cylinder, seen as the arc PO′ :math:`= R\beta`) and :math:`\varphi` (the
+    flywheel's turn relative to the rod).
+
+    Parameters
+    ----------
+    params : RobotParams, optional
+        The robot (default: the §7 parameters, :class:`RobotParams()`).
+    alpha, beta, phi : float, default 0.2, 0.6, 0.9
+        The configuration drawn (rad).
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw into; a new figure is made if omitted.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes with the drawing; its ``texts`` are the labels.
+
+    Raises
+    ------
+    TypeError
+        If ``params`` is not a :class:`~rootstab_lib.models.balancing_robot.RobotParams` or an
+        angle is not a real number.
+    ValueError
+        If an angle is not finite.
+
+    Examples
+    --------
+    >>> ax = robot_schematic()
+    >>> {"O′", "B", "α", "β", "φ"} <= {t.get_text().split()[0] for t in ax.texts}
+    True
+    >>> import matplotlib.pyplot as plt; plt.close(ax.figure)
+    """
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Arc, Circle
+
+    p = RobotParams() if params is None else _params(params)
+    d = robot_drawing(p, alpha, beta, phi)
+    alpha, beta, phi = float(alpha), float(beta), float(phi)
+    if ax is None:
+        _, ax = plt.subplots(figsize=(6.4, 5.6))
+    R = d.R
+    ink, blue, red, green = "#222222", "#0072B2", "#D55E00", "#009E73"
+    nrm = np.array([-math.sin(alpha), math.cos(alpha)])
+    O, B = d.rod
+    G = d.G
+    Pc = G + R * nrm
+    C = O + p.a * nrm
+    span = max(p.l + 2 * d.wheel_r, 1.0)
+
+    def geometry(a):
+        a.plot([G[0] - 0.7 * span, G[0] + 0.7 * span], [0, 0], color=ink, lw=1.5)
+        a.add_patch(Circle(tuple(G), R, fill=False, color=ink, lw=1.5))
+        a.plot(*np.array([G, d.mark]).T, color=ink, lw=1)
+        a.plot(*d.board.T, color=blue, lw=3, solid_capstyle="butt")
+        a.plot(*d.rod.T, color=ink, lw=2)
+        a.plot(*O, "o", color=ink, ms=4)
+
+    def label(a, xy, text, offset=(0.0, 0.0), **kw):
+        kw.setdefault("fontsize", 10)
+        a.annotate(text, xy=tuple(xy), xytext=offset, textcoords="offset points", **kw)
+
+    geometry(ax)
+    # the whole robot
+    label(ax, d.board[0], "D", (-12, -4), color=blue)
+    label(ax, d.board[1], "E", (4, -4), color=blue)
+    label(ax, d.board[1], "board DE", (-40, 8), color=blue)
+    ax.plot(*C, "s", color=ink, ms=5)
+    label(ax, C, "C: $M$, $J$, height $a$", (8, -2))
+    ax.add_patch(Circle(tuple(B), d.wheel_r, fill=False, color=red, lw=2))
+    ax.plot(*d.spoke.T, color=red, lw=1.5)
+    ax.plot(*B, "o", color=red, ms=4)
+    label(ax, B, "B", (8, 6), color=red)
+    label(ax, B + d.wheel_r * np.array([0.9, -0.9]),
+          "flywheel $m$, $J_m$\nmotor $J_u$, gear $\\gamma$", (6, -14), color=red)
+    label(ax, O + 0.3 * p.l * nrm, "rod O′B, $l$", (-62, 0))
+    label(ax, O, "O′", (6, -4))
+    ra = 0.3 * p.l
+    ax.plot([O[0], O[0]], [O[1], O[1] + 1.1 * ra], color="#888888", lw=0.8, ls="--")
+    ax.add_patch(Arc(tuple(O), 2 * ra, 2 * ra, theta1=90, theta2=90 + math.degrees(alpha),
+                     color=green, lw=1.2))
+    label(ax, O + ra * np.array([-math.sin(alpha / 2), math.cos(alpha / 2)]), "α", (-6, 4),
+          color=green, fontsize=12)
+    rp = 0.6 * d.wheel_r
+    ax.plot(*np.array([B, B + 1.3 * d.wheel_r * nrm]).T, color="#888888", lw=0.8, ls="--")
+    ax.add_patch(Arc(tuple(B), 2 * rp, 2 * rp, theta1=90 + math.degrees(alpha),
+                     theta2=90 + math.degrees(alpha + phi), color=green, lw=1.2))
+    tp = alpha + phi / 2
+    label(ax, B + rp * np.array([-math.sin(tp), math.cos(tp)]), "φ", (-12, 2), color=green,
+          fontsize=12)
+    label(ax, G, "cylinder (magnified in the inset)", (14, -24))
+    ax.set_aspect("equal")
+    ax.set_xlim(G[0] - 0.75 * span, G[0] + 0.75 * span)
+    ax.set_ylim(-0.15 * span, max(B[1], O[1]) + d.wheel_r + 0.1 * span)
+    ax.set_xlabel("y, m")
+    ax.set_ylabel("z, m")
+    ax.set_title("The robot-equilibrist (angles exaggerated)")
+    # the contact region, magnified
+    w = 2.6 * R
+    ins = ax.inset_axes([0.02, 0.44, 0.30, 0.50])
+    geometry(ins)
+    ins.plot(*Pc, "o", color=ink, ms=3)
+    label(ins, Pc, "P", (-12, 4), fontsize=9)
+    label(ins, O, "O′", (4, 6), fontsize=9)
+    label(ins, G, "G", (-12, -4), fontsize=9)
+    label(ins, G + R * np.array([0.75, -0.75]), "$R$, $m_0$, $J_0$", (4, -4), fontsize=9)
+    mid = (Pc + O) / 2
+    label(ins, mid, "$R\\beta$", (-8, 8), color=green, fontsize=9)
+    rb = 0.65 * R
+    ins.add_patch(Arc(tuple(G), 2 * rb, 2 * rb,
+                      theta1=90 + math.degrees(alpha) - math.degrees(beta),
+                      theta2=90 + math.degrees(alpha), color=green, lw=1.2))
+    tb = alpha - beta / 2
+    label(ins, G + rb * np.array([-math.sin(tb), math.cos(tb)]), "β", (-3, -12), color=green,
+          fontsize=11)
+    ins.set_aspect("equal")
+    ins.set_xlim(G[0] - w, G[0] + w)
+    ins.set_ylim(-0.3 * R, 5.0 * R)
+    ins.set_xticks([])
+    ins.set_yticks([])
+    ins.set_title("the contact, magnified", fontsize=8)
+    return ax
