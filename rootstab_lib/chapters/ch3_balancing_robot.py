@@ -382,7 +382,7 @@ def robot_schematic(params: RobotParams | None = None, alpha: float = 0.2, beta:
     Parameters
     ----------
     params : RobotParams, optional
-        The robot (default: the §7 parameters, :class:`RobotParams()`).
+        The robot (default: the §7 parameters, ``RobotParams()``).
     alpha, beta, phi : float, default 0.2, 0.6, 0.9
         The configuration drawn (rad).
     ax : matplotlib.axes.Axes, optional
