@@ -324,7 +324,8 @@ def mechanism_schematic(params: ManipulatorParams, ax: Any = None) -> Any:
     Raises
     ------
     TypeError
-        If ``params`` is not a :class:`~rootstab_lib.models.manipulator.ManipulatorParams`.
+        If ``params`` is not a :class:`~rootstab_lib.models.manipulator.ManipulatorParams`, or
+        ``ax`` is neither None nor a matplotlib Axes.
 
     Examples
     --------
@@ -335,12 +336,15 @@ def mechanism_schematic(params: ManipulatorParams, ax: Any = None) -> Any:
     """
     if not isinstance(params, ManipulatorParams):
         raise TypeError(f"params: expected ManipulatorParams, got {type(params).__name__}")
+    from matplotlib.axes import Axes
     from matplotlib.figure import Figure
     from matplotlib.patches import Circle, FancyArrowPatch, Rectangle
 
     if ax is None:
         fig = Figure(figsize=(9.5, 3.3))
         ax = fig.add_axes((0.0, 0.0, 1.0, 1.0))
+    elif not isinstance(ax, Axes):
+        raise TypeError(f"ax: expected a matplotlib Axes, got {type(ax).__name__}")
     fig = ax.figure
     M, m, J1 = float(params.M), float(params.m), float(params.J1)
     share_M = M / (M + m)

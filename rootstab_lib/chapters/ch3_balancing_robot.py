@@ -330,8 +330,8 @@ def robot_drawing(params: RobotParams, alpha: float, beta: float, phi: float,
     Raises
     ------
     TypeError
-        If ``params`` is not a :class:`~rootstab_lib.models.balancing_robot.RobotParams` or an
-        angle is not a real number.
+        If ``params`` is not a :class:`~rootstab_lib.models.balancing_robot.RobotParams`, an
+        angle is not a real number, or ``ax`` is neither None nor a matplotlib Axes.
     ValueError
         If an angle is not finite.
 
@@ -404,13 +404,17 @@ def robot_schematic(params: RobotParams | None = None, alpha: float = 0.2, beta:
     Examples
     --------
     >>> ax = robot_schematic()
-    >>> {"O′", "B", "α", "β", "φ"} <= {t.get_text().split()[0] for t in ax.texts}
+    >>> labels = {t.get_text().split()[0] for a in (ax, *ax.child_axes) for t in a.texts}
+    >>> {"O′", "B", "α", "β", "φ", "P", "G"} <= labels   # β, P, G: in the contact inset
     True
     >>> import matplotlib.pyplot as plt; plt.close(ax.figure)
     """
     import matplotlib.pyplot as plt
+    from matplotlib.axes import Axes
     from matplotlib.patches import Arc, Circle
 
+    if ax is not None and not isinstance(ax, Axes):
+        raise TypeError(f"ax: expected a matplotlib Axes, got {type(ax).__name__}")
     p = RobotParams() if params is None else _params(params)
     d = robot_drawing(p, alpha, beta, phi)
     alpha, beta, phi = float(alpha), float(beta), float(phi)
