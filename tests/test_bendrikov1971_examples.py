@@ -19,7 +19,7 @@ import sympy as sp
 from rootstab_lib.checks import bendrikov1971 as C
 from rootstab_lib.checks import bendrikov1971_tables as CT
 from rootstab_lib.models import bendrikov1971 as M
-from rootstab_lib.papers import assert_printed, compare
+from rootstab_lib.papers import assert_printed, compare, errata_by_key
 from rootstab_lib.papers import bendrikov1971 as B
 from rootstab_lib.poly import count_rhp_roots, is_hurwitz
 from rootstab_lib.rootlocus import RootLocus, critical_frequency_coefficients
@@ -249,7 +249,7 @@ def test_bendrikov_stability_claims(key: str) -> None:
         wrong = [b for b, _, v in c.verdicts if v == "differs"]
         assert wrong == (["upper"] if key == "ex41" else ["lower"])
         errs = {B.PRINTED[f"{key}.rho_k2"].erratum}
-        assert errs <= set(B.errata_by_key())
+        assert errs <= set(errata_by_key(B.ERRATA))
 
 
 def test_bendrikov_stability_claims_bad_key() -> None:
@@ -501,7 +501,7 @@ def test_bendrikov_3_2_double_crossing() -> None:
     assert count_rhp_roots(_F("ex32", Fraction(12, 100))) == 3
     # the erratum states what the printed constant would give, at 4 decimals: check the text
     w_bad = sorted(math.sqrt(v) for v in np.roots([1.0, float(t[1]), bad_c]).real)
-    proof = B.errata_by_key()["bendrikov-3-2-C"].proof
+    proof = errata_by_key(B.ERRATA)["bendrikov-3-2-C"].proof
     assert f"would give {w_bad[0]:.4f}, {w_bad[1]:.4f}." in proof
     _check_intervals_by_scan("ex32", [(34 / 15, math.inf)], -2, 8, n=1000)
 
@@ -510,7 +510,7 @@ def test_bendrikov_every_printed_record_is_reproduced() -> None:
     """Every record of PRINTED is computed and has the expected verdict; every 'differs'
     record has an erratum; every erratum names a test of this file that exists."""
     assert set(COMPUTED) == set(B.PRINTED)
-    keys = B.errata_by_key()
+    keys = errata_by_key(B.ERRATA)
     for k, rec in B.PRINTED.items():
         assert_printed(rec, COMPUTED[k])
         if rec.expected == "differs":

@@ -19,8 +19,8 @@ import sympy as sp
 from rootstab_lib.abscissa import abscissa
 from rootstab_lib.checks import parse
 from rootstab_lib.models import three_mass as tm
-from rootstab_lib.papers import assert_printed, compare
-from rootstab_lib.papers.koryukin2014 import ERRATA, FORMULAS, PRINTED, errata_by_key
+from rootstab_lib.papers import assert_printed, compare, errata_by_key
+from rootstab_lib.papers.koryukin2014 import ERRATA, FORMULAS, PRINTED
 
 
 @pytest.fixture(scope="module")
@@ -372,7 +372,7 @@ def test_koryukin_fig2_t0_rightmost_point_is_intersection() -> None:
 
 
 def test_koryukin_errata_are_complete() -> None:
-    keys = errata_by_key()
+    keys = errata_by_key(ERRATA)
     assert len(ERRATA) >= 12
     for rec in PRINTED.values():
         if rec.expected == "differs":

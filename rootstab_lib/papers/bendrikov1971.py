@@ -39,10 +39,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from rootstab_lib.papers import Erratum, Printed, PrintedFormula
-from rootstab_lib.papers import errata_by_key as _errata_by_key
 
 __all__ = ["PAPER", "PRINTED", "TABLE1", "StabilityClaim", "STABILITY_CLAIMS", "ERRATA",
-           "errata_by_key", "records", "PrintedRow", "PRINTED_ROWS", "FORMULAS", "formula_key"]
+           "records", "PrintedRow", "PRINTED_ROWS", "FORMULAS", "formula_key"]
 
 PAPER = "bendrikov_1971"
 _T = "tests/test_bendrikov1971_examples.py::"
@@ -654,25 +653,3 @@ ERRATA: list[Erratum] = [
         test=_T + "test_bendrikov_examples_expand_as_printed",
     ),
 ]
-
-
-def errata_by_key() -> dict[str, Erratum]:
-    """The errata of the paper keyed by :attr:`~rootstab_lib.papers.Erratum.key`.
-
-    Returns
-    -------
-    dict of str to Erratum
-        Erratum key → record, in the order of :data:`ERRATA`.
-
-    Raises
-    ------
-    ValueError
-        If two errata share a key.
-
-    Examples
-    --------
-    >>> e = errata_by_key()
-    >>> len(e), next(iter(e))
-    (19, 'bendrikov-eq9-ci-index')
-    """
-    return _errata_by_key(ERRATA)

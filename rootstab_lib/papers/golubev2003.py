@@ -28,9 +28,8 @@ True
 from __future__ import annotations
 
 from rootstab_lib.papers import Erratum, Printed, PrintedFormula
-from rootstab_lib.papers import errata_by_key as _errata_by_key
 
-__all__ = ["PRINTED", "FORMULAS", "DERIVATION_TEXT", "ERRATA", "errata_by_key", "TEST_FILE",
+__all__ = ["PRINTED", "FORMULAS", "DERIVATION_TEXT", "ERRATA", "TEST_FILE",
            "G_PRINTED_DIGITS", "POLES_SET1_BAR", "POLES_SET2"]
 
 TEST_FILE = "tests/test_golubev2003_examples.py"
@@ -435,25 +434,3 @@ ERRATA: list[Erratum] = [
         test=_T + "test_golubev_section7_rounded_gains_set2_zero_eigenvalue",
     ),
 ]
-
-
-def errata_by_key() -> dict[str, Erratum]:
-    """The errata of the paper keyed by :attr:`~rootstab_lib.papers.Erratum.key`.
-
-    Returns
-    -------
-    dict of str to Erratum
-        Erratum key → record, in the order of :data:`ERRATA`.
-
-    Raises
-    ------
-    ValueError
-        If two errata share a key.
-
-    Examples
-    --------
-    >>> e = errata_by_key()
-    >>> len(e), next(iter(e))
-    (21, 'golubev-ocr-kappa')
-    """
-    return _errata_by_key(ERRATA)

@@ -30,9 +30,8 @@ True
 from __future__ import annotations
 
 from rootstab_lib.papers import Erratum, Printed, PrintedFormula
-from rootstab_lib.papers import errata_by_key as _errata_by_key
 
-__all__ = ["PRINTED", "FORMULAS", "ERRATA", "errata_by_key", "TEST_FILE"]
+__all__ = ["PRINTED", "FORMULAS", "ERRATA", "TEST_FILE"]
 
 TEST_FILE = "tests/test_koryukin2014_examples.py"
 
@@ -372,25 +371,3 @@ ERRATA: list[Erratum] = [
         test=f"{TEST_FILE}::test_koryukin_plant_is_u1_to_x3_not_x2",
     ),
 ]
-
-
-def errata_by_key() -> dict[str, Erratum]:
-    """The errata of the paper keyed by :attr:`~rootstab_lib.papers.Erratum.key`.
-
-    Returns
-    -------
-    dict of str to Erratum
-        Erratum key → record, in the order of :data:`ERRATA`.
-
-    Raises
-    ------
-    ValueError
-        If two errata share a key.
-
-    Examples
-    --------
-    >>> e = errata_by_key()
-    >>> len(e), next(iter(e))
-    (14, 'koryukin-links-normalised-sign')
-    """
-    return _errata_by_key(ERRATA)
