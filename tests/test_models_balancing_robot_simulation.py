@@ -145,3 +145,43 @@ def test_recovers_and_scan_bad_input():
         br.recoverable_tilt_scan(P, 1.0, 0.01)
     with pytest.raises(ValueError, match="scale"):
         br.recoverable_tilt_scan(P, [-1.0], 0.01)
+
+
+# --- the batched integration (recovers_batch, max_recoverable_tilts) -------------------------
+
+def test_recovers_batch_agrees_with_recovers_run_by_run():
+    K = np.array([br.voltage_gains(P, br.design_poles(s, 0.3)) for s in (1.0, 3.0, 10.0)])
+    rows = np.repeat(K, 4, axis=0)
+    a0 = np.tile([1e-6, 0.01, 0.02, 0.03], 3)
+    got = br.recovers_batch(P, rows, a0)
+    want = [br.recovers(P, k, a) for k, a in zip(rows, a0, strict=True)]
+    assert got.tolist() == want
+    assert got.any() and not got.all()          # both verdicts occur
+
+
+def test_max_recoverable_tilts_brackets_the_scalar_search():
+    k = br.voltage_gains(P, SET2)
+    a = br.max_recoverable_tilts(P, np.vstack([k, k]), rel_tol=1e-2)
+    assert a[0] == a[1]
+    assert br.recovers(P, k, a[0]) and not br.recovers(P, k, 1.02 * a[0])
+    ref = br.max_recoverable_tilt(P, k, hi=0.05, rel_tol=1e-2)
+    assert abs(a[0] - ref) <= 1e-2 * ref
+
+
+@pytest.mark.parametrize("args, kw, name", [
+    ([[1, 2, 3], 0.01], {}, "gains"), ([np.ones((2, 5)), [0.1, 0.2, 0.3]], {}, "gains, alpha0"),
+    ([np.ones(5), [np.nan]], {}, "alpha0"), ([np.ones(5), 0.01], {"t_final": -1.0}, "t_final"),
+    ([np.ones(5), 0.01], {"tol": 0.0}, "tol"),
+])
+def test_recovers_batch_bad_input(args, kw, name):
+    with pytest.raises(ValueError, match=name):
+        br.recovers_batch(P, *args, **kw)
+
+
+@pytest.mark.parametrize("kw, exc, name", [
+    ({"hi": 1e-7}, ValueError, "hi"), ({"rel_tol": 1.5}, ValueError, "rel_tol"),
+    ({"points": 0}, ValueError, "points"), ({"points": 1.5}, TypeError, "points"),
+])
+def test_max_recoverable_tilts_bad_input(kw, exc, name):
+    with pytest.raises(exc, match=name):
+        br.max_recoverable_tilts(P, np.ones(5), **kw)

@@ -175,6 +175,19 @@ def derivation_residuals() -> dict[str, sp.Expr]:
     return out
 
 
+def _residual(expr: sp.Expr) -> sp.Expr:
+    """``sp.simplify(expr)``, with the cheap zero tests (expand, cancel) tried first.
+
+    A residual that expands or cancels to 0 is 0 (both are exact identities of rational
+    functions), so the result equals ``sp.simplify``'s whenever the difference is a rational
+    identity; otherwise (trigonometric or radical residuals) ``sp.simplify`` decides as
+    before.  This makes :func:`design_residuals` several times faster.
+    """
+    if sp.expand(expr) == 0 or sp.cancel(sp.together(expr)) == 0:
+        return sp.Integer(0)
+    return sp.simplify(expr)
+
+
 @functools.cache
 def design_residuals() -> dict[str, sp.Expr]:
     r"""Each design step of the paper re-derived with sympy: name → (derived − printed).
@@ -211,25 +224,25 @@ def design_residuals() -> dict[str, sp.Expr]:
     a_aa, a_ab, a_bb = 4 * ab_["b"] + ab_["d"], 2 * (ab_["b"] + ab_["c"]) + ab_["e"], \
         4 * ab_["c"] + ab_["e"]
     K0 = D.mass.subs(zero)
-    out["(2.2) a_aa"] = sp.simplify(K0[0, 0] - a_aa)
-    out["(2.2) a_ab"] = sp.simplify(-K0[0, 1] - a_ab)
-    out["(2.2) a_bb"] = sp.simplify(K0[1, 1] - a_bb)
-    out["(2.2) a_ab = 2 kappa + e"] = sp.simplify(a_ab - 2 * ab_["kappa"] - ab_["e"])
+    out["(2.2) a_aa"] = _residual(K0[0, 0] - a_aa)
+    out["(2.2) a_ab"] = _residual(-K0[0, 1] - a_ab)
+    out["(2.2) a_bb"] = _residual(K0[1, 1] - a_bb)
+    out["(2.2) a_ab = 2 kappa + e"] = _residual(a_ab - 2 * ab_["kappa"] - ab_["e"])
     # (2.1): linearised forces
     Fq = D.forcing.jacobian(sp.Matrix(D.q)).subs(zero)
     Fv = D.forcing.jacobian(sp.Matrix(D.qd)).subs(zero)
-    out["(2.1) forces, eq. 1"] = sp.simplify(Fq[0, 0] * al + Fq[0, 1] * be
+    out["(2.1) forces, eq. 1"] = _residual(Fq[0, 0] * al + Fq[0, 1] * be
                                              - g / R * (ab_["b"] * al - ab_["c"] * be))
-    out["(2.1) forces, eq. 2"] = sp.simplify(Fq[1, 0] * al + Fq[1, 1] * be + g * ab_["c"] / R * al)
-    out["(2.1) no linear velocity terms"] = sp.simplify(Fv.norm() ** 2)
+    out["(2.1) forces, eq. 2"] = _residual(Fq[1, 0] * al + Fq[1, 1] * be + g * ab_["c"] / R * al)
+    out["(2.1) no linear velocity terms"] = _residual(Fv.norm() ** 2)
     # Delta printed
     M_, m_, l_, a_, J_, J0, m0 = s["M"], s["m"], s["l"], s["a"], s["J"], s["J_0"], s["m0"]
     Dl = sp.expand(a_aa * a_bb - a_ab ** 2)
     Dp = (4 * R ** 2 * (M_ * m_ * (l_ - a_) ** 2 + (M_ + m_) * (J_ + Jm + Ju))
           + (M_ * a_ ** 2 + m_ * l_ ** 2 + J_ + Jm + Ju) * (J0 + m0 * R ** 2))
-    out["§2 Delta"] = sp.simplify(Dl - sp.expand(Dp))
-    out["§2 Delta0 = det of the kinetic matrix"] = sp.simplify(
-        K0.det() - ((Jm + gam ** 2 * Ju) * Dl - (Jm + gam * Ju) ** 2 * a_bb))
+    out["§2 Delta"] = _residual(Dl - sp.expand(Dp))
+    out["§2 Delta0 = det of the kinetic matrix"] = _residual(
+        K0.det(method="berkowitz") - ((Jm + gam ** 2 * Ju) * Dl - (Jm + gam * Ju) ** 2 * a_bb))
 
     # from here on: the paper's abbreviations as symbols
     b, c, d, e = sp.symbols("b c d e", positive=True)
@@ -253,7 +266,7 @@ def design_residuals() -> dict[str, sp.Expr]:
     D0s = app * Dexpr - aap ** 2 * abb_s
     p23 = (D0s * lam ** 2 + g * app / R * (2 * c * aab_s - b * abb_s) * lam
            - g ** 2 * c ** 2 * app / R ** 2)
-    out["(2.3)"] = sp.expand((K * lam - P).det() - lam * p23)
+    out["(2.3)"] = sp.expand((K * lam - P).det(method="berkowitz") - lam * p23)
     # (2.4), (2.5)
     x1, x2, ub = sp.symbols("x1 x2 ubar")
     A_, B_, P_ = sp.symbols("add_ bdd_ pdd_")
@@ -265,9 +278,9 @@ def design_residuals() -> dict[str, sp.Expr]:
     a51, a52 = g * b / (R * aap), -g * c / (R * aap)
     b3, b4, b5 = -abb_s / Dsym, -aab_s / Dsym, 1 / aap
     onD = {Dsym: Dexpr}
-    out["(2.4) alpha_dd"] = sp.simplify(sol[A_] - (a31 * x1 + b3 * ub).subs(onD))
-    out["(2.4) beta_dd"] = sp.simplify(sol[B_] - (a41 * x1 + b4 * ub).subs(onD))
-    out["(3.1) row 5 (phi_dd)"] = sp.simplify(sol[P_] - (a51 * x1 + a52 * x2 + b5 * ub))
+    out["(2.4) alpha_dd"] = _residual(sol[A_] - (a31 * x1 + b3 * ub).subs(onD))
+    out["(2.4) beta_dd"] = _residual(sol[B_] - (a41 * x1 + b4 * ub).subs(onD))
+    out["(3.1) row 5 (phi_dd)"] = _residual(sol[P_] - (a51 * x1 + a52 * x2 + b5 * ub))
     # (3.1) controllability determinant with the matrix entries as symbols
     s31, s41, s51, s52, t3, t4, t5 = sp.symbols("a31 a41 a51 a52 b3 b4 b5")
     Am = sp.zeros(5, 5)
@@ -275,12 +288,14 @@ def design_residuals() -> dict[str, sp.Expr]:
     Am[2, 0], Am[3, 0], Am[4, 0], Am[4, 1] = s31, s41, s51, s52
     Bm = sp.Matrix([0, 0, t3, t4, t5])
     Uc = sp.Matrix.hstack(Bm, Am * Bm, Am ** 2 * Bm, Am ** 3 * Bm, Am ** 4 * Bm)
-    out["(3.1) det U"] = sp.expand(Uc.det() + t3 ** 2 * s52 * (t3 * s41 - t4 * s31) ** 3)
-    out["(3.1) b3 a41 - b4 a31"] = sp.simplify(((b3 * a41 - b4 * a31) - g * c / (R * Dsym))
+    out["(3.1) det U"] = sp.expand(Uc.det(method="berkowitz")
+                                   + t3 ** 2 * s52 * (t3 * s41 - t4 * s31) ** 3)
+    out["(3.1) b3 a41 - b4 a31"] = _residual(((b3 * a41 - b4 * a31) - g * c / (R * Dsym))
                                                .subs(onD))
     # (3.4)-(3.6)
     ks = sp.symbols("kappa1:6")
-    cp = sp.Poly((lam * sp.eye(5) - Am - Bm * sp.Matrix([ks])).det(), lam).all_coeffs()
+    cp = sp.Poly((lam * sp.eye(5) - Am - Bm * sp.Matrix([ks])).det(method="berkowitz"),
+                 lam).all_coeffs()
     on = {s31: a31, s41: a41, s51: a51, s52: a52, t3: b3, t4: b4, t5: b5}
     E = b * e - 2 * c * e - 4 * c ** 2
     c13, c14, c15 = abb_s / Dsym, aab_s / Dsym, -1 / aap
@@ -289,7 +304,7 @@ def design_residuals() -> dict[str, sp.Expr]:
     pr = [c13 * ks[2] + c14 * ks[3] + c15 * ks[4], c13 * ks[0] + c14 * ks[1] + c20,
           c34 * ks[3] + c35 * ks[4], c34 * ks[1], c55 * ks[4]]
     for i in range(5):
-        out[f"(3.5)-(3.6) a{i + 1}"] = sp.simplify(sp.expand(cp[i + 1].subs(on) - pr[i]).subs(onD))
+        out[f"(3.5)-(3.6) a{i + 1}"] = _residual(sp.expand(cp[i + 1].subs(on) - pr[i]).subs(onD))
     # (3.7)-(3.8)
     As = sp.symbols("a1:6")
     d12, d14 = Dsym / abb_s, R * aab_s * Dsym / (g * c * abb_s)
@@ -300,7 +315,7 @@ def design_residuals() -> dict[str, sp.Expr]:
           -d24 * As[2] + d45 * As[4], d55 * As[4]]
     subs_k = dict(zip(ks, kp, strict=True))
     for i in range(5):
-        out[f"(3.7)-(3.8) a{i + 1} with kappa of (3.7)"] = sp.simplify(
+        out[f"(3.7)-(3.8) a{i + 1} with kappa of (3.7)"] = _residual(
             sp.expand(pr[i].subs(subs_k) - As[i]).subs(onD))
     # (3.10) Vieta
     ls = sp.symbols("lambda1:6")
@@ -313,22 +328,22 @@ def design_residuals() -> dict[str, sp.Expr]:
     B4 = g / R * (b * app / aap - c * aab_s * aap / Dsym)
     C4 = g * c * app / (R * aap)
     third = app * sol[P_] + aap * sol[A_]   # = Q
-    out["(4.2)"] = sp.simplify((third - (A4 * ub + B4 * x1 - C4 * x2)).subs(onD))
-    out["§4 B - A d10"] = sp.simplify(B4 - A4 * d10
+    out["(4.2)"] = _residual((third - (A4 * ub + B4 * x1 - C4 * x2)).subs(onD))
+    out["§4 B - A d10"] = _residual(B4 - A4 * d10
                                        - g * app * (b - c) * (2 * c + e) / (R * aap * abb_s))
-    out["§4 k3 = k4 = 0 combination"] = sp.simplify(
+    out["§4 k3 = k4 = 0 combination"] = _residual(
         d45 * d14 / d24 + d35 - R ** 2 * Dsym ** 2 / (g ** 2 * c ** 2 * abb_s))
     # (4.6): d45 = 0 <=> z'_c = bar z'_c (physical parameters)
     Eph = ab_["b"] * ab_["e"] - 2 * ab_["c"] * ab_["e"] - 4 * ab_["c"] ** 2
     zcb = R * (1 + 4 * R ** 2 * (M_ + m_) / (J0 + m0 * R ** 2))
-    out["(4.6) d45 ∝ z'_c - bar z'_c"] = sp.simplify(
+    out["(4.6) d45 ∝ z'_c - bar z'_c"] = _residual(
         Eph - R * (M_ + m_) * (J0 + m0 * R ** 2) * (ab_["zc"] - zcb))
     # (4.8): kappa4(chi*lambda_bar) = 0
     chi_s = sp.Symbol("chi", positive=True)
     a3b, a5b = sp.symbols("abar3 abar5", positive=True)
     k4chi = (-d24 * chi_s ** 3 * a3b + d45 * chi_s ** 5 * a5b).subs(
         chi_s, sp.sqrt(d24 * a3b / (d45 * a5b)))
-    out["(4.8) chi"] = sp.simplify(k4chi)
+    out["(4.8) chi"] = _residual(k4chi)
     # (5.1)-(5.2)
     c1s, c2s, us = sp.symbols("c1 c2 u")
     Pdd = (c1s * us - c2s * pd - aap * A_) / app
@@ -338,14 +353,14 @@ def design_residuals() -> dict[str, sp.Expr]:
                                       - g / R * (b * x1 - c * x2) - Uexpr))
     K2 = sp.Matrix([[aaa_s - aap ** 2 / app, -aab_s], [-aab_s, abb_s]])
     P2 = g / R * sp.Matrix([[b, -c], [-c, 0]])
-    out["§5 char. eq. of (5.1) = (2.3)/a_phi_phi"] = sp.simplify(
-        (K2 * lam - P2).det() - p23 / app)
+    out["§5 char. eq. of (5.1) = (2.3)/a_phi_phi"] = _residual(
+        (K2 * lam - P2).det(method="berkowitz") - p23 / app)
     mu = sp.Symbol("mu")
     v = sp.Matrix([mu * abb_s, mu * aab_s - g * c / R])
     res = (K2 * mu - P2) * v
     # the second component vanishes identically, the first is a multiple of (2.3)
     out["§5 eigenvector, eq. 2"] = sp.expand(res[1])
-    out["§5 eigenvector, eq. 1 ∝ (2.3)"] = sp.simplify(
+    out["§5 eigenvector, eq. 1 ∝ (2.3)"] = _residual(
         sp.expand(res[0] * app) - sp.expand(p23.subs(lam, mu)))
     # the unstable principal coordinate eta = v^T K2 q: input coefficient v[0] = mu a_bb
     out["§5 (5.4): input of eta = v^T K2 q is mu a_bb"] = sp.expand(v[0] - mu * abb_s)
@@ -353,12 +368,12 @@ def design_residuals() -> dict[str, sp.Expr]:
     d1, d2, d3, h, kk_, y, z = sp.symbols("delta1 delta2 delta3 h k y z")
     z1, z2, y0s, z0s = sp.symbols("z1p z2p y0 z0")
     ratio = ((-sp.sin(al) + d2 * sp.cos(al)) / (sp.cos(al) + d2 * sp.sin(al)))
-    out["(6.3) exact = -tan(alpha - atan delta2)"] = sp.simplify(
+    out["(6.3) exact = -tan(alpha - atan delta2)"] = _residual(
         sp.expand_trig(ratio + sp.tan(al - sp.atan(d2))))
-    out["(6.3) first order"] = sp.simplify(
+    out["(6.3) first order"] = _residual(
         sp.series(ratio, d2, 0, 2).removeO() - (-sp.tan(al) + d2 * (1 + sp.tan(al) ** 2)))
     yn = [kk_ * (y0s - zn * sp.sin(al) + d3 * h + d2 * (z0s + zn * sp.cos(al))) for zn in (z1, z2)]
-    out["(6.4)"] = sp.simplify((yn[0] * z2 - yn[1] * z1) / (kk_ * (z2 - z1))
+    out["(6.4)"] = _residual((yn[0] * z2 - yn[1] * z1) / (kk_ * (z2 - z1))
                                - (y0s + d3 * h + d2 * z0s))
     # (1.6), (1.8)-(1.10) from the derived second Lagrange equation
     kap = ab_["kappa"]
@@ -374,16 +389,16 @@ def design_residuals() -> dict[str, sp.Expr]:
     lin1 = sp.series(lin, eps, 0, 2).removeO().subs(eps, 1)
     # keep beta and its derivatives O(1); the first-order part in (alpha, alpha_d, alpha_dd)
     lin1 = sp.expand(lin1.subs({be: 0, bd: 0}))  # beta-terms are O(alpha * beta): 2nd order
-    out["(1.8)"] = sp.simplify(lin1 - ((4 * cc_ + ee_) * bdd + g * cc_ / R * al
+    out["(1.8)"] = _residual(lin1 - ((4 * cc_ + ee_) * bdd + g * cc_ / R * al
                                        - (2 * kap + ee_) * add))
     t_, w_, a0, b0, bd0 = sp.symbols("t omega alpha0 beta0 betad0")
     alpha_t = a0 * sp.cos(w_ * t_)
     K19 = (g * cc_ / (R * w_ ** 2) + 2 * kap + ee_) / (4 * cc_ + ee_)
     beta_t = b0 + K19 * (alpha_t - a0) + t_ * bd0
-    out["(1.9) solves (1.8)"] = sp.simplify(
+    out["(1.9) solves (1.8)"] = _residual(
         (4 * cc_ + ee_) * beta_t.diff(t_, 2) + g * cc_ / R * alpha_t
         - (2 * kap + ee_) * alpha_t.diff(t_, 2))
-    out["(1.10)"] = sp.simplify(beta_t.subs(t_, sp.pi / w_) - b0
+    out["(1.10)"] = _residual(beta_t.subs(t_, sp.pi / w_) - b0
                                 - (-2 * a0 * K19 + sp.pi * bd0 / w_))
     # f(gamma)
     gg = sp.Symbol("g_", real=True)
@@ -393,7 +408,7 @@ def design_residuals() -> dict[str, sp.Expr]:
         num + (gg ** 2 + 2 * jj * gg - jj))
     rt = sp.sqrt(jj * (1 + jj))
     for name, root in (("gamma1", -jj - rt), ("gamma2", -jj + rt)):
-        out[f"f(gamma): f({name}) = 1/(2 {name})"] = sp.simplify(
+        out[f"f(gamma): f({name}) = 1/(2 {name})"] = _residual(
             f.subs(gg, root) - 1 / (2 * root))
     return out
 

@@ -224,6 +224,24 @@ def _numeric() -> _Numeric:
     return _Numeric(mf=f_mf, E=f_E)
 
 
+@functools.lru_cache(maxsize=16)
+def _numeric_np(pv: tuple[float, ...]) -> Callable[..., Any]:
+    """:func:`_numeric`'s ``mf`` for the parameter values ``pv`` as numpy code.
+
+    The values are substituted before the code is generated, so the parameter-only
+    subexpressions are folded into numbers and one call evaluates a batch of states cheaply.
+    """
+    D = derivation()
+    al, be, _ = D.q
+    ad, bd, pd = D.qd
+    sub = {D.sym[n]: v for n, v in zip(_PARAM_NAMES, pv, strict=True)}
+    Mq = D.mass
+    entries = [Mq[0, 0], Mq[0, 1], Mq[0, 2], Mq[1, 1], Mq[1, 2], Mq[2, 2],
+               D.forcing[0], D.forcing[1], D.forcing[2]]
+    entries = [sp.expand(sp.sympify(e).subs(sub)) for e in entries]
+    return sp.lambdify([al, be, ad, bd, pd], entries, modules="numpy", cse=True)
+
+
 def _pvals(p: RobotParams) -> tuple[float, ...]:
     """The parameter values in the argument order of :func:`_numeric`."""
     return (p.R, p.m0, p.J_0, p.l, p.m, p.J_m, p.J_u, p.gamma, p.a, p.M, p.J, p.g)

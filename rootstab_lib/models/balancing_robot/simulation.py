@@ -4,7 +4,9 @@ r"""The nonlinear robot (1.5) under the saturated voltage law (4.1), (4.5) of Go
   equations (1.5) with the motor law (4.1) and the voltage limit (4.5);
 * :func:`recovers`, :func:`max_recoverable_tilt`, :func:`recoverable_tilt_scan` — the largest
   tilt a linear design of §4 brings back under the voltage limit (the question of §7, to be
-  compared with the strip of §5), for the pole family :func:`design_poles`.
+  compared with the strip of §5), for the pole family :func:`design_poles`;
+  :func:`recovers_batch` and :func:`max_recoverable_tilts` do the same for many runs at once
+  (one vectorised Dormand–Prince integration of all runs, each with its own step size).
 
 Examples
 --------
@@ -24,11 +26,12 @@ from typing import Any
 
 import numpy as np
 
-from rootstab_lib.models.balancing_robot.mechanics import _accel, _numeric, _pvals
+from rootstab_lib.models.balancing_robot.mechanics import _accel, _numeric, _numeric_np, _pvals
 from rootstab_lib.models.balancing_robot.motor import voltage_gains
 from rootstab_lib.models.balancing_robot.params import RobotParams, _gains
 from rootstab_lib.validation import (
     instance,
+    integer,
     nonnegative,
     positive,
     real_array,
@@ -36,8 +39,8 @@ from rootstab_lib.validation import (
     tolerance,
 )
 
-__all__ = ["SimResult", "design_poles", "max_recoverable_tilt", "recoverable_tilt_scan",
-           "recovers", "simulate"]
+__all__ = ["SimResult", "design_poles", "max_recoverable_tilt", "max_recoverable_tilts",
+           "recoverable_tilt_scan", "recovers", "recovers_batch", "simulate"]
 
 
 @dataclass(frozen=True)
@@ -348,6 +351,251 @@ def max_recoverable_tilt(params: RobotParams, gains: Any, hi: float = 0.6, t_fin
     return lo
 
 
+# Dormand–Prince 5(4): the tableau and step control of scipy's RK45 (``solve_ivp``).
+_DP_A = [np.array([]), np.array([1 / 5]), np.array([3 / 40, 9 / 40]),
+         np.array([44 / 45, -56 / 15, 32 / 9]),
+         np.array([19372 / 6561, -25360 / 2187, 64448 / 6561, -212 / 729]),
+         np.array([9017 / 3168, -355 / 33, 46732 / 5247, 49 / 176, -5103 / 18656])]
+_DP_B = np.array([35 / 384, 0.0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84])
+_DP_E = np.array([-71 / 57600, 0.0, 71 / 16695, -71 / 1920, 17253 / 339200, -22 / 525, 1 / 40])
+_MAX_ITER = 200_000
+
+
+def _final_states_batch(p: RobotParams, K: np.ndarray, Y0: np.ndarray, t_final: float,
+                        rtol: float, atol: float, fall_angle: float
+                        ) -> tuple[np.ndarray, np.ndarray]:
+    r"""Integrate N saturated runs (gains ``K`` (N, 5), starts ``Y0`` (6, N)) to ``t_final``.
+
+    Each run is the integration :func:`simulate` does (the same equations, the same
+    Dormand–Prince pair, error norm, step-size control and initial step as scipy's RK45), but
+    every run keeps its own time and step size, so the N runs advance together with one numpy
+    evaluation per stage; a run stops when it falls (:math:`|\alpha| \ge` ``fall_angle``).
+    Returns the final states (6, N) and the fell flags (N,).
+    """
+    mf = _numeric_np(_pvals(p))
+    c1, c2, u0 = p.c1, p.c2, p.u0
+
+    def f(Y: np.ndarray, Kc: np.ndarray) -> np.ndarray:
+        al, be, _, ad, bd, pd = Y
+        V = Kc[:, 0] * al + Kc[:, 1] * be + Kc[:, 2] * ad + Kc[:, 3] * bd + Kc[:, 4] * pd
+        Q = c1 * np.clip(V, -u0, u0) - c2 * pd
+        acc = _accel(mf, (), al, be, ad, bd, pd, Q)
+        return np.array([ad, bd, pd, *acc])   # arrays: m11, m12, m22 vary with α, β
+
+    def rms(x: np.ndarray) -> np.ndarray:
+        return np.sqrt(np.mean(x * x, axis=0))
+
+    n = Y0.shape[1]
+    Y = Y0.astype(float).copy()
+    t = np.zeros(n)
+    F = f(Y, K)
+    # the initial step of scipy's select_initial_step (error estimator of order 4)
+    sc = atol + np.abs(Y) * rtol
+    d0, d1 = rms(Y / sc), rms(F / sc)
+    h0 = np.where((d0 < 1e-5) | (d1 < 1e-5), 1e-6, 0.01 * d0 / np.maximum(d1, 1e-300))
+    h0 = np.minimum(h0, t_final)
+    F1 = f(Y + h0 * F, K)
+    d2 = rms((F1 - F) / sc) / h0
+    dm = np.maximum(d1, d2)
+    h1 = np.where(dm <= 1e-15, np.maximum(1e-6, h0 * 1e-3),
+                  (0.01 / np.maximum(dm, 1e-300)) ** (1 / 5))
+    h = np.minimum(100 * h0, h1)
+    rejected = np.zeros(n, dtype=bool)
+    active = np.ones(n, dtype=bool)
+    fell = np.zeros(n, dtype=bool)
+    for _ in range(_MAX_ITER):
+        idx = np.flatnonzero(active)
+        if idx.size == 0:
+            break
+        y, tt, hh, Kc = Y[:, idx], t[idx], np.minimum(h[idx], t_final - t[idx]), K[idx]
+        stages = [F[:, idx]]
+        for a in _DP_A[1:]:
+            stages.append(f(y + hh * sum(ai * kk for ai, kk in zip(a, stages, strict=True)),
+                            Kc))
+        y_new = y + hh * sum(bi * kk for bi, kk in zip(_DP_B, stages, strict=True))
+        f_new = f(y_new, Kc)
+        stages.append(f_new)
+        err = hh * sum(ei * kk for ei, kk in zip(_DP_E, stages, strict=True))
+        en = rms(err / (atol + np.maximum(np.abs(y), np.abs(y_new)) * rtol))
+        ok = en < 1.0
+        with np.errstate(divide="ignore"):
+            grow = np.where(en == 0, 10.0, np.minimum(10.0, 0.9 * en ** -0.2))
+            shrink = np.maximum(0.2, 0.9 * en ** -0.2)
+        grow = np.where(rejected[idx], np.minimum(1.0, grow), grow)
+        acc_i = idx[ok]
+        Y[:, acc_i] = y_new[:, ok]
+        F[:, acc_i] = f_new[:, ok]
+        t[acc_i] = tt[ok] + hh[ok]
+        h[idx] = np.where(ok, hh * grow, hh * shrink)
+        rejected[idx] = ~ok
+        down = np.abs(Y[0, acc_i]) >= fall_angle
+        fell[acc_i[down]] = True
+        active[acc_i[down | (t[acc_i] >= t_final)]] = False
+        if np.any(h[idx] < 1e-14 * np.maximum(1.0, t[idx])):
+            raise ArithmeticError("the batched integration's step size underflowed")
+    else:  # pragma: no cover - bounded by _MAX_ITER
+        raise ArithmeticError("the batched integration did not finish")
+    return Y, fell
+
+
+def _gain_rows(gains: Any) -> np.ndarray:
+    K = real_array(gains, "gains")
+    if K.ndim == 1:
+        K = K.reshape(1, -1)
+    if K.ndim != 2 or K.shape[1] != 5:
+        raise ValueError(f"gains: need 5 values per row, got shape {K.shape}")
+    return K
+
+
+def recovers_batch(params: RobotParams, gains: Any, alpha0: Any, t_final: float = 20.0,
+                   tol: float = 1e-2) -> np.ndarray:
+    r""":func:`recovers` for many runs at once: gains row ``i`` from the tilt ``alpha0[i]``.
+
+    The N runs of the nonlinear (1.5) with the saturated law (4.1), (4.5) are integrated
+    together: one vectorised Dormand–Prince integration with the tableau, error norm and
+    step-size control of scipy's RK45 and :func:`recovers`'s tolerances, each run with its own
+    time and step size (so each run is the integration :func:`simulate` does, up to
+    round-off), and a scan costs a few numpy evaluations per step instead of one ``solve_ivp``
+    call per run.  Same criterion as :func:`recovers`.
+
+    Parameters
+    ----------
+    params : RobotParams
+    gains : array_like, shape (5,) or (N, 5)
+        k1…k5 of (4.3), one row per run (a single row is used for every run).
+    alpha0 : float or array_like, shape (N,)
+        The initial tilts (rad); the other states start at 0.
+    t_final : float, optional
+        Horizon (s), ``> 0``.
+    tol : float, optional
+        Threshold of the criterion, ``> 0``.
+
+    Returns
+    -------
+    numpy.ndarray of bool, shape (N,)
+
+    Raises
+    ------
+    TypeError
+        ``params`` is not a :class:`RobotParams`; a number is not real.
+    ValueError
+        ``gains`` not finite or not 5 per row, the numbers of rows of ``gains`` and of tilts
+        differ, ``t_final`` or ``tol`` not positive.
+    ArithmeticError
+        The integration fails.
+
+    Examples
+    --------
+    >>> p = RobotParams()
+    >>> k = voltage_gains(p, [-1.0, -1.01, -1.02, -1.03, -1.04])
+    >>> recovers_batch(p, k, [0.002, 0.004])             # as recovers(): 0.11° yes, 0.23° no
+    array([ True, False])
+    """
+    p = instance(params, RobotParams, "params")
+    K = _gain_rows(gains)
+    a0 = np.atleast_1d(real_array(alpha0, "alpha0", nonempty=False)).astype(float)
+    if a0.ndim != 1 or a0.size == 0:
+        raise ValueError("alpha0: need a number or a 1-D array of numbers")
+    if K.shape[0] == 1:
+        K = np.repeat(K, a0.size, axis=0)
+    if K.shape[0] != a0.size:
+        raise ValueError(f"gains, alpha0: {K.shape[0]} gain rows for {a0.size} tilts")
+    t_final = positive(t_final, "t_final")
+    if t_final > _MAX_T_FINAL:
+        raise ValueError(f"t_final: {t_final:g} s is out of the supported range (<= "
+                         f"{_MAX_T_FINAL:g} s)")
+    tol = positive(tol, "tol")
+    Y0 = np.zeros((6, a0.size))
+    Y0[0] = a0
+    Y, fell = _final_states_batch(p, K, Y0, t_final, 1e-7, 1e-9, math.pi / 2)
+    small = np.max(np.abs(Y[[0, 1, 3, 4]]), axis=0) < tol
+    return ~fell & small
+
+
+def max_recoverable_tilts(params: RobotParams, gains: Any, hi: float = 0.05,
+                          t_final: float = 20.0, rel_tol: float = 1e-2,
+                          points: int = 11) -> np.ndarray:
+    r""":func:`max_recoverable_tilt` for each row of ``gains``, all searched at once.
+
+    A k-section instead of a bisection: each round tries ``points`` tilts inside every open
+    bracket (the first round 1e-6, ``hi`` and ``points`` tilts between, evenly spaced in
+    :math:`\log\alpha_0`; later rounds evenly spaced in :math:`\log\alpha_0` while the
+    bracket spans more than a factor 2, in :math:`\alpha_0` after that), all rows' runs in one
+    :func:`recovers_batch` integration, and keeps the sub-bracket where "recovers" turns into
+    "does not".  Under the assumption of :func:`max_recoverable_tilt` (the recovered tilts are
+    an interval :math:`[0,\alpha_{\max})` along this ray) the invariant "``lo`` recovers (or
+    is 0), ``up`` does not" holds and each bracket shrinks by a factor ``points + 1`` (in
+    length or in log-length) per round, so a handful of rounds reach ``rel_tol``.
+
+    Parameters
+    ----------
+    params : RobotParams
+    gains : array_like, shape (N, 5) or (5,)
+        k1…k5 of (4.3), one design per row.
+    hi : float, optional
+        Upper end of the search (rad), ``> 1e-6``; returned for a row that recovers from it.
+    t_final : float, optional
+        Horizon of each run (s).
+    rel_tol : float, optional
+        Stop when a bracket is below ``rel_tol`` times its upper end; ``0 < rel_tol < 1``.
+    points : int, optional
+        Tilts tried per bracket and round, ``1 <= points <= 64``.
+
+    Returns
+    -------
+    numpy.ndarray
+        The largest recovering tilt found per row (0 if even 1e-6 rad is not recovered).
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`recovers_batch`; ``hi`` not above 1e-6; ``rel_tol`` not in (0, 1);
+        ``points`` not an integer in [1, 64].
+
+    Examples
+    --------
+    >>> p = RobotParams()
+    >>> k = voltage_gains(p, [-1.0, -1.01, -1.02, -1.03, -1.04])
+    >>> round(float(max_recoverable_tilts(p, k)[0]), 4)     # §7 set 2: 0.17°
+    0.003
+    """
+    p = instance(params, RobotParams, "params")
+    K = _gain_rows(gains)
+    hi = positive(hi, "hi")
+    if hi <= 1e-6:
+        raise ValueError(f"hi: must be > 1e-6 rad, got {hi:g}")
+    t_final = positive(t_final, "t_final")
+    rel_tol = tolerance(rel_tol, "rel_tol")
+    points = integer(points, "points", minimum=1, maximum=64)
+    n = K.shape[0]
+    frac = np.arange(1, points + 1) / (points + 1)
+    # round 0: 1e-6, ``points`` tilts evenly spaced in log(alpha0), and hi
+    tries = np.hstack([np.full((n, 1), 1e-6), np.tile(1e-6 * (hi / 1e-6) ** frac, (n, 1)),
+                       np.full((n, 1), hi)])
+    lo, up = np.zeros(n), np.full(n, hi)
+    open_ = np.ones(n, dtype=bool)
+    rows = np.arange(n)
+    while rows.size:
+        m = tries.shape[1]
+        ok = recovers_batch(p, np.repeat(K[rows], m, axis=0), tries.ravel(),
+                            t_final).reshape(rows.size, m)
+        for j, r in enumerate(rows):
+            bad = np.flatnonzero(~ok[j])
+            first_bad = bad[0] if bad.size else m   # the interval assumption
+            if first_bad > 0:
+                lo[r] = tries[j, first_bad - 1]
+            if first_bad < m:
+                up[r] = tries[j, first_bad]
+            if lo[r] == 0.0 or up[r] - lo[r] <= rel_tol * up[r]:
+                open_[r] = False       # 1e-6 fails, hi recovers (lo = up = hi) or converged
+        rows = np.flatnonzero(open_)
+        base = lo[rows]
+        wide = (up[rows] / base > 2.0)[:, None]
+        tries = np.where(wide, base[:, None] * (up[rows] / base)[:, None] ** frac,
+                         base[:, None] + (up[rows] - base)[:, None] * frac)
+    return lo
+
+
 def design_poles(scale: float, spacing: float) -> np.ndarray:
     r"""The pole family :math:`-s(1 + \delta i)`, i = 0…4, of the chapter's design scans.
 
@@ -386,7 +634,8 @@ def recoverable_tilt_scan(params: RobotParams, scales: Sequence[float], spacing:
     scale ``s`` in ``scales`` (``spacing`` = δ), by :func:`max_recoverable_tilt`.
 
     Compares how well linear pole-placement designs use the voltage limit with the bound
-    ``stabilisable_strip(params).max_tilt`` that no controller can beat.
+    ``stabilisable_strip(params).max_tilt`` that no controller can beat.  All scales are
+    searched at once by :func:`max_recoverable_tilts` (one batched integration per round).
 
     Parameters
     ----------
@@ -425,9 +674,6 @@ def recoverable_tilt_scan(params: RobotParams, scales: Sequence[float], spacing:
     spacing = nonnegative(spacing, "spacing")
     t_final = positive(t_final, "t_final")
     rel_tol = tolerance(rel_tol, "rel_tol")
-    out = []
-    for sc in scales:
-        k = voltage_gains(p, design_poles(sc, spacing))
-        out.append(max_recoverable_tilt(p, k, hi=0.05, t_final=t_final, rel_tol=rel_tol))
-    return np.array(out)
+    K = np.array([voltage_gains(p, design_poles(sc, spacing)) for sc in scales])
+    return max_recoverable_tilts(p, K, hi=0.05, t_final=t_final, rel_tol=rel_tol)
 
