@@ -45,6 +45,37 @@ def test_gains_frame_singular_and_bad():
     assert "4.6" in fr.message
 
 
+def test_gains_frame_reports_peak_voltage_only_for_recovering_runs():
+    """Issue 13 item 6: a falling run's |V| grows without bound (1.5e5 V shown before); the
+    demand per degree |k1| π/180 is reported for every design, the peak only if it recovers."""
+    ok = ch3.gains_frame(1.0, 0.01, tilt_deg=0.1)          # §7 set 2 recovers from 0.1°
+    falls = ch3.gains_frame(1.0, 0.01, tilt_deg=0.5)       # ... not from 0.5°
+    assert ok.data["ok"] and not falls.data["ok"]
+    assert ok.data["V_peak"] is not None and falls.data["V_peak"] is None
+    assert "peak" in ok.message and "peak" not in falls.message and "FALLS" in falls.message
+    for fr in (ok, falls):
+        assert np.isclose(fr.data["demand"], abs(fr.data["gains"][0]) * math.pi / 180)
+    k = br.voltage_gains(P, br.design_poles(1.0, 0.01))
+    r = br.simulate(P, k, {"alpha": math.radians(0.1)}, 15.0, rtol=1e-6, atol=1e-8)
+    assert np.isclose(ok.data["V_peak"], np.max(np.abs(r.V)))
+
+
+def test_gains_frame_plots_the_run_relative_to_the_initial_tilt():
+    fr = ch3.gains_frame(2.0, 0.01, tilt_deg=0.3)
+    alpha, beta = (np.asarray(fr.traces[i]["y"]) for i in (2, 3))
+    assert alpha[0] == pytest.approx(1.0) and beta[0] == 0.0
+    assert fr.traces[3]["yaxis"] == "y3"
+    # the fixed axis ranges of GAINS_LAYOUT hold the recovering runs of the static twin
+    lo2, hi2 = ch3.GAINS_LAYOUT["yaxis2"]["range"]
+    lo3, hi3 = ch3.GAINS_LAYOUT["yaxis3"]["range"]
+    for s in (0.9, 1.0, 2.0, 5.0):
+        f = ch3.gains_frame(s, 0.01)
+        assert f.data["ok"]
+        a, b = (np.asarray(f.traces[i]["y"]) for i in (2, 3))
+        assert lo2 <= a.min() and a.max() <= hi2 and lo3 <= b.min() and b.max() <= hi3
+    assert safe_compute(ch3.gains_frame, tilt_deg=0.0).message.startswith("⚠ tilt_deg")
+
+
 @pytest.mark.parametrize("j, gamma", [(1e-3, -10.0), (1e4, 1e3), (300.0, -300.0), (300.0, 0.0)])
 def test_f_gamma_frame_extremes(j, gamma):
     fr = ch3.f_gamma_frame(j, gamma)

@@ -63,7 +63,7 @@ CASES = [
     (c3.f_gamma_frame, [], {}, {"j": (BAD_POS, "j"), "gamma": (BAD_NUM, "gamma")}),
     (c3.gains_frame, [], {},
      {"scale": (BAD_POS, "scale"), "spacing": (BAD_NUM + [-1.0], "spacing"),
-      "k4_zero": ([None, 1, "x"], "k4_zero"), "alpha0": (BAD_NUM, "alpha0"),
+      "k4_zero": ([None, 1, "x"], "k4_zero"), "tilt_deg": (BAD_POS, "tilt_deg"),
       "params": (BAD_OPT_OBJ, "params")}),
     (c3.robot_drawing, [RP, 0.0, 0.0, 0.0], {},
      {0: (BAD_OBJ, "params"), 1: (BAD_NUM, "alpha"), 2: (BAD_NUM, "beta"),

@@ -52,15 +52,20 @@ def _params(params: Any) -> RobotParams:
 
 
 def gains_frame(scale: float = 1.0, spacing: float = 0.01, k4_zero: bool = False,
-                alpha0: float = math.radians(0.1), params: RobotParams | None = None) -> Frame:
+                tilt_deg: float = 0.1, params: RobotParams | None = None) -> Frame:
     r"""Widget: poles :math:`-s(1 + \delta i)`, i = 0…4 (or their χ-scaled k4 = 0 version) →
-    gains, closed-loop eigenvalues of the voltage model, peak voltage and a nonlinear run.
+    gains, closed-loop eigenvalues of the voltage model, the voltage demand and a nonlinear run.
 
     ``spacing = 0`` is a 5-fold pole: the Ackermann/companion route of the paper works there.
     The gains are :func:`~rootstab_lib.models.balancing_robot.voltage_gains` (eq. (4.4)) or,
     with ``k4_zero``, :func:`~rootstab_lib.models.balancing_robot.gains_k4_zero` (χ of
     eq. (4.8)); the run is :func:`~rootstab_lib.models.balancing_robot.simulate` (the nonlinear
-    (1.5) with the saturated voltage (4.5)) over 15 s.
+    (1.5) with the saturated voltage (4.5)) over 15 s from the tilt ``tilt_deg`` at rest,
+    plotted as :math:`\alpha/\alpha_0` and :math:`\beta/\alpha_0` (β on its own axis, right),
+    so that runs from different tilts share the axes.  The voltage is reported as the demand
+    per degree of tilt at rest, :math:`|k_1|\pi/180` V/°, for every design, and as the peak
+    :math:`|V|` of the run only when the run recovers (a falling run's :math:`V` grows without
+    bound and says nothing about the design).
 
     Parameters
     ----------
@@ -70,8 +75,8 @@ def gains_frame(scale: float = 1.0, spacing: float = 0.01, k4_zero: bool = False
         δ ≥ 0, the relative spacing of the five poles.
     k4_zero : bool, default False
         Rescale the poles by χ so that :math:`k_4 = 0` (no :math:`\dot\beta` feedback).
-    alpha0 : float, default 0.1° (in rad)
-        Initial tilt of the run.
+    tilt_deg : float, default 0.1
+        Initial tilt :math:`\alpha_0` of the run (degrees), ``> 0``.
     params : RobotParams, optional
         The robot (default: §7).
 
@@ -79,7 +84,8 @@ def gains_frame(scale: float = 1.0, spacing: float = 0.01, k4_zero: bool = False
     -------
     Frame
         ``data``: ``"poles"``, ``"gains"`` (k of (4.4)), ``"eig"`` (closed-loop eigenvalues),
-        ``"V_peak"`` (V), ``"ok"`` (recovered: did not fall,
+        ``"demand"`` (:math:`|k_1|\pi/180`, V per degree), ``"V_peak"`` (V, the run's peak
+        :math:`|V|`; ``None`` unless it recovers), ``"ok"`` (recovered: did not fall,
         :math:`|\alpha|, |\beta| < 0.01` at the end) and ``"chi"`` (float or ``None``).
 
     Raises
@@ -87,19 +93,23 @@ def gains_frame(scale: float = 1.0, spacing: float = 0.01, k4_zero: bool = False
     TypeError
         If a number is not real, ``k4_zero`` is not a bool or ``params`` not a RobotParams.
     ValueError
-        If ``scale <= 0``, ``spacing < 0``, a number is not finite, or χ does not exist for
-        these poles (criterion (4.6)).
+        If ``scale <= 0``, ``spacing < 0``, ``tilt_deg <= 0``, a number is not finite, or χ
+        does not exist for these poles (criterion (4.6)).
 
     Examples
     --------
     >>> fr = gains_frame(1.0, 0.01)                        # §7 set 2, from 0.1°
-    >>> bool(fr.data["ok"]), np.round(fr.data["gains"], 2)
-    (True, array([-64.02,   4.5 , -14.37,   0.53,  -0.95]))
+    >>> bool(fr.data["ok"]), np.round(fr.data["gains"], 2), round(fr.data["demand"], 2)
+    (True, array([-64.02,   4.5 , -14.37,   0.53,  -0.95]), 1.12)
+    >>> gains_frame(1.0, 0.01, tilt_deg=0.5).data["V_peak"] is None     # falls
+    True
     """
     p = RobotParams() if params is None else _params(params)
     poles = design_poles(scale, spacing)
     if not isinstance(k4_zero, (bool, np.bool_)):
         raise TypeError("k4_zero: must be a bool")
+    tilt_deg = positive(tilt_deg, "tilt_deg")
+    alpha0 = math.radians(tilt_deg)
     x = None
     if k4_zero:
         x, poles, k = gains_k4_zero(p, poles)
@@ -107,33 +117,42 @@ def gains_frame(scale: float = 1.0, spacing: float = 0.01, k4_zero: bool = False
         k = voltage_gains(p, poles)
     A, B = linear_model(p, "voltage")
     ev = closed_loop_eigenvalues(A, B, -k.reshape(1, 5))
-    alpha0 = real_scalar(alpha0, "alpha0")
     r = simulate(p, k, {"alpha": alpha0}, 15.0, rtol=1e-6, atol=1e-8)
-    ok = (not r.fell) and max(abs(r.alpha[-1]), abs(r.beta[-1])) < 1e-2
-    Vpeak = float(np.max(np.abs(r.V)))
+    ok = bool((not r.fell) and max(abs(r.alpha[-1]), abs(r.beta[-1])) < 1e-2)
+    demand = abs(float(k[0])) * math.pi / 180
+    Vpeak = float(np.max(np.abs(r.V))) if ok else None
     traces = [
         markers(poles, np.zeros(5), name="chosen poles",
                 marker={"size": 12, "symbol": "circle-open"}),
-        markers(ev.real, ev.imag, name="eig(A + B k) (voltage model)", marker={"size": 6}),
-        line(r.t, np.degrees(r.alpha), name="α(t), deg (nonlinear, saturated)", xaxis="x2",
-             yaxis="y2"),
-        line(r.t, np.degrees(r.beta), name="β(t), deg", xaxis="x2", yaxis="y2"),
+        markers(ev.real, ev.imag, name="eig(A + B k)", marker={"size": 6}),
+        line(r.t, r.alpha / alpha0, name="α/α0 (left)", xaxis="x2", yaxis="y2"),
+        line(r.t, r.beta / alpha0, name="β/α0 (right)", xaxis="x2", yaxis="y3",
+             line={"dash": "dot"}),
     ]
-    msg = (f"k = ({k[0]:.3g}, {k[1]:.3g}, {k[2]:.3g}, {k[3]:.3g}, {k[4]:.3g})"
+    verdict = (f"recovers; peak |V| = {Vpeak:.3g} V" if ok else
+               f"FALLS at t = {r.t[-1]:.2g} s" if r.fell else "does not settle in 15 s")
+    kshow = np.where(np.abs(k) < 1e-9 * np.max(np.abs(k)), 0.0, k)   # k4 = 0 up to round-off
+    msg = (f"k = ({kshow[0]:.3g}, {kshow[1]:.3g}, {kshow[2]:.3g}, {kshow[3]:.3g}, "
+           f"{kshow[4]:.3g})"
            + (f", χ = {x:.3f}" if x is not None else "")
-           + f"; peak |V| = {Vpeak:.3g} V; α0 = {np.degrees(alpha0):.2g}°: "
-           + ("recovers" if ok else "FALLS / fails"))
+           + f"; demand {demand:.3g} V per degree of tilt (u0 = {p.u0:g} V); "
+           + f"α0 = {tilt_deg:.3g}°: " + verdict)
     return Frame(traces=traces, message=msg, title="Poles, gains and the motion",
-                 data={"poles": poles, "gains": k, "eig": ev, "V_peak": Vpeak, "ok": ok,
-                       "chi": x})
+                 data={"poles": poles, "gains": k, "eig": ev, "demand": demand,
+                       "V_peak": Vpeak, "ok": ok, "chi": x})
 
 
-#: Layout of :func:`gains_frame`: poles (left) and the nonlinear run (right).
+#: Layout of :func:`gains_frame`: poles (left) and the nonlinear run (right), α/α0 on the
+#: left axis, β/α0 on the right one, the legend above the plots (clear of the slider).
 GAINS_LAYOUT: dict[str, Any] = {
-    "xaxis": {"domain": [0, 0.42], "title": {"text": "Re λ"}},
+    "xaxis": {"domain": [0, 0.38], "title": {"text": "Re λ"}},
     "yaxis": {"title": {"text": "Im λ"}, "range": [-1, 1]},
-    "xaxis2": {"domain": [0.55, 1], "title": {"text": "t, s"}, "anchor": "y2"},
-    "yaxis2": {"anchor": "x2", "title": {"text": "deg"}},
+    "xaxis2": {"domain": [0.52, 0.88], "title": {"text": "t, s"}, "anchor": "y2"},
+    "yaxis2": {"anchor": "x2", "title": {"text": "α/α0"}, "range": [-3, 1.5]},
+    "yaxis3": {"anchor": "x2", "overlaying": "y2", "side": "right",
+               "title": {"text": "β/α0"}, "range": [-40, 20]},
+    "legend": {"orientation": "h", "x": 0, "y": 1.02, "xanchor": "left", "yanchor": "bottom",
+               "font": {"size": 10}},
     "title": {"font": {"size": 12}},
 }
 
