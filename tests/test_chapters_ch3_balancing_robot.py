@@ -76,6 +76,33 @@ def test_gains_frame_plots_the_run_relative_to_the_initial_tilt():
     assert safe_compute(ch3.gains_frame, tilt_deg=0.0).message.startswith("⚠ tilt_deg")
 
 
+def test_robustness_frame_matches_the_abscissa_and_the_k5_lesson():
+    """Issue 13 item 3: set 2 fails with c2 or c1 off by 1 %, set 1 with l +1 % / J_m −1 %;
+    set 2 keeps its c1 window exactly while c1 (k5 − c2/c1) keeps the sign of c1 k5 − c2 (the
+    net flywheel feedback): its lower end is the relative error (k5 − c2/c1)/(c2/c1)."""
+    for name, want in (("c2", (False, True)), ("c1", (False, True)), ("l", (True, False)),
+                       ("m0", (False, False))):
+        fr = ch3.robustness_frame(name, 1.0)
+        assert tuple(a > 0 for a in fr.data["abscissa"]) == want, name
+    fr = ch3.robustness_frame("J_m", -1.0)
+    assert fr.data["abscissa"][0] > 0 and fr.data["abscissa"][1] < 0
+    k2 = br.voltage_gains(P, (-1.0, -1.01, -1.02, -1.03, -1.04))
+    lo, hi = ch3.robustness_frame("c1", 0.0).data["stable_pct"][1]
+    e_net = (k2[4] - P.c2 / P.c1) / (P.c2 / P.c1)          # c1 (1 + e) k5 = c2  <=>  e = ...
+    assert lo == pytest.approx(-100 * e_net / (1 + e_net), rel=1e-4)
+    assert 0 < hi < 1
+    # the drawn curve is parameter_error_abscissa
+    fr = ch3.robustness_frame("c2", 0.5)
+    curve = np.asarray(fr.traces[3]["y"])
+    np.testing.assert_allclose(curve, br.parameter_error_abscissa(
+        P, k2, "c2", np.asarray(fr.traces[3]["x"]) / 100), rtol=1e-6)   # traces keep 7 digits
+
+
+def test_robustness_frame_bad():
+    assert safe_compute(ch3.robustness_frame, name="u0").message.startswith("⚠ name")
+    assert safe_compute(ch3.robustness_frame, error_pct=80.0).message.startswith("⚠ error_pct")
+
+
 @pytest.mark.parametrize("j, gamma", [(1e-3, -10.0), (1e4, 1e3), (300.0, -300.0), (300.0, 0.0)])
 def test_f_gamma_frame_extremes(j, gamma):
     fr = ch3.f_gamma_frame(j, gamma)

@@ -96,3 +96,19 @@ def test_chi_bad_poles_bar_names_poles_bar(poles_bar, exc):
         br.chi(P, poles_bar)
     with pytest.raises(exc, match="poles_bar"):
         br.gains_k4_zero(P, poles_bar)
+
+
+def test_parameter_error_abscissa_c1_error_is_a_gain_scale_and_zero_error_is_nominal():
+    """An error e of c1 multiplies B, i.e. the gains, by (1 + e); no error: the design poles."""
+    p = br.RobotParams()
+    k = br.voltage_gains(p, [-2.0, -2.5, -3.0, -3.5, -4.0])
+    e = np.array([-0.3, -0.01, 0.0, 0.02, 0.5])
+    got = br.parameter_error_abscissa(p, k, "c1", e)
+    A, B = br.linear_model(p, "voltage")
+    want = [np.max(np.linalg.eigvals(A + B @ ((1 + x) * k).reshape(1, 5)).real) for x in e]
+    np.testing.assert_allclose(got, want, rtol=1e-9)
+    assert got[2] == pytest.approx(-2.0, rel=1e-6)
+    with pytest.raises(ValueError, match="name"):
+        br.parameter_error_abscissa(p, k, "u0", 0.0)
+    with pytest.raises(ValueError, match="errors"):
+        br.parameter_error_abscissa(p, k, "c1", -1.0)

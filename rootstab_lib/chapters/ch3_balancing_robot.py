@@ -7,6 +7,8 @@ Each ``*_frame`` function maps the widget's parameters to a
 * :func:`gains_frame` — chosen poles → gains (4.4), closed-loop eigenvalues, a nonlinear run;
 * :func:`f_gamma_frame` — the gear function :math:`f(\gamma)` of §1 and its extrema;
 * :func:`strip_frame` — the back-EMF coefficient :math:`c_2` → the stabilisable strip (5.14);
+* :func:`robustness_frame` — an error in one plant parameter → the closed-loop abscissa of
+  both §7 designs (the robustness the paper does not examine);
 * :func:`robot_drawing` — coordinates of the robot's parts for the animation (geometry (1.1)).
 * :func:`robot_schematic` — the labelled picture of the robot and its coordinates (§1).
 
@@ -33,18 +35,20 @@ from rootstab_lib.models.balancing_robot import (
     gains_k4_zero,
     linear_model,
     mu_roots,
+    parameter_error_abscissa,
     region_coefficients,
     simulate,
     stabilisable_strip,
     voltage_gains,
 )
+from rootstab_lib.papers.golubev2003 import POLES_SET1_BAR, POLES_SET2
 from rootstab_lib.placement import closed_loop_eigenvalues
 from rootstab_lib.validation import instance, nonnegative, positive, real_scalar
 from rootstab_lib.viz.frame import Frame, line, markers
 
-__all__ = ["GAINS_LAYOUT", "RobotDrawing", "f_gamma_frame", "gains_frame", "robot_drawing",
-           "robot_schematic",
-           "strip_frame"]
+__all__ = ["GAINS_LAYOUT", "PLANT_PARAMETERS", "ROBUSTNESS_LAYOUT", "RobotDrawing",
+           "f_gamma_frame", "gains_frame", "robot_drawing", "robot_schematic",
+           "robustness_frame", "strip_frame"]
 
 
 def _params(params: Any) -> RobotParams:
@@ -279,6 +283,128 @@ def strip_frame(c2: float = 0.76, params: RobotParams | None = None) -> Frame:
     return Frame(traces=traces, message=msg, layout=layout, title="Stabilisable strip",
                  data={"w": st.w, "s_plus": st.s_plus, "max_tilt": st.max_tilt,
                        "a_alpha": aa, "a_beta": ab})
+
+
+#: The plant parameters of :func:`robustness_frame` (the fields of the linear voltage model).
+PLANT_PARAMETERS: tuple[str, ...] = ("l", "m0", "c1", "J_m", "R", "M", "c2", "J", "a", "m",
+                                     "J_u", "J_0", "gamma", "g")
+
+
+def _stable_interval(p: RobotParams, k: np.ndarray, name: str, span: float
+                     ) -> tuple[float, float]:
+    """The relative errors (lo, hi) around 0 inside which the loop stays stable (±span max)."""
+    from scipy.optimize import brentq
+
+    def f(e: float) -> float:
+        return float(parameter_error_abscissa(p, k, name, e)[0])
+
+    out = []
+    for sgn in (-1.0, 1.0):
+        grid = sgn * span * np.linspace(0, 1, 41)[1:]
+        vals = parameter_error_abscissa(p, k, name, grid)
+        bad = np.flatnonzero(vals >= 0)
+        if bad.size == 0:
+            out.append(sgn * span)
+            continue
+        i = bad[0]
+        a = 0.0 if i == 0 else float(grid[i - 1])
+        out.append(brentq(f, a, float(grid[i]), xtol=1e-7))
+    return out[0], out[1]
+
+
+def robustness_frame(name: str = "c2", error_pct: float = 1.0,
+                     params: RobotParams | None = None) -> Frame:
+    r"""Widget: the error of one plant parameter → the closed-loop spectral abscissa of the
+    two §7 designs, the gains kept (beyond Golubev 2003).
+
+    The designs are §7's set 1 (:func:`~rootstab_lib.models.balancing_robot.gains_k4_zero`
+    on :math:`\bar\lambda = -15,\dots,-19`, eq. (4.8)) and set 2
+    (:func:`~rootstab_lib.models.balancing_robot.voltage_gains` on :math:`-1,\dots,-1.04`,
+    eq. (4.4)), computed for ``params``; the robot has ``name`` off by ``error_pct`` per cent.
+    Drawn: :func:`~rootstab_lib.models.balancing_robot.parameter_error_abscissa` for errors
+    of −2 … +2 % (set 1 above, set 2 below; positive: unstable) and the chosen error; the
+    message gives both abscissae and the interval of errors that keeps each loop stable
+    (its ends found by Brent's method on the abscissa).
+
+    Parameters
+    ----------
+    name : str, default "c2"
+        One of :data:`PLANT_PARAMETERS`.
+    error_pct : float, default 1.0
+        The relative error of ``name`` (per cent), ``-50 <= error_pct <= 50``.
+    params : RobotParams, optional
+        The nominal robot (default: §7).
+
+    Returns
+    -------
+    Frame
+        ``data``: ``"abscissa"`` (set 1, set 2 at ``error_pct``), ``"stable_pct"`` (for
+        each set the interval (lo, hi) of errors in per cent, within ±2 %, that keep the loop
+        stable).
+
+    Raises
+    ------
+    TypeError
+        If ``name`` is not a str, ``error_pct`` not a real number or ``params`` not a
+        RobotParams.
+    ValueError
+        If ``name`` is not a plant parameter or ``error_pct`` is outside [-50, 50].
+
+    Examples
+    --------
+    >>> fr = robustness_frame("c2", 1.0)                     # set 2 fails with c2 + 1 %
+    >>> [bool(a > 0) for a in fr.data["abscissa"]]
+    [False, True]
+    """
+    p = RobotParams() if params is None else _params(params)
+    if not isinstance(name, str):
+        raise TypeError(f"name: must be a str, got {type(name).__name__}")
+    if name not in PLANT_PARAMETERS:
+        raise ValueError(f"name: {name!r} is not one of {PLANT_PARAMETERS}")
+    error_pct = real_scalar(error_pct, "error_pct")
+    if not -50 <= error_pct <= 50:
+        raise ValueError(f"error_pct: must be in [-50, 50] %, got {error_pct:g}")
+    ks = (gains_k4_zero(p, POLES_SET1_BAR)[2], voltage_gains(p, POLES_SET2))
+    errs = np.linspace(-2.0, 2.0, 41)
+    traces, ab, stab = [], [], []
+    for j, (k, col) in enumerate(zip(ks, ("#0072B2", "#D55E00"), strict=True)):
+        ax = {"xaxis": "x" if j == 0 else "x2", "yaxis": "y" if j == 0 else "y2"}
+        curve = parameter_error_abscissa(p, k, name, errs / 100)
+        a = float(parameter_error_abscissa(p, k, name, error_pct / 100)[0])
+        lo, hi = _stable_interval(p, k, name, 0.02)
+        ab.append(a)
+        stab.append((100 * lo, 100 * hi))
+        traces.append(line(errs, curve, name=f"set {j + 1}", line={"color": col}, **ax))
+        traces.append(line([-2, 2], [0, 0], name="", showlegend=False,
+                           line={"color": "#888888", "dash": "dash", "width": 1}, **ax))
+        traces.append(markers([error_pct], [a], name=f"set {j + 1} at {error_pct:+.3g} %",
+                              marker={"size": 10, "color": col}, showlegend=False, **ax))
+
+    def verdict(a: float) -> str:
+        return "UNSTABLE" if a > 0 else "stable"
+
+    def window(lo: float, hi: float) -> str:
+        if lo <= -2 and hi >= 2:
+            return "the whole ±2 %"
+        return f"{lo:+.2g} … {hi:+.2g} %"
+
+    msg = (f"{name} off by {error_pct:+.3g} %: abscissa set 1 {ab[0]:+.3g} ({verdict(ab[0])}), "
+           f"set 2 {ab[1]:+.3g} ({verdict(ab[1])}) 1/s; stable for errors in "
+           f"{window(*stab[0])} (set 1), {window(*stab[1])} (set 2)")
+    return Frame(traces=traces, message=msg, title="Parameter error → closed-loop abscissa",
+                 data={"abscissa": tuple(ab), "stable_pct": tuple(stab)})
+
+
+#: Layout of :func:`robustness_frame`: set 1 above, set 2 below, fixed ranges.
+ROBUSTNESS_LAYOUT: dict[str, Any] = {
+    "xaxis": {"domain": [0, 1], "anchor": "y", "range": [-2, 2], "showticklabels": False},
+    "yaxis": {"domain": [0.56, 1], "title": {"text": "set 1: max Re λ"}, "range": [-16, 8]},
+    "xaxis2": {"domain": [0, 1], "anchor": "y2", "range": [-2, 2],
+               "title": {"text": "error of the parameter, %"}},
+    "yaxis2": {"domain": [0, 0.44], "title": {"text": "set 2: max Re λ"}, "range": [-1.2, 1.2]},
+    "showlegend": False,
+    "title": {"font": {"size": 12}},
+}
 
 
 @dataclass(frozen=True)

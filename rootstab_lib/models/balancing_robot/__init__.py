@@ -25,7 +25,8 @@ One module per section of the paper (equation numbers of Golubev 2003):
   (3.1), (3.6), (3.8), (4.2)), :func:`mu_roots`, :func:`linear_model`, :func:`kappa_gains`
   ((3.7), (3.10));
 * :mod:`~rootstab_lib.models.balancing_robot.motor` — §4: :func:`voltage_gains` ((4.4)),
-  :func:`chi` ((4.8)), :func:`gains_k4_zero`;
+  :func:`chi` ((4.8)), :func:`gains_k4_zero`, :func:`parameter_error_abscissa` (one
+  plant parameter off, the gains kept);
 * :mod:`~rootstab_lib.models.balancing_robot.region` — §5: the paper's (5.14)
   (:func:`region_coefficients_paper`), its correction (:func:`region_coefficients`), the exact
   null-controllable strip of the 5-state model with the motor's back-EMF
@@ -95,6 +96,7 @@ from rootstab_lib.models.balancing_robot.motor import (
     K4ZeroDesign,
     chi,
     gains_k4_zero,
+    parameter_error_abscissa,
     voltage_gains,
 )
 from rootstab_lib.models.balancing_robot.params import RobotParams
@@ -150,6 +152,7 @@ __all__ = [
     "mass_matrix",
     "max_recoverable_tilt",
     "max_recoverable_tilts",
+    "parameter_error_abscissa",
     "min_control_amplitude",
     "mu_roots",
     "phi_ddot_consistency",

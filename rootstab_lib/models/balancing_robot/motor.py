@@ -3,7 +3,9 @@ r"""§4 of Golubev 2003: the electric drive — the voltage law (4.1)–(4.5) an
 * :func:`voltage_gains` — the gains (4.4) of the voltage law (4.3), through the identity
   (4.2) between :math:`\bar u` and the voltage;
 * :func:`chi`, :func:`gains_k4_zero` — the design (4.7)–(4.8) without feedback on
-  :math:`\dot\beta` (:math:`k_4 = 0`), possible under criterion (4.6).
+  :math:`\dot\beta` (:math:`k_4 = 0`), possible under criterion (4.6);
+* :func:`parameter_error_abscissa` — the closed-loop spectral abscissa when one plant
+  parameter is off and the gains are kept (the robustness the paper does not examine).
 
 The OCR of the paper prints :math:`\kappa` as ``k`` in (4.4) and :math:`\bar u` as ``y`` in
 (4.2); this module uses the reconstructed forms (see :mod:`rootstab_lib.papers.golubev2003`).
@@ -27,11 +29,12 @@ from rootstab_lib.models.balancing_robot.linear import (
     char_poly_coeffs,
     coefficients,
     kappa_gains,
+    linear_model,
 )
 from rootstab_lib.models.balancing_robot.params import RobotParams
-from rootstab_lib.validation import instance
+from rootstab_lib.validation import instance, real_array
 
-__all__ = ["K4ZeroDesign", "chi", "gains_k4_zero", "voltage_gains"]
+__all__ = ["K4ZeroDesign", "chi", "gains_k4_zero", "parameter_error_abscissa", "voltage_gains"]
 
 
 def voltage_gains(params: RobotParams, poles: Any) -> np.ndarray:
@@ -178,3 +181,71 @@ def gains_k4_zero(params: RobotParams, poles_bar: Any) -> K4ZeroDesign:
     x = chi(params, poles_bar)
     poles = x * _poles(poles_bar)
     return K4ZeroDesign(chi=x, poles=poles, gains=voltage_gains(params, poles))
+
+
+#: The fields of :class:`RobotParams` that enter the linear voltage model (not ``u0``).
+_PLANT_FIELDS = ("l", "m0", "c1", "J_m", "R", "M", "c2", "J", "a", "m", "J_u", "J_0", "gamma",
+                 "g")
+
+
+def parameter_error_abscissa(params: RobotParams, gains: Any, name: str,
+                             errors: Any) -> np.ndarray:
+    r"""Closed-loop spectral abscissa when the plant parameter ``name`` is off by ``errors``.
+
+    The gains k1…k5 of the voltage law (4.3) are kept (designed for ``params``) while the
+    robot has ``name`` multiplied by :math:`1 + e` for each relative error :math:`e`; the
+    result is :math:`\max\operatorname{Re}\lambda` of :math:`A + Bk` of the five-state
+    voltage model (:func:`linear_model`, (2.1) with (4.1)) of that robot — positive: the
+    designed loop is unstable on the real robot.  The eigenvalues are numpy's (a 5 × 5
+    eigenproblem per error; the fuzzy last digits of a clustered design do not matter for
+    the sign of a clear abscissa).
+
+    Parameters
+    ----------
+    params : RobotParams
+        The nominal robot.
+    gains : array_like of 5 floats
+        k1…k5 of (4.3).
+    name : str
+        One of the plant fields ``l, m0, c1, J_m, R, M, c2, J, a, m, J_u, J_0, gamma, g``.
+    errors : float or array_like
+        Relative errors :math:`e` (``0.01`` = +1 %), each ``> -1``.
+
+    Returns
+    -------
+    numpy.ndarray
+        The abscissa (1/s) per error, shape of ``np.atleast_1d(errors)``.
+
+    Raises
+    ------
+    TypeError
+        ``params`` is not a :class:`RobotParams` or ``name`` not a str.
+    ValueError
+        ``name`` is not a plant field, ``gains`` not 5 finite values, an error not finite or
+        ``<= -1``.
+
+    Examples
+    --------
+    >>> p = RobotParams()
+    >>> k = voltage_gains(p, [-1.0, -1.01, -1.02, -1.03, -1.04])       # §7 set 2
+    >>> np.round(parameter_error_abscissa(p, k, "c2", [0.0, 0.01]), 2)  # c2 +1 %: unstable
+    array([-1.  ,  0.73])
+    """
+    from rootstab_lib.models.balancing_robot.params import _gains
+    from rootstab_lib.placement import closed_loop_eigenvalues
+
+    p = instance(params, RobotParams, "params")
+    k = _gains(gains).reshape(1, 5)
+    if not isinstance(name, str):
+        raise TypeError(f"name: must be a str, got {type(name).__name__}")
+    if name not in _PLANT_FIELDS:
+        raise ValueError(f"name: {name!r} is not one of the plant parameters {_PLANT_FIELDS}")
+    e = np.atleast_1d(real_array(errors, "errors"))
+    if np.any(e <= -1):
+        raise ValueError("errors: every relative error must be > -1")
+    out = np.empty(e.shape)
+    base = getattr(p, name)
+    for i, ei in np.ndenumerate(e):
+        A, B = linear_model(p.replace(**{name: base * (1 + float(ei))}), "voltage")
+        out[i] = float(np.max(closed_loop_eigenvalues(A, B, -k).real))
+    return out
