@@ -69,6 +69,8 @@ CASES = [
     (br.energy, [RP, 0.1, 0.2, 0.0, 0.0, 0.0], {},
      {0: (BAD_OBJ, "params"), 1: (BAD_VEC, "alpha"), 2: (BAD_VEC, "beta"),
       3: (BAD_VEC, "alpha_dot"), 4: (BAD_VEC, "beta_dot"), 5: (BAD_VEC, "phi_dot")}),
+    (br.energy_balance, [RP, br.simulate(RP, None, {"alpha": 0.01}, 0.1)], {},
+     {0: (BAD_OBJ, "params"), 1: (BAD_OBJ + [[0.0] * 6], "run")}),
     (br.phi_ddot_consistency, [RP, 0.1, 0.2, 0.3], {},
      {0: (BAD_OBJ, "params"), 1: (BAD_NUM, "alpha"), 2: (BAD_NUM, "beta"),
       3: (BAD_NUM, "beta_ddot")}),
@@ -280,7 +282,7 @@ def test_valid_calls_of_the_fuzz_table_work(func, args, kwargs):
 EXCLUDED = {
     # records / result containers (constructed by the library, no validation contract)
     "Coefficients", "Derivation", "FGammaExtrema", "K4ZeroDesign", "RegionCoefficients",
-    "RelayTrajectory", "SimResult", "Strip", "RayKind", "AtlasSegment", "AtlasRow",
+    "RelayTrajectory", "SimResult", "EnergyBalance", "Strip", "RayKind", "AtlasSegment", "AtlasRow",
     "Crossings", "Classification", "ABCoefficients", "CharacteristicDerivation",
     "ClassificationCheck", "Slopes", "Thresholds",
     "MaxStabilityResult", "OptimumCurve", "WorkedExample", "OvalFunctions", "RefinedOptimum",

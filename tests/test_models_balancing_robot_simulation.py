@@ -38,6 +38,24 @@ def test_energy_balance_with_motor():
     np.testing.assert_allclose(E - E[0], work, atol=1e-6 * max(1.0, np.ptp(E)))
 
 
+def test_energy_balance_is_the_energy_against_the_motor_work():
+    k = br.voltage_gains(P, SET2)
+    r = br.simulate(P, k, {"alpha": 0.002}, 3.0, rtol=1e-10, atol=1e-12,
+                    t_eval=np.linspace(0, 3, 3001))
+    eb = br.energy_balance(P, r)
+    assert isinstance(eb, br.EnergyBalance)
+    np.testing.assert_array_equal(eb.energy, br.energy(P, r.alpha, r.beta, r.alpha_dot,
+                                                       r.beta_dot, r.phi_dot))
+    np.testing.assert_array_equal(eb.power, r.Q * r.phi_dot)
+    assert np.ptp(eb.work) > 1e-4                          # the motor does work ...
+    np.testing.assert_allclose(eb.energy - eb.energy[0], eb.work, atol=1e-6)   # ... = ΔE
+    free = br.energy_balance(P, br.simulate(P, None, {"alpha": 0.01}, 1.0, rtol=1e-10,
+                                            atol=1e-12))
+    assert np.all(free.work == 0) and np.ptp(free.energy) < 1e-8 * abs(free.energy[0])
+    with pytest.raises(TypeError, match="run"):
+        br.energy_balance(P, r.y)
+
+
 def test_small_tilt_nonlinear_matches_linear():
     from scipy.linalg import expm
     k = br.voltage_gains(P, SET2)

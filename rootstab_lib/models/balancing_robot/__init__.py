@@ -111,8 +111,10 @@ from rootstab_lib.models.balancing_robot.region import (
     stabilisable_strip,
 )
 from rootstab_lib.models.balancing_robot.simulation import (
+    EnergyBalance,
     SimResult,
     design_poles,
+    energy_balance,
     max_recoverable_tilt,
     max_recoverable_tilts,
     recoverable_tilt_scan,
@@ -124,6 +126,7 @@ from rootstab_lib.models.balancing_robot.simulation import (
 __all__ = [
     "Coefficients",
     "Derivation",
+    "EnergyBalance",
     "FGammaExtrema",
     "K4ZeroDesign",
     "RegionCoefficients",
@@ -141,6 +144,7 @@ __all__ = [
     "derivation",
     "design_poles",
     "energy",
+    "energy_balance",
     "f_gamma",
     "f_gamma_extrema",
     "flywheel_offset_speed",

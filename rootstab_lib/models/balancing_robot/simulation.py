@@ -2,6 +2,8 @@ r"""The nonlinear robot (1.5) under the saturated voltage law (4.1), (4.5) of Go
 
 * :func:`simulate` → :class:`SimResult` — ``scipy.integrate.solve_ivp`` on the generated
   equations (1.5) with the motor law (4.1) and the voltage limit (4.5);
+* :func:`energy_balance` → :class:`EnergyBalance` — the energy of a run against the work of
+  the motor torque (:math:`\dot E = Q\dot\varphi`);
 * :func:`recovers`, :func:`max_recoverable_tilt`, :func:`recoverable_tilt_scan` — the largest
   tilt a linear design of §4 brings back under the voltage limit (the question of §7, to be
   compared with the strip of §5), for the pole family :func:`design_poles`;
@@ -22,11 +24,17 @@ import math
 import numbers
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
-from rootstab_lib.models.balancing_robot.mechanics import _accel, _numeric, _numeric_np, _pvals
+from rootstab_lib.models.balancing_robot.mechanics import (
+    _accel,
+    _numeric,
+    _numeric_np,
+    _pvals,
+    energy,
+)
 from rootstab_lib.models.balancing_robot.motor import voltage_gains
 from rootstab_lib.models.balancing_robot.params import RobotParams, _gains
 from rootstab_lib.validation import (
@@ -39,8 +47,9 @@ from rootstab_lib.validation import (
     tolerance,
 )
 
-__all__ = ["SimResult", "design_poles", "max_recoverable_tilt", "max_recoverable_tilts",
-           "recoverable_tilt_scan", "recovers", "recovers_batch", "simulate"]
+__all__ = ["EnergyBalance", "SimResult", "design_poles", "energy_balance", "max_recoverable_tilt",
+           "max_recoverable_tilts", "recoverable_tilt_scan", "recovers", "recovers_batch",
+           "simulate"]
 
 
 @dataclass(frozen=True)
@@ -110,6 +119,74 @@ class SimResult:
         """Flywheel speed φ̇ (rad/s) over ``t``."""
         return self.y[5]
 
+
+
+class EnergyBalance(NamedTuple):
+    r"""The energy balance of a run, from :func:`energy_balance`.
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        The run's times (s).
+    energy : numpy.ndarray
+        :math:`E = T - \bar U` (J) of (1.2), (1.4) along the run.
+    power : numpy.ndarray
+        :math:`Q\dot\varphi` (W), the power of the motor torque.
+    work : numpy.ndarray
+        :math:`W(t) = \int_0^t Q\dot\varphi\,dt` (J), by the trapezoid rule on ``t``.
+
+    Examples
+    --------
+    >>> eb = energy_balance(RobotParams(), simulate(RobotParams(), None, {"alpha": 0.01}, 0.1))
+    >>> eb._fields
+    ('t', 'energy', 'power', 'work')
+    """
+
+    t: np.ndarray
+    energy: np.ndarray
+    power: np.ndarray
+    work: np.ndarray
+
+
+def energy_balance(params: RobotParams, run: SimResult) -> EnergyBalance:
+    r"""Energy :math:`E(t)` of a run of :func:`simulate` and the work :math:`W(t)` of the motor.
+
+    The only non-potential generalised force of (1.5) is the torque :math:`Q` on
+    :math:`\varphi` (the rolling constraints do no work), so :math:`\dot E = Q\dot\varphi`
+    and :math:`E(t) - E(0) = W(t)`: with no input the energy is conserved, with the motor it
+    changes by the motor's work.  The difference :math:`E - E(0) - W` measures the integration
+    error (and the trapezoid rule's: give the run a dense ``t_eval``).
+
+    Parameters
+    ----------
+    params : RobotParams
+        The robot of the run.
+    run : SimResult
+        A run of :func:`simulate` with these parameters.
+
+    Returns
+    -------
+    EnergyBalance
+
+    Raises
+    ------
+    TypeError
+        ``params`` is not a :class:`RobotParams` or ``run`` not a :class:`SimResult`.
+
+    Examples
+    --------
+    >>> p = RobotParams()
+    >>> r = simulate(p, None, {"alpha": 0.05, "phi_dot": 1.0}, 1.0, rtol=1e-10, atol=1e-12)
+    >>> eb = energy_balance(p, r)                      # no input: E conserved, W = 0
+    >>> bool(np.ptp(eb.energy) < 1e-8), float(eb.work[-1])
+    (True, 0.0)
+    """
+    p = instance(params, RobotParams, "params")
+    r = instance(run, SimResult, "run")
+    E = np.asarray(energy(p, r.alpha, r.beta, r.alpha_dot, r.beta_dot, r.phi_dot), dtype=float)
+    power = r.Q * r.phi_dot
+    work = np.concatenate([[0.0], np.cumsum((power[1:] + power[:-1]) / 2 * np.diff(r.t))])
+    return EnergyBalance(t=r.t, energy=E, power=power, work=work)
 
 #: Longest horizon (s) and most steps of one simulation: larger values would not terminate
 #: in reasonable time, so they are rejected up front (a ``ValueError``, never a hang).
