@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 import sys
+from decimal import ROUND_DOWN, Decimal
 
 import control
 import numpy as np
@@ -88,6 +89,14 @@ def test_golubev_section7_gains_set2():
     for i in range(5):
         assert_printed(REC[f"set2_k{i + 1}"], k[i])
     assert compare(REC["set2_k2"], k[1]).verdict == "truncated"
+    # ... but the paper rounds: k3 (set 2), k1 and k5 (set 1) are rounded, their chopped digits
+    # are not what is printed, so 4.49 for 4.496 is a last-digit slip, not a chopping rule
+    _, _, k1 = _set1()
+    for rec, v in (("set2_k3", k[2]), ("set1_k1", k1[0]), ("set1_k5", k1[4])):
+        assert compare(REC[rec], v).verdict == "reproduced"
+        q = REC[rec].quantum
+        chopped = (Decimal(repr(float(v))) / q).to_integral_value(rounding=ROUND_DOWN) * q
+        assert chopped != REC[rec].decimal, rec
     A, B = br.linear_model(P, "voltage")
     Ka = np.ravel(control.place_acker(A, B, gp.POLES_SET2))
     np.testing.assert_allclose(-Ka, k, rtol=1e-7)
@@ -131,6 +140,9 @@ def test_golubev_section7_a_alpha():
     assert_printed(REC["a_alpha"], aa_paper)   # 'differs'
     assert_printed(REC["a_alpha"], aa)         # 'differs' too
     assert aa_paper == pytest.approx(-58.7, abs=0.05)
+    # the printed -3.6: the paper's formula with its factor 1/a_bb dropped
+    assert compare(REC["a_alpha"], aa_paper * P.a_bb).verdict == "reproduced"
+    assert aa_paper * P.a_bb == pytest.approx(-3.595, abs=5e-4)
     assert aa == pytest.approx(-55.7, abs=0.05)
 
 
@@ -338,6 +350,28 @@ def test_golubev_eq_6_2_camera_rotation():
     assert sp.expand(imgT[1:, 0] - printed) != sp.zeros(2, 1)
     swapped = imgT[1:, 0].subs({d1: d2, d2: d1}, simultaneous=True)
     assert sp.expand(swapped - printed) == sp.zeros(2, 1)
+    # the paper is self-consistent with Ω acting on (y, x, z): rows 1 and 3 of Ω (y, -h, z)
+    yxz = Om * sp.Matrix([y, -h, z])
+    assert sp.expand(sp.Matrix([yxz[0], yxz[2]]) - printed) == sp.zeros(2, 1)
+
+
+def test_golubev_s6_offset_pairing():
+    """δu pairs k2 with the offset of β and k3 with that of α̇ (the law (4.3)): the loop that
+    measures β + δβ settles at α = β = 0 with the flywheel speed of (6.5) for δu = k2 δβ."""
+    A, B = br.linear_model(P, "voltage")
+    for k in (_set1()[2], br.voltage_gains(P, gp.POLES_SET2)):
+        d = np.array([0.0, 0.01, 0.0, 0.0, 0.0])            # an offset of β only
+        x = np.linalg.solve(A + B @ k.reshape(1, 5), -B[:, 0] * (k @ d))
+        np.testing.assert_allclose(x[:4], 0.0, atol=1e-9)
+        assert x[4] == pytest.approx(br.flywheel_offset_speed(P, k, k[1] * 0.01), rel=1e-9)
+        assert x[4] != pytest.approx(br.flywheel_offset_speed(P, k, k[2] * 0.01), rel=1e-2)
+
+
+def test_golubev_erratum_kinds_cover_every_erratum():
+    assert set(gp.ERRATUM_KINDS) == {e.key for e in gp.ERRATA}
+    assert set(gp.ERRATUM_KINDS.values()) <= {"paper", "transcription", "omission", "convention"}
+    assert [e.key for e in gp.ERRATA if gp.ERRATUM_KINDS[e.key] == "transcription"] == \
+        ["golubev-ocr-kappa", "golubev-ocr-phidot", "golubev-ocr-ubar"]
 
 
 def test_golubev_eq_6_3_camera_ratio():

@@ -13,9 +13,10 @@ the mechanism is :mod:`rootstab_lib.models.balancing_robot`.
   :class:`~rootstab_lib.papers.PrintedFormula` per printed formula and design step of §§1–6,
   re-derived by :mod:`rootstab_lib.checks.golubev2003`.
 * :data:`ERRATA` — the misprints and errors, each with the test that proves it
-  (``tests/test_golubev2003_examples.py``).  The first three are damage done by the OCR of the
-  transcription (κ printed as k, lost dots, ū printed as y), recorded so the reader of the
-  transcription is warned; the rest are the paper's own.
+  (``tests/test_golubev2003_examples.py``); :data:`ERRATUM_KINDS` says which are the paper's
+  own errors and which are transcription damage (the first three: κ printed as k, lost dots,
+  ū printed as y, recorded because each changes a formula's meaning), omissions or unstated
+  conventions.
 
 Examples
 --------
@@ -29,10 +30,32 @@ from __future__ import annotations
 
 from rootstab_lib.papers import Erratum, Printed, PrintedFormula
 
-__all__ = ["PRINTED", "FORMULAS", "DERIVATION_TEXT", "ERRATA", "TEST_FILE",
+__all__ = ["PRINTED", "FORMULAS", "DERIVATION_TEXT", "ERRATA", "ERRATUM_KINDS", "TEST_FILE",
            "G_PRINTED_DIGITS", "POLES_SET1_BAR", "POLES_SET2"]
 
 TEST_FILE = "tests/test_golubev2003_examples.py"
+
+#: What kind each erratum of :data:`ERRATA` is, for an honest count (the errata page lists OCR
+#: damage only where it changes a formula's meaning, and these three do: κ printed as k
+#: collides with the gains k_i, φ for φ̇ changes the state, y for ū is undefined):
+#:
+#: * ``"paper"`` — the paper's own error or misprint (a wrong formula, value, sign or claim);
+#: * ``"transcription"`` — damage done by the OCR of the transcription, not the paper's;
+#: * ``"omission"`` — something the paper leaves out (a value, a case);
+#: * ``"convention"`` — right under a convention the paper does not state.
+ERRATUM_KINDS: dict[str, str] = {
+    "golubev-ocr-kappa": "transcription", "golubev-ocr-phidot": "transcription",
+    "golubev-ocr-ubar": "transcription",
+    "golubev-1deg-sign": "paper", "golubev-discriminant-quarter": "convention",
+    "golubev-A-positive": "paper", "golubev-c1-sign": "paper", "golubev-k4-beta-dot": "paper",
+    "golubev-5-14-a-beta": "paper", "golubev-s7-a-alpha": "paper",
+    "golubev-s7-region-claim": "paper", "golubev-5-back-emf": "paper",
+    "golubev-relay-xi0": "paper", "golubev-relay-cases": "omission",
+    "golubev-6-2-rotation": "convention", "golubev-6-3-expansion": "paper",
+    "golubev-6-4-both-points": "paper", "golubev-6-offset-pairing": "paper",
+    "golubev-6-5-offset": "paper", "golubev-s7-g": "omission",
+    "golubev-s7-k2-last-digit": "paper", "golubev-s7-rounded-k5": "paper",
+}
 
 #: The value of g (m/s²) with which every printed §7 digit is reproduced.
 G_PRINTED_DIGITS = 9.8
@@ -48,7 +71,8 @@ PRINTED: dict[str, Printed] = {
     "mu2": Printed(_S7, "mu_2 (s^-2)", "11.5"),
     "a_alpha": Printed(_S7, "a_alpha of (5.14) (V/rad)", "-3.6", expected="differs",
                        erratum="golubev-s7-a-alpha",
-                       note="the paper's own formula gives -58.7, the corrected one -55.7"),
+                       note="the paper's own formula gives -58.7, the corrected one -55.7; "
+                            "the same formula without its factor 1/a_bb gives -3.595"),
     "a_beta": Printed(_S7, "a_beta of (5.14) (V/rad)", "-4.45",
                       note="reproduced by the paper's (wrong) formula; the correct value is "
                            "-4.22 (golubev-5-14-a-beta)"),
@@ -65,7 +89,10 @@ PRINTED: dict[str, Printed] = {
     "set1_k5": Printed(_S7 + " set 1 (k4 = 0)", "k5 (V·s/rad)", "-0.337e3"),
     "set2_k1": Printed(_S7 + " set 2", "k1 (V/rad)", "-0.64e2"),
     "set2_k2": Printed(_S7 + " set 2", "k2 (V/rad)", "0.449e1", expected="truncated",
-                       note="computed 4.496: chopped, not rounded"),
+                       erratum="golubev-s7-k2-last-digit",
+                       note="computed 4.496, i.e. 0.450e1; 4.49 are the chopped digits, but the "
+                            "paper rounds its other gains (k3 = -14.37 -> -0.144e2): a "
+                            "last-digit slip"),
     "set2_k3": Printed(_S7 + " set 2", "k3 (V·s/rad)", "-0.144e2"),
     "set2_k4": Printed(_S7 + " set 2", "k4 (V·s/rad)", "0.53"),
     "set2_k5": Printed(_S7 + " set 2", "k5 (V·s/rad)", "-0.95"),
@@ -281,16 +308,20 @@ ERRATA: list[Erratum] = [
     ),
     Erratum(
         key="golubev-5-14-a-beta",
-        where="§5, coefficients after (5.14) (and the inputs $u_i$ of (5.4))",
+        where="§5, coefficients after (5.14)",
         printed=r"$a_\beta = \dfrac{\mu_1Ra_{\varphi\varphi}}{(\mu_2-\mu_1)gc|c_1|a_{\alpha\varphi}"
                 r"a_{\beta\beta}}$",
         correct=r"$a_\beta = -\dfrac{gca_{\varphi\varphi}}{R|a_{\alpha\varphi}c_1|}$ "
                 r"(−4.22 V/rad in §7, not −4.45); the printed one is not even dimensionally a "
-                r"V/rad.  The formula for $a_\alpha/a_\beta$ is right.",
-        proof="The unstable principal coordinate is $\\eta = v_2^{\\mathsf T}K_2q$ with "
-              "$\\ddot\\eta = \\mu_2\\eta + \\mu_2a_{\\beta\\beta}U$; (5.12) then gives the "
-              "corrected strip, which coincides with the exact null-controllable strip of the "
-              "5-state model at $c_2 = 0$ (left eigenvector).",
+                r"V/rad.  The formula for $a_\alpha/a_\beta$ is right, and so is (5.4) with "
+                r"its inputs $u_i = \mu_ia_{\beta\beta}U$ (for the principal coordinates "
+                r"$\xi_i = v_i^{\mathsf T}K_2q$): the slip is in the return from (5.12) to the "
+                r"original coordinates.",
+        proof="The unstable principal coordinate is $\\xi_2 = v_2^{\\mathsf T}K_2q$ with "
+              "$\\ddot\\xi_2 = \\mu_2\\xi_2 + \\mu_2a_{\\beta\\beta}U$ exactly as (5.4) "
+              "prints (sympy); (5.12) then gives the corrected strip, which coincides with the "
+              "exact null-controllable strip of the 5-state model at $c_2 = 0$ (left "
+              "eigenvector).",
         effect="the scale of the region (5.14) is off by 5 %",
         test=_T + "test_golubev_eq_5_14_coefficients_corrected",
     ),
@@ -298,8 +329,12 @@ ERRATA: list[Erratum] = [
         key="golubev-s7-a-alpha",
         where="§7",
         printed=r"$a_\alpha \approx -3.6$ V",
-        correct=r"$a_\alpha \approx -55.7$ V/rad (the paper's own formula gives −58.7)",
-        proof="Evaluate both formulas with the §7 parameters (any g between 9.8 and 9.81).",
+        correct=r"$a_\alpha \approx -55.7$ V/rad (the paper's own formula gives −58.7).  The "
+                r"printed −3.6 is that formula with its factor $1/a_{\beta\beta}$ dropped: "
+                r"$a_\beta(a_{\alpha\beta} - gc/(\mu_1R)) = -3.595$ (with the printed "
+                r"$a_\beta = -4.45$), a slip in the evaluation",
+        proof="Evaluate both formulas with the §7 parameters (any g between 9.8 and 9.81), and "
+              "the paper's formula times $a_{\\beta\\beta} = 0.06125$ kg·m².",
         effect="15× too small — the origin of the false claim golubev-s7-region-claim",
         test=_T + "test_golubev_section7_a_alpha",
     ),
@@ -361,12 +396,17 @@ ERRATA: list[Erratum] = [
         where="§6, (6.2) vs the matrix Ω",
         printed=r"$y_n'' = k[y_n + \delta_3h + \delta_2z_n]$, $z_n'' = k[-\delta_2y_n - "
                 r"\delta_1h + z_n]$",
-        correct=r"with the printed Ω, $\Omega\,(-h, y_n, z_n)^{\mathsf T}$ gives $y_n'' = "
-                r"k[y_n - \delta_3h - \delta_1z_n]$, $z_n'' = k[z_n + \delta_1y_n + \delta_2h]$: "
-                r"(6.2) is $\Omega^{\mathsf T}$ with δ1 and δ2 interchanged (the in-plane "
-                r"rotation of the camera is δ1 of Ω)",
-        proof="sympy product Ω·(−h, y, z) and Ωᵀ·(−h, y, z) compared with (6.2).",
-        effect="renaming of the angles; the conclusions of §6 hold with the in-plane angle",
+        correct=r"(6.2) is right if Ω acts on the coordinates in the order $(y, x, z)$: "
+                r"$\Omega\,(y_n, -h, z_n)^{\mathsf T}$ gives rows 1 and 3 of (6.2) exactly, "
+                r"δ2 is then the rotation about the normal $Ox$ of the plane of motion and δ3 "
+                r"the one about the vertical, as the text after (6.3) and (6.4) says.  The "
+                r"order is not stated; in the order $(x, y, z)$ of the right-handed $Oxyz$ "
+                r"just introduced, $\Omega\,(-h, y_n, z_n)^{\mathsf T}$ would give "
+                r"$y_n'' = k[y_n - \delta_3h - \delta_1z_n]$, $z_n'' = k[z_n + \delta_1y_n + "
+                r"\delta_2h]$",
+        proof="sympy products Ω·(y, −h, z) (equals (6.2)) and Ω·(−h, y, z) (does not).",
+        effect="none — an unstated convention (the axis order of Ω); §6 is self-consistent "
+               "with it",
         test=_T + "test_golubev_eq_6_2_camera_rotation",
     ),
     Erratum(
@@ -392,6 +432,21 @@ ERRATA: list[Erratum] = [
         test=_T + "test_golubev_eq_6_4",
     ),
     Erratum(
+        key="golubev-6-offset-pairing",
+        where="§6, the offset δu before (6.5)",
+        printed=r"$\delta u = k_1\delta_\alpha + k_2\bar\delta_\alpha + k_3\delta_\beta + "
+                r"k_4\bar\delta_\beta + k_5\bar\delta_\varphi$",
+        correct=r"$\delta u = k_1\delta_\alpha + k_2\delta_\beta + k_3\bar\delta_\alpha + "
+                r"k_4\bar\delta_\beta + k_5\bar\delta_\varphi$: by (4.3) $k_2$ multiplies β "
+                r"and $k_3$ multiplies $\dot\alpha$, so $k_2$ goes with the offset $\delta_\beta$ "
+                r"of β and $k_3$ with the offset $\bar\delta_\alpha$ of $\dot\alpha$",
+        proof="The linear closed loop measuring β + δβ settles at α = β = 0 with the flywheel "
+              "speed of (6.5) (corrected) for δu = k2·δβ, not k3·δβ (equilibrium of A + Bk).",
+        effect="the offset of a β error is weighted by the wrong gain (k3/k2 = −1.4 for set "
+               "1, −3.2 for set 2)",
+        test=_T + "test_golubev_s6_offset_pairing",
+    ),
+    Erratum(
         key="golubev-6-5-offset",
         where="§6, (6.5)",
         printed=r"$\dot\varphi = c_1\delta u/c_2$",
@@ -414,11 +469,16 @@ ERRATA: list[Erratum] = [
         test=_T + "test_golubev_section7_which_g",
     ),
     Erratum(
-        key="golubev-s7-k2-truncated",
+        key="golubev-s7-k2-last-digit",
         where="§7, second gain set",
         printed=r"$k_2 = 0.449\cdot10^1$",
-        correct=r"$k_2 = 4.496 \approx 0.450\cdot10^1$ (chopped, not rounded)",
-        proof="voltage_gains with the printed poles, g = 9.8 (9.81 gives 4.500).",
+        correct=r"$k_2 = 4.496 \approx 0.450\cdot10^1$: a slip in the last digit.  Not a "
+                r"chopped value: the paper rounds its other gains ($k_3 = -14.37 \to "
+                r"-0.144\cdot10^2$, set 1's $k_1 = -81594 \to -0.816\cdot10^5$, "
+                r"$k_5 = -336.9 \to -0.337\cdot10^3$; chopping would print −0.143, −0.815, "
+                r"−0.336)",
+        proof="voltage_gains with the printed poles, g = 9.8 (9.81 gives 4.500); the other "
+              "printed gains are the rounded, not the chopped, computed values.",
         effect="last digit",
         test=_T + "test_golubev_section7_gains_set2",
     ),
