@@ -179,12 +179,18 @@ def _residual(expr: sp.Expr) -> sp.Expr:
     """``sp.simplify(expr)``, with the cheap zero tests (expand, cancel) tried first.
 
     A residual that expands or cancels to 0 is 0 (both are exact identities of rational
-    functions), so the result equals ``sp.simplify``'s whenever the difference is a rational
-    identity; otherwise (trigonometric or radical residuals) ``sp.simplify`` decides as
-    before.  This makes :func:`design_residuals` several times faster.
+    functions), also after sin x = tan x cos x is substituted (an identity of functions), so
+    the result equals ``sp.simplify``'s whenever the difference is such an identity;
+    otherwise ``sp.simplify`` decides as before.  This makes :func:`design_residuals` about
+    twice as fast.
     """
     if sp.expand(expr) == 0 or sp.cancel(sp.together(expr)) == 0:
         return sp.Integer(0)
+    sines = {f for f in expr.atoms(sp.sin)}
+    if sines:   # sin x = tan x cos x turns a trigonometric identity into a rational one
+        e2 = sp.expand_trig(expr).subs({f: sp.tan(f.args[0]) * sp.cos(f.args[0]) for f in sines})
+        if sp.cancel(sp.together(e2)) == 0:
+            return sp.Integer(0)
     return sp.simplify(expr)
 
 
