@@ -93,9 +93,10 @@ def test_robustness_frame_matches_the_abscissa_and_the_k5_lesson():
     assert 0 < hi < 1
     # the drawn curve is parameter_error_abscissa
     fr = ch3.robustness_frame("c2", 0.5)
-    curve = np.asarray(fr.traces[3]["y"])
+    assert [t["name"] for t in fr.traces[::2]] == ["set 1", "set 2"]
+    curve = np.asarray(fr.traces[2]["y"])
     np.testing.assert_allclose(curve, br.parameter_error_abscissa(
-        P, k2, "c2", np.asarray(fr.traces[3]["x"]) / 100), rtol=1e-6)   # traces keep 7 digits
+        P, k2, "c2", np.asarray(fr.traces[2]["x"]) / 100), rtol=1e-6)   # traces keep 7 digits
 
 
 def test_robustness_frame_bad():

@@ -322,7 +322,8 @@ def robustness_frame(name: str = "c2", error_pct: float = 1.0,
     (:func:`~rootstab_lib.models.balancing_robot.voltage_gains` on :math:`-1,\dots,-1.04`,
     eq. (4.4)), computed for ``params``; the robot has ``name`` off by ``error_pct`` per cent.
     Drawn: :func:`~rootstab_lib.models.balancing_robot.parameter_error_abscissa` for errors
-    of −2 … +2 % (set 1 above, set 2 below; positive: unstable) and the chosen error; the
+    of −2 … +2 % (set 1 above, set 2 below; positive: unstable; the dashed zero lines are in
+    :data:`ROBUSTNESS_LAYOUT`) and the chosen error; the
     message gives both abscissae and the interval of errors that keeps each loop stable
     (its ends found by Brent's method on the abscissa).
 
@@ -365,7 +366,7 @@ def robustness_frame(name: str = "c2", error_pct: float = 1.0,
     if not -50 <= error_pct <= 50:
         raise ValueError(f"error_pct: must be in [-50, 50] %, got {error_pct:g}")
     ks = (gains_k4_zero(p, POLES_SET1_BAR)[2], voltage_gains(p, POLES_SET2))
-    errs = np.linspace(-2.0, 2.0, 41)
+    errs = np.linspace(-2.0, 2.0, 21)   # smooth curves: 21 points keep the static twin light
     traces, ab, stab = [], [], []
     for j, (k, col) in enumerate(zip(ks, ("#0072B2", "#D55E00"), strict=True)):
         ax = {"xaxis": "x" if j == 0 else "x2", "yaxis": "y" if j == 0 else "y2"}
@@ -375,8 +376,6 @@ def robustness_frame(name: str = "c2", error_pct: float = 1.0,
         ab.append(a)
         stab.append((100 * lo, 100 * hi))
         traces.append(line(errs, curve, name=f"set {j + 1}", line={"color": col}, **ax))
-        traces.append(line([-2, 2], [0, 0], name="", showlegend=False,
-                           line={"color": "#888888", "dash": "dash", "width": 1}, **ax))
         traces.append(markers([error_pct], [a], name=f"set {j + 1} at {error_pct:+.3g} %",
                               marker={"size": 10, "color": col}, showlegend=False, **ax))
 
@@ -395,8 +394,12 @@ def robustness_frame(name: str = "c2", error_pct: float = 1.0,
                  data={"abscissa": tuple(ab), "stable_pct": tuple(stab)})
 
 
-#: Layout of :func:`robustness_frame`: set 1 above, set 2 below, fixed ranges.
+#: Layout of :func:`robustness_frame`: set 1 above, set 2 below, fixed ranges, the stability
+#: boundary max Re λ = 0 dashed in both.
 ROBUSTNESS_LAYOUT: dict[str, Any] = {
+    "shapes": [{"type": "line", "xref": xr, "yref": yr, "x0": -2, "x1": 2, "y0": 0, "y1": 0,
+                "line": {"color": "#888888", "dash": "dash", "width": 1}}
+               for xr, yr in (("x", "y"), ("x2", "y2"))],
     "xaxis": {"domain": [0, 1], "anchor": "y", "range": [-2, 2], "showticklabels": False},
     "yaxis": {"domain": [0.56, 1], "title": {"text": "set 1: max Re λ"}, "range": [-16, 8]},
     "xaxis2": {"domain": [0, 1], "anchor": "y2", "range": [-2, 2],
