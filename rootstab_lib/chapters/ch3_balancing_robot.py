@@ -153,8 +153,8 @@ GAINS_LAYOUT: dict[str, Any] = {
     "yaxis": {"title": {"text": "Im λ"}, "range": [-1, 1]},
     "xaxis2": {"domain": [0.52, 0.88], "title": {"text": "t, s"}, "anchor": "y2"},
     "yaxis2": {"anchor": "x2", "title": {"text": "α/α0"}, "range": [-3, 1.5]},
-    "yaxis3": {"anchor": "x2", "overlaying": "y2", "side": "right",
-               "title": {"text": "β/α0"}, "range": [-40, 20]},
+    "yaxis3": {"anchor": "x2", "overlaying": "y2", "side": "right", "showgrid": False,
+               "title": {"text": "β/α0"}, "range": [-40, 20], "dtick": 10},
     "legend": {"orientation": "h", "x": 0, "y": 1.02, "xanchor": "left", "yanchor": "bottom",
                "font": {"size": 10}},
     "title": {"font": {"size": 12}},
@@ -366,7 +366,8 @@ def robustness_frame(name: str = "c2", error_pct: float = 1.0,
     if not -50 <= error_pct <= 50:
         raise ValueError(f"error_pct: must be in [-50, 50] %, got {error_pct:g}")
     ks = (gains_k4_zero(p, POLES_SET1_BAR)[2], voltage_gains(p, POLES_SET2))
-    errs = np.linspace(-2.0, 2.0, 21)   # smooth curves: 21 points keep the static twin light
+    # 21 points keep the static twin light; four more near 0, where set 2's window is narrow
+    errs = np.unique(np.r_[np.linspace(-2.0, 2.0, 21), -0.1, -0.05, 0.05, 0.1])
     traces, ab, stab = [], [], []
     for j, (k, col) in enumerate(zip(ks, ("#0072B2", "#D55E00"), strict=True)):
         ax = {"xaxis": "x" if j == 0 else "x2", "yaxis": "y" if j == 0 else "y2"}
