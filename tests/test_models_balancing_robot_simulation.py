@@ -38,6 +38,24 @@ def test_energy_balance_with_motor():
     np.testing.assert_allclose(E - E[0], work, atol=1e-6 * max(1.0, np.ptp(E)))
 
 
+def test_energy_balance_is_the_energy_against_the_motor_work():
+    k = br.voltage_gains(P, SET2)
+    r = br.simulate(P, k, {"alpha": 0.002}, 3.0, rtol=1e-10, atol=1e-12,
+                    t_eval=np.linspace(0, 3, 3001))
+    eb = br.energy_balance(P, r)
+    assert isinstance(eb, br.EnergyBalance)
+    np.testing.assert_array_equal(eb.energy, br.energy(P, r.alpha, r.beta, r.alpha_dot,
+                                                       r.beta_dot, r.phi_dot))
+    np.testing.assert_array_equal(eb.power, r.Q * r.phi_dot)
+    assert np.ptp(eb.work) > 1e-4                          # the motor does work ...
+    np.testing.assert_allclose(eb.energy - eb.energy[0], eb.work, atol=1e-6)   # ... = ΔE
+    free = br.energy_balance(P, br.simulate(P, None, {"alpha": 0.01}, 1.0, rtol=1e-10,
+                                            atol=1e-12))
+    assert np.all(free.work == 0) and np.ptp(free.energy) < 1e-8 * abs(free.energy[0])
+    with pytest.raises(TypeError, match="run"):
+        br.energy_balance(P, r.y)
+
+
 def test_small_tilt_nonlinear_matches_linear():
     from scipy.linalg import expm
     k = br.voltage_gains(P, SET2)
@@ -145,3 +163,43 @@ def test_recovers_and_scan_bad_input():
         br.recoverable_tilt_scan(P, 1.0, 0.01)
     with pytest.raises(ValueError, match="scale"):
         br.recoverable_tilt_scan(P, [-1.0], 0.01)
+
+
+# --- the batched integration (recovers_batch, max_recoverable_tilts) -------------------------
+
+def test_recovers_batch_agrees_with_recovers_run_by_run():
+    K = np.array([br.voltage_gains(P, br.design_poles(s, 0.3)) for s in (1.0, 3.0, 10.0)])
+    rows = np.repeat(K, 4, axis=0)
+    a0 = np.tile([1e-6, 0.01, 0.02, 0.03], 3)
+    got = br.recovers_batch(P, rows, a0)
+    want = [br.recovers(P, k, a) for k, a in zip(rows, a0, strict=True)]
+    assert got.tolist() == want
+    assert got.any() and not got.all()          # both verdicts occur
+
+
+def test_max_recoverable_tilts_brackets_the_scalar_search():
+    k = br.voltage_gains(P, SET2)
+    a = br.max_recoverable_tilts(P, np.vstack([k, k]), rel_tol=1e-2)
+    assert a[0] == a[1]
+    assert br.recovers(P, k, a[0]) and not br.recovers(P, k, 1.02 * a[0])
+    ref = br.max_recoverable_tilt(P, k, hi=0.05, rel_tol=1e-2)
+    assert abs(a[0] - ref) <= 1e-2 * ref
+
+
+@pytest.mark.parametrize("args, kw, name", [
+    ([[1, 2, 3], 0.01], {}, "gains"), ([np.ones((2, 5)), [0.1, 0.2, 0.3]], {}, "gains, alpha0"),
+    ([np.ones(5), [np.nan]], {}, "alpha0"), ([np.ones(5), 0.01], {"t_final": -1.0}, "t_final"),
+    ([np.ones(5), 0.01], {"tol": 0.0}, "tol"),
+])
+def test_recovers_batch_bad_input(args, kw, name):
+    with pytest.raises(ValueError, match=name):
+        br.recovers_batch(P, *args, **kw)
+
+
+@pytest.mark.parametrize("kw, exc, name", [
+    ({"hi": 1e-7}, ValueError, "hi"), ({"rel_tol": 1.5}, ValueError, "rel_tol"),
+    ({"points": 0}, ValueError, "points"), ({"points": 1.5}, TypeError, "points"),
+])
+def test_max_recoverable_tilts_bad_input(kw, exc, name):
+    with pytest.raises(exc, match=name):
+        br.max_recoverable_tilts(P, np.ones(5), **kw)

@@ -7,6 +7,8 @@ Each ``*_frame`` function maps the widget's parameters to a
 * :func:`gains_frame` — chosen poles → gains (4.4), closed-loop eigenvalues, a nonlinear run;
 * :func:`f_gamma_frame` — the gear function :math:`f(\gamma)` of §1 and its extrema;
 * :func:`strip_frame` — the back-EMF coefficient :math:`c_2` → the stabilisable strip (5.14);
+* :func:`robustness_frame` — an error in one plant parameter → the closed-loop abscissa of
+  both §7 designs (the robustness the paper does not examine);
 * :func:`robot_drawing` — coordinates of the robot's parts for the animation (geometry (1.1)).
 * :func:`robot_schematic` — the labelled picture of the robot and its coordinates (§1).
 
@@ -33,18 +35,20 @@ from rootstab_lib.models.balancing_robot import (
     gains_k4_zero,
     linear_model,
     mu_roots,
+    parameter_error_abscissa,
     region_coefficients,
     simulate,
     stabilisable_strip,
     voltage_gains,
 )
+from rootstab_lib.papers.golubev2003 import POLES_SET1_BAR, POLES_SET2
 from rootstab_lib.placement import closed_loop_eigenvalues
 from rootstab_lib.validation import instance, nonnegative, positive, real_scalar
 from rootstab_lib.viz.frame import Frame, line, markers
 
-__all__ = ["GAINS_LAYOUT", "RobotDrawing", "f_gamma_frame", "gains_frame", "robot_drawing",
-           "robot_schematic",
-           "strip_frame"]
+__all__ = ["GAINS_LAYOUT", "PLANT_PARAMETERS", "ROBUSTNESS_LAYOUT", "RobotDrawing",
+           "f_gamma_frame", "gains_frame", "robot_drawing", "robot_schematic",
+           "robustness_frame", "strip_frame"]
 
 
 def _params(params: Any) -> RobotParams:
@@ -52,15 +56,20 @@ def _params(params: Any) -> RobotParams:
 
 
 def gains_frame(scale: float = 1.0, spacing: float = 0.01, k4_zero: bool = False,
-                alpha0: float = math.radians(0.1), params: RobotParams | None = None) -> Frame:
+                tilt_deg: float = 0.1, params: RobotParams | None = None) -> Frame:
     r"""Widget: poles :math:`-s(1 + \delta i)`, i = 0…4 (or their χ-scaled k4 = 0 version) →
-    gains, closed-loop eigenvalues of the voltage model, peak voltage and a nonlinear run.
+    gains, closed-loop eigenvalues of the voltage model, the voltage demand and a nonlinear run.
 
     ``spacing = 0`` is a 5-fold pole: the Ackermann/companion route of the paper works there.
     The gains are :func:`~rootstab_lib.models.balancing_robot.voltage_gains` (eq. (4.4)) or,
     with ``k4_zero``, :func:`~rootstab_lib.models.balancing_robot.gains_k4_zero` (χ of
     eq. (4.8)); the run is :func:`~rootstab_lib.models.balancing_robot.simulate` (the nonlinear
-    (1.5) with the saturated voltage (4.5)) over 15 s.
+    (1.5) with the saturated voltage (4.5)) over 15 s from the tilt ``tilt_deg`` at rest,
+    plotted as :math:`\alpha/\alpha_0` and :math:`\beta/\alpha_0` (β on its own axis, right),
+    so that runs from different tilts share the axes.  The voltage is reported as the demand
+    per degree of tilt at rest, :math:`|k_1|\pi/180` V/°, for every design, and as the peak
+    :math:`|V|` of the run only when the run recovers (a falling run's :math:`V` grows without
+    bound and says nothing about the design).
 
     Parameters
     ----------
@@ -70,8 +79,8 @@ def gains_frame(scale: float = 1.0, spacing: float = 0.01, k4_zero: bool = False
         δ ≥ 0, the relative spacing of the five poles.
     k4_zero : bool, default False
         Rescale the poles by χ so that :math:`k_4 = 0` (no :math:`\dot\beta` feedback).
-    alpha0 : float, default 0.1° (in rad)
-        Initial tilt of the run.
+    tilt_deg : float, default 0.1
+        Initial tilt :math:`\alpha_0` of the run (degrees), ``> 0``.
     params : RobotParams, optional
         The robot (default: §7).
 
@@ -79,7 +88,8 @@ def gains_frame(scale: float = 1.0, spacing: float = 0.01, k4_zero: bool = False
     -------
     Frame
         ``data``: ``"poles"``, ``"gains"`` (k of (4.4)), ``"eig"`` (closed-loop eigenvalues),
-        ``"V_peak"`` (V), ``"ok"`` (recovered: did not fall,
+        ``"demand"`` (:math:`|k_1|\pi/180`, V per degree), ``"V_peak"`` (V, the run's peak
+        :math:`|V|`; ``None`` unless it recovers), ``"ok"`` (recovered: did not fall,
         :math:`|\alpha|, |\beta| < 0.01` at the end) and ``"chi"`` (float or ``None``).
 
     Raises
@@ -87,19 +97,23 @@ def gains_frame(scale: float = 1.0, spacing: float = 0.01, k4_zero: bool = False
     TypeError
         If a number is not real, ``k4_zero`` is not a bool or ``params`` not a RobotParams.
     ValueError
-        If ``scale <= 0``, ``spacing < 0``, a number is not finite, or χ does not exist for
-        these poles (criterion (4.6)).
+        If ``scale <= 0``, ``spacing < 0``, ``tilt_deg <= 0``, a number is not finite, or χ
+        does not exist for these poles (criterion (4.6)).
 
     Examples
     --------
     >>> fr = gains_frame(1.0, 0.01)                        # §7 set 2, from 0.1°
-    >>> bool(fr.data["ok"]), np.round(fr.data["gains"], 2)
-    (True, array([-64.02,   4.5 , -14.37,   0.53,  -0.95]))
+    >>> bool(fr.data["ok"]), np.round(fr.data["gains"], 2), round(fr.data["demand"], 2)
+    (True, array([-64.02,   4.5 , -14.37,   0.53,  -0.95]), 1.12)
+    >>> gains_frame(1.0, 0.01, tilt_deg=0.5).data["V_peak"] is None     # falls
+    True
     """
     p = RobotParams() if params is None else _params(params)
     poles = design_poles(scale, spacing)
     if not isinstance(k4_zero, (bool, np.bool_)):
         raise TypeError("k4_zero: must be a bool")
+    tilt_deg = positive(tilt_deg, "tilt_deg")
+    alpha0 = math.radians(tilt_deg)
     x = None
     if k4_zero:
         x, poles, k = gains_k4_zero(p, poles)
@@ -107,33 +121,42 @@ def gains_frame(scale: float = 1.0, spacing: float = 0.01, k4_zero: bool = False
         k = voltage_gains(p, poles)
     A, B = linear_model(p, "voltage")
     ev = closed_loop_eigenvalues(A, B, -k.reshape(1, 5))
-    alpha0 = real_scalar(alpha0, "alpha0")
     r = simulate(p, k, {"alpha": alpha0}, 15.0, rtol=1e-6, atol=1e-8)
-    ok = (not r.fell) and max(abs(r.alpha[-1]), abs(r.beta[-1])) < 1e-2
-    Vpeak = float(np.max(np.abs(r.V)))
+    ok = bool((not r.fell) and max(abs(r.alpha[-1]), abs(r.beta[-1])) < 1e-2)
+    demand = abs(float(k[0])) * math.pi / 180
+    Vpeak = float(np.max(np.abs(r.V))) if ok else None
     traces = [
         markers(poles, np.zeros(5), name="chosen poles",
                 marker={"size": 12, "symbol": "circle-open"}),
-        markers(ev.real, ev.imag, name="eig(A + B k) (voltage model)", marker={"size": 6}),
-        line(r.t, np.degrees(r.alpha), name="α(t), deg (nonlinear, saturated)", xaxis="x2",
-             yaxis="y2"),
-        line(r.t, np.degrees(r.beta), name="β(t), deg", xaxis="x2", yaxis="y2"),
+        markers(ev.real, ev.imag, name="eig(A + B k)", marker={"size": 6}),
+        line(r.t, r.alpha / alpha0, name="α/α0 (left)", xaxis="x2", yaxis="y2"),
+        line(r.t, r.beta / alpha0, name="β/α0 (right)", xaxis="x2", yaxis="y3",
+             line={"dash": "dot"}),
     ]
-    msg = (f"k = ({k[0]:.3g}, {k[1]:.3g}, {k[2]:.3g}, {k[3]:.3g}, {k[4]:.3g})"
+    verdict = (f"recovers; peak |V| = {Vpeak:.3g} V" if ok else
+               f"FALLS at t = {r.t[-1]:.2g} s" if r.fell else "does not settle in 15 s")
+    kshow = np.where(np.abs(k) < 1e-9 * np.max(np.abs(k)), 0.0, k)   # k4 = 0 up to round-off
+    msg = (f"k = ({kshow[0]:.3g}, {kshow[1]:.3g}, {kshow[2]:.3g}, {kshow[3]:.3g}, "
+           f"{kshow[4]:.3g})"
            + (f", χ = {x:.3f}" if x is not None else "")
-           + f"; peak |V| = {Vpeak:.3g} V; α0 = {np.degrees(alpha0):.2g}°: "
-           + ("recovers" if ok else "FALLS / fails"))
+           + f"; demand {demand:.3g} V per degree of tilt (u0 = {p.u0:g} V); "
+           + f"α0 = {tilt_deg:.3g}°: " + verdict)
     return Frame(traces=traces, message=msg, title="Poles, gains and the motion",
-                 data={"poles": poles, "gains": k, "eig": ev, "V_peak": Vpeak, "ok": ok,
-                       "chi": x})
+                 data={"poles": poles, "gains": k, "eig": ev, "demand": demand,
+                       "V_peak": Vpeak, "ok": ok, "chi": x})
 
 
-#: Layout of :func:`gains_frame`: poles (left) and the nonlinear run (right).
+#: Layout of :func:`gains_frame`: poles (left) and the nonlinear run (right), α/α0 on the
+#: left axis, β/α0 on the right one, the legend above the plots (clear of the slider).
 GAINS_LAYOUT: dict[str, Any] = {
-    "xaxis": {"domain": [0, 0.42], "title": {"text": "Re λ"}},
+    "xaxis": {"domain": [0, 0.38], "title": {"text": "Re λ"}},
     "yaxis": {"title": {"text": "Im λ"}, "range": [-1, 1]},
-    "xaxis2": {"domain": [0.55, 1], "title": {"text": "t, s"}, "anchor": "y2"},
-    "yaxis2": {"anchor": "x2", "title": {"text": "deg"}},
+    "xaxis2": {"domain": [0.52, 0.88], "title": {"text": "t, s"}, "anchor": "y2"},
+    "yaxis2": {"anchor": "x2", "title": {"text": "α/α0"}, "range": [-3, 1.5]},
+    "yaxis3": {"anchor": "x2", "overlaying": "y2", "side": "right", "showgrid": False,
+               "title": {"text": "β/α0"}, "range": [-40, 20], "dtick": 10},
+    "legend": {"orientation": "h", "x": 0, "y": 1.02, "xanchor": "left", "yanchor": "bottom",
+               "font": {"size": 10}},
     "title": {"font": {"size": 12}},
 }
 
@@ -260,6 +283,132 @@ def strip_frame(c2: float = 0.76, params: RobotParams | None = None) -> Frame:
     return Frame(traces=traces, message=msg, layout=layout, title="Stabilisable strip",
                  data={"w": st.w, "s_plus": st.s_plus, "max_tilt": st.max_tilt,
                        "a_alpha": aa, "a_beta": ab})
+
+
+#: The plant parameters of :func:`robustness_frame` (the fields of the linear voltage model).
+PLANT_PARAMETERS: tuple[str, ...] = ("l", "m0", "c1", "J_m", "R", "M", "c2", "J", "a", "m",
+                                     "J_u", "J_0", "gamma", "g")
+
+
+def _stable_interval(p: RobotParams, k: np.ndarray, name: str, span: float
+                     ) -> tuple[float, float]:
+    """The relative errors (lo, hi) around 0 inside which the loop stays stable (±span max)."""
+    from scipy.optimize import brentq
+
+    def f(e: float) -> float:
+        return float(parameter_error_abscissa(p, k, name, e)[0])
+
+    out = []
+    for sgn in (-1.0, 1.0):
+        grid = sgn * span * np.linspace(0, 1, 41)[1:]
+        vals = parameter_error_abscissa(p, k, name, grid)
+        bad = np.flatnonzero(vals >= 0)
+        if bad.size == 0:
+            out.append(sgn * span)
+            continue
+        i = bad[0]
+        a = 0.0 if i == 0 else float(grid[i - 1])
+        out.append(brentq(f, a, float(grid[i]), xtol=1e-7))
+    return out[0], out[1]
+
+
+def robustness_frame(name: str = "c2", error_pct: float = 1.0,
+                     params: RobotParams | None = None) -> Frame:
+    r"""Widget: the error of one plant parameter → the closed-loop spectral abscissa of the
+    two §7 designs, the gains kept (beyond Golubev 2003).
+
+    The designs are §7's set 1 (:func:`~rootstab_lib.models.balancing_robot.gains_k4_zero`
+    on :math:`\bar\lambda = -15,\dots,-19`, eq. (4.8)) and set 2
+    (:func:`~rootstab_lib.models.balancing_robot.voltage_gains` on :math:`-1,\dots,-1.04`,
+    eq. (4.4)), computed for ``params``; the robot has ``name`` off by ``error_pct`` per cent.
+    Drawn: :func:`~rootstab_lib.models.balancing_robot.parameter_error_abscissa` for errors
+    of −2 … +2 % (set 1 above, set 2 below; positive: unstable; the dashed zero lines are in
+    :data:`ROBUSTNESS_LAYOUT`) and the chosen error; the
+    message gives both abscissae and the interval of errors that keeps each loop stable
+    (its ends found by Brent's method on the abscissa).
+
+    Parameters
+    ----------
+    name : str, default "c2"
+        One of :data:`PLANT_PARAMETERS`.
+    error_pct : float, default 1.0
+        The relative error of ``name`` (per cent), ``-50 <= error_pct <= 50``.
+    params : RobotParams, optional
+        The nominal robot (default: §7).
+
+    Returns
+    -------
+    Frame
+        ``data``: ``"abscissa"`` (set 1, set 2 at ``error_pct``), ``"stable_pct"`` (for
+        each set the interval (lo, hi) of errors in per cent, within ±2 %, that keep the loop
+        stable).
+
+    Raises
+    ------
+    TypeError
+        If ``name`` is not a str, ``error_pct`` not a real number or ``params`` not a
+        RobotParams.
+    ValueError
+        If ``name`` is not a plant parameter or ``error_pct`` is outside [-50, 50].
+
+    Examples
+    --------
+    >>> fr = robustness_frame("c2", 1.0)                     # set 2 fails with c2 + 1 %
+    >>> [bool(a > 0) for a in fr.data["abscissa"]]
+    [False, True]
+    """
+    p = RobotParams() if params is None else _params(params)
+    if not isinstance(name, str):
+        raise TypeError(f"name: must be a str, got {type(name).__name__}")
+    if name not in PLANT_PARAMETERS:
+        raise ValueError(f"name: {name!r} is not one of {PLANT_PARAMETERS}")
+    error_pct = real_scalar(error_pct, "error_pct")
+    if not -50 <= error_pct <= 50:
+        raise ValueError(f"error_pct: must be in [-50, 50] %, got {error_pct:g}")
+    ks = (gains_k4_zero(p, POLES_SET1_BAR)[2], voltage_gains(p, POLES_SET2))
+    # 21 points keep the static twin light; four more near 0, where set 2's window is narrow
+    errs = np.unique(np.r_[np.linspace(-2.0, 2.0, 21), -0.1, -0.05, 0.05, 0.1])
+    traces, ab, stab = [], [], []
+    for j, (k, col) in enumerate(zip(ks, ("#0072B2", "#D55E00"), strict=True)):
+        ax = {"xaxis": "x" if j == 0 else "x2", "yaxis": "y" if j == 0 else "y2"}
+        curve = parameter_error_abscissa(p, k, name, errs / 100)
+        a = float(parameter_error_abscissa(p, k, name, error_pct / 100)[0])
+        lo, hi = _stable_interval(p, k, name, 0.02)
+        ab.append(a)
+        stab.append((100 * lo, 100 * hi))
+        traces.append(line(errs, curve, name=f"set {j + 1}", line={"color": col}, **ax))
+        traces.append(markers([error_pct], [a], name=f"set {j + 1} at {error_pct:+.3g} %",
+                              marker={"size": 10, "color": col}, showlegend=False, **ax))
+
+    def verdict(a: float) -> str:
+        return "UNSTABLE" if a > 0 else "stable"
+
+    def window(lo: float, hi: float) -> str:
+        if lo <= -2 and hi >= 2:
+            return "the whole ±2 %"
+        return f"{lo:+.2g} … {hi:+.2g} %"
+
+    msg = (f"{name} off by {error_pct:+.3g} %: abscissa set 1 {ab[0]:+.3g} ({verdict(ab[0])}), "
+           f"set 2 {ab[1]:+.3g} ({verdict(ab[1])}) 1/s; stable for errors in "
+           f"{window(*stab[0])} (set 1), {window(*stab[1])} (set 2)")
+    return Frame(traces=traces, message=msg, title="Parameter error → closed-loop abscissa",
+                 data={"abscissa": tuple(ab), "stable_pct": tuple(stab)})
+
+
+#: Layout of :func:`robustness_frame`: set 1 above, set 2 below, fixed ranges, the stability
+#: boundary max Re λ = 0 dashed in both.
+ROBUSTNESS_LAYOUT: dict[str, Any] = {
+    "shapes": [{"type": "line", "xref": xr, "yref": yr, "x0": -2, "x1": 2, "y0": 0, "y1": 0,
+                "line": {"color": "#888888", "dash": "dash", "width": 1}}
+               for xr, yr in (("x", "y"), ("x2", "y2"))],
+    "xaxis": {"domain": [0, 1], "anchor": "y", "range": [-2, 2], "showticklabels": False},
+    "yaxis": {"domain": [0.56, 1], "title": {"text": "set 1: max Re λ"}, "range": [-16, 8]},
+    "xaxis2": {"domain": [0, 1], "anchor": "y2", "range": [-2, 2],
+               "title": {"text": "error of the parameter, %"}},
+    "yaxis2": {"domain": [0, 0.44], "title": {"text": "set 2: max Re λ"}, "range": [-1.2, 1.2]},
+    "showlegend": False,
+    "title": {"font": {"size": 12}},
+}
 
 
 @dataclass(frozen=True)
