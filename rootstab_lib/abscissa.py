@@ -18,13 +18,16 @@ This module is generic:
   :math:`\theta` (a closed loop with the controller parameters as :math:`\theta`), or monic
   polynomials with affine constraints :math:`A c = r` on the coefficients (the links (6) of
   Koryukin & Voevoda 2014), parametrised by the null space of A;
-* :func:`minimize_abscissa` — the **direct numerical minimiser**, a *cross-check* and not the
-  method: many random starts of BFGS with a weak-Wolfe line search (Lewis & Overton 2013),
-  optionally polished by the derivative-free Nelder–Mead simplex.  :math:`\alpha(\theta)`
-  is continuous but not Lipschitz where roots coincide, and its minimisers are typically
-  exactly such points, so a local method can stall; a minimiser therefore only gives an
-  *upper bound* of the true minimum.  Its use in the book is to show that nothing it finds
-  beats the algebraic optimum.
+* :func:`minimize_abscissa_by_roots` — the **root-parameterised search** over monic polynomials
+  with one or two affine constraints: the free variables are roots, so every candidate's
+  abscissa is exact (no clustered root has to be computed); the sharp check of chapter 4;
+* :func:`minimize_abscissa` — the **direct numerical minimiser** over coefficients, the naive
+  baseline, a *cross-check* and not the method: many random starts of BFGS with a
+  weak-Wolfe line search (Lewis & Overton 2013), optionally polished by the derivative-free
+  Nelder–Mead simplex.  :math:`\alpha(\theta)` is continuous but not Lipschitz where roots
+  coincide, and its minimisers are typically exactly such points, so a local method stalls
+  (in chapter 4, 5e-4 to 5e-3 short of the optimum); a minimiser therefore only gives an
+  *upper bound* of the true minimum.
 
 Examples
 --------
@@ -53,6 +56,8 @@ __all__ = [
     "MinimizationResult",
     "abscissa_and_gradient",
     "minimize_abscissa",
+    "RootSearchResult",
+    "minimize_abscissa_by_roots",
 ]
 
 
@@ -612,3 +617,388 @@ def minimize_abscissa(
             best_u, best_f = u, fu
     theta = th_c + sc * best_u
     return MinimizationResult(theta, best_f, np.array(runs), nev, family.coeffs(theta))
+
+
+# ------------------------------------------------------------- the root-parameterised search
+
+
+@dataclass(frozen=True)
+class RootSearchResult:
+    r"""Result of :func:`minimize_abscissa_by_roots`.
+
+    Parameters
+    ----------
+    abscissa : float
+        The exact spectral abscissa of the best candidate (the largest real part of its
+        chosen roots and of the roots of its remaining factor, by a closed formula).
+    roots : numpy.ndarray
+        The n roots of the best candidate (complex; the chosen ones first).
+    coeffs : numpy.ndarray
+        Its coefficients, highest power first (monic; the constraints hold to rounding).
+    structure : int
+        The number of complex pairs among its chosen roots.
+    by_structure : dict
+        The best abscissa found for each structure (number of pairs → abscissa).
+    runs : numpy.ndarray
+        The exact abscissa reached by each start (``inf`` for a failed run).
+    run_structures : numpy.ndarray
+        The structure (number of pairs) of each start.
+
+    Examples
+    --------
+    >>> res = minimize_abscissa_by_roots(3, [[1.0, 0.0, 0.0]], [3.0], n_starts=2)
+    >>> res.roots.shape, res.coeffs.shape, sorted(res.by_structure)
+    ((3,), (4,), [0, 1])
+    """
+
+    abscissa: float
+    roots: np.ndarray = field(repr=False)
+    coeffs: np.ndarray = field(repr=False)
+    structure: int = 0
+    by_structure: dict[int, float] = field(repr=False, default_factory=dict)
+    runs: np.ndarray = field(repr=False, default_factory=lambda: np.zeros(0))
+    run_structures: np.ndarray = field(repr=False, default_factory=lambda: np.zeros(0, int))
+
+
+def _roots_poly(theta: np.ndarray, k: int, j: int, grad: bool = True
+                ) -> tuple[np.ndarray, np.ndarray | None]:
+    """P(s) = prod (s^2 - 2 a_i s + a_i^2 + b_i^2) prod (s - r_l) and dP/dtheta (rows)."""
+    facs: list[np.ndarray] = []
+    dfacs: list[list[tuple[int, np.ndarray]]] = []
+    for i in range(k):
+        a, b = theta[2 * i], theta[2 * i + 1]
+        facs.append(np.array([1.0, -2 * a, a * a + b * b]))
+        dfacs.append([(2 * i, np.array([0.0, -2.0, 2 * a])),
+                      (2 * i + 1, np.array([0.0, 0.0, 2 * b]))])
+    for ell in range(j):
+        facs.append(np.array([1.0, -theta[2 * k + ell]]))
+        dfacs.append([(2 * k + ell, np.array([0.0, -1.0]))])
+    P = np.array([1.0])
+    for f in facs:
+        P = np.convolve(P, f)
+    if not grad:
+        return P, None
+    dP = np.zeros((theta.size, P.size))
+    for i in range(len(facs)):
+        R = np.array([1.0])
+        for i2, f in enumerate(facs):
+            if i2 != i:
+                R = np.convolve(R, f)
+        for idx, df in dfacs[i]:
+            v = np.convolve(R, df)
+            dP[idx, P.size - v.size:] = v
+    return P, dP
+
+
+def _remaining_factor(P: np.ndarray, dP: np.ndarray | None, A: np.ndarray, r: np.ndarray
+                      ) -> tuple[np.ndarray, np.ndarray | None]:
+    """The monic Q of degree m with A·coeffs(PQ)[1:] = r (and dQ/dtheta): an m×m linear system.
+
+    coeffs(PQ) = sum_i Q_i shift_i(P) is linear in Q's coefficients; the system matrix
+    L = A·[shift_1(P) … shift_m(P)] (rows without the leading coefficient).
+    """
+    m, n = A.shape
+    npp = P.size
+    # A @ shift_i(P)[1:] for i = 0..m: shift_i puts P at positions i .. i + npp - 1
+    cols = [A[:, i - 1:i - 1 + npp] @ P if i else A[:, :npp - 1] @ P[1:] for i in range(m + 1)]
+    L = np.column_stack(cols[1:])
+    q = np.linalg.solve(L, r - cols[0])
+    if dP is None:
+        return q, None
+    Qv = np.concatenate([[1.0], q])
+    # d/dθ of A·coeffs(P Q)[1:] at fixed Q: sum_i Q_i A shift_i(dP)[1:]
+    G = dP[:, 1:] @ A[:, :npp - 1].T
+    for i in range(1, m + 1):
+        G = G + Qv[i] * (dP @ A[:, i - 1:i - 1 + npp].T)
+    dq = -np.linalg.solve(L, G.T)
+    return q, dq
+
+
+def _batch_abscissa(TH: np.ndarray, k: int, j: int, A: np.ndarray, r: np.ndarray
+                    ) -> np.ndarray:
+    """Exact abscissa of the candidates of many root sets (rows of TH) at once (inf where the
+    linear system for the remaining factor is singular)."""
+    N = TH.shape[0]
+    P = np.ones((N, 1))
+    for i in range(k):
+        a, b = TH[:, 2 * i], TH[:, 2 * i + 1]
+        f = np.stack([np.ones(N), -2 * a, a * a + b * b], axis=1)
+        P = np.stack([sum(P[:, c - d] * f[:, d] for d in range(3) if 0 <= c - d < P.shape[1])
+                      for c in range(P.shape[1] + 2)], axis=1)
+    for ell in range(j):
+        rr = TH[:, 2 * k + ell]
+        P = np.concatenate([P, np.zeros((N, 1))], axis=1) - np.concatenate(
+            [np.zeros((N, 1)), P * rr[:, None]], axis=1)
+    m = A.shape[0]
+    npp = P.shape[1]
+    cols = [P[:, 1:] @ A[:, :npp - 1].T] + [P @ A[:, i - 1:i - 1 + npp].T
+                                              for i in range(1, m + 1)]
+    rhs = r[None, :] - cols[0]
+    out = TH[:, 0:2 * k:2].max(axis=1, initial=-np.inf)
+    if j:
+        out = np.maximum(out, TH[:, 2 * k:].max(axis=1))
+    with np.errstate(all="ignore"):
+        if m == 1:
+            q0 = rhs[:, 0] / cols[1][:, 0]
+            ok = np.isfinite(q0)
+            out = np.maximum(out, -q0)
+        else:
+            L11, L21, L12, L22 = cols[1][:, 0], cols[1][:, 1], cols[2][:, 0], cols[2][:, 1]
+            det = L11 * L22 - L12 * L21
+            q1 = (rhs[:, 0] * L22 - L12 * rhs[:, 1]) / det
+            q0 = (L11 * rhs[:, 1] - L21 * rhs[:, 0]) / det
+            disc = q1 * q1 / 4 - q0
+            re = -q1 / 2 + np.sqrt(np.maximum(disc, 0.0))
+            ok = np.isfinite(re) & (np.abs(det) > 1e-300)
+            out = np.maximum(out, re)
+    return np.where(ok, out, np.inf)
+
+
+def _factor_roots(q: np.ndarray) -> np.ndarray:
+    """Roots of the monic s^m + q[0] s^{m-1} + … (m <= 2) by the closed formula."""
+    if q.size == 0:
+        return np.zeros(0, complex)
+    if q.size == 1:
+        return np.array([complex(-q[0])])
+    h = -q[0] / 2
+    disc = h * h - q[1]
+    if disc >= 0:
+        w = math.sqrt(disc)
+        # the larger-magnitude root first (no cancellation), the other by Vieta
+        r1 = h + math.copysign(w, h) if h != 0 else w
+        r2 = q[1] / r1 if r1 != 0 else -r1
+        return np.array([complex(r1), complex(r2)])
+    w = math.sqrt(-disc)
+    return np.array([complex(h, w), complex(h, -w)])
+
+
+def _chosen_roots(theta: np.ndarray, k: int, j: int) -> np.ndarray:
+    pairs = [complex(theta[2 * i], abs(theta[2 * i + 1])) for i in range(k)]
+    return np.array([*pairs, *(w.conjugate() for w in pairs),
+                     *(complex(v) for v in theta[2 * k:2 * k + j])], dtype=complex)
+
+
+def minimize_abscissa_by_roots(
+    degree: int,
+    A: Any,
+    rhs: Any,
+    *,
+    n_starts: int = 6,
+    seed: int = 0,
+    scale: float = 1.0,
+    structures: Sequence[int] | None = None,
+    maxiter: int = 200,
+    draws: int = 512,
+) -> RootSearchResult:
+    r"""Minimise the spectral abscissa over monic polynomials with m ≤ 2 affine constraints,
+    **parameterised by their roots**.
+
+    The family is that of :meth:`AffinePolynomialFamily.from_constraints`: monic
+    :math:`F(s) = s^n + c_{n-1}s^{n-1} + \dots + c_0` with :math:`A c = r` (the links (6) of
+    Koryukin & Voevoda 2014: n = 9, m = 2).  The search chooses :math:`n - m` roots freely —
+    k complex pairs :math:`a_i \pm ib_i` and :math:`n - m - 2k` real roots :math:`r_\ell`
+    (the *structure* k) — so that :math:`F = P\,Q` with :math:`P = \prod(s^2 - 2a_is + a_i^2 +
+    b_i^2)\prod(s - r_\ell)` known, and the m constraints, linear in the coefficients of the
+    monic factor Q of degree m, fix Q uniquely (an m×m linear system).  For each structure
+    and start it solves, by SLSQP with exact gradients, the smooth epigraph problem
+
+    .. math::
+
+        \min\ \sigma\quad\text{s.t.}\quad \sigma - a_i \ge 0,\ \ \sigma - r_\ell \ge 0,\ \
+        Q(s + \sigma)\ \text{Hurwitz:}\ 2\sigma + q_1 \ge 0,\ \sigma^2 + q_1\sigma + q_0 \ge 0
+
+    (for m = 1: :math:`\sigma + q_0 \ge 0`; a monic quadratic or linear factor has its roots in
+    :math:`\operatorname{Re} s \le \sigma` iff the coefficients of :math:`Q(s + \sigma)` are
+    non-negative).
+
+    Why it is correct and sharp: every candidate is a member of the family (the constraints
+    hold by construction) whose roots are *known* — the chosen ones and the roots of Q by the
+    quadratic formula — so its abscissa is exact (to the rounding of the m solved
+    coefficients, not the :math:`\varepsilon^{1/m}` of a computed m-fold root); the best value
+    is an upper bound of the family's minimum that no rounding can push below it.
+    Conversely every member F of the family is a candidate: pick any :math:`n - m` of its
+    roots closed under conjugation (leaving out a pair, two real roots, or one real root when
+    m = 1), and Q is the rest — so the starts cover every **root structure** k = 0 … ⌊(n−m)/2⌋,
+    and in each, spread-out starts and *clustered* ones (all chosen roots near one point, where
+    multiple-root optima lie).  The search is local per start, so the result is the best of
+    the starts, an upper bound: a check, not a proof.
+
+    Parameters
+    ----------
+    degree : int
+        n, the degree (n ≥ m + 1).
+    A : array_like of float
+        Constraint matrix, shape ``(m, n)`` with m = 1 or 2, columns for
+        :math:`(c_{n-1}, \dots, c_0)`.
+    rhs : array_like of float
+        r, m entries.
+    n_starts : int, default 6
+        Starts per structure (half spread out, half clustered), ≥ 1.
+    seed : int, default 0
+        Seed of the random starts (deterministic).
+    scale : float, default 1.0
+        The size of the roots the starts are drawn at (> 0).
+    structures : sequence of int, optional
+        The numbers k of complex pairs to search (default: all).
+    maxiter : int, default 200
+        SLSQP iterations per start.
+    draws : int, default 512
+        Random root sets drawn per start (16 times more if none is stable); the one with
+        the smallest exact abscissa starts SLSQP.
+
+    Returns
+    -------
+    RootSearchResult
+        The best candidate (exact abscissa, roots, coefficients, structure), the best value
+        per structure and every run's value.
+
+    Raises
+    ------
+    TypeError
+        Non-numeric ``A``, ``rhs``, ``scale`` or a non-integer count.
+    ValueError
+        ``degree`` not an integer ≥ m + 1; ``A`` not of shape (m, n) with m in {1, 2} or with
+        non-finite entries; ``rhs`` of the wrong length; ``scale`` not positive;
+        ``structures`` out of range; counts out of range.
+
+    Examples
+    --------
+    Monic cubics with :math:`c_2 = 3` (roots summing to −3) have abscissa ≥ −1, reached by a
+    triple root at −1 or by −1 and −1 ± iy:
+
+    >>> res = minimize_abscissa_by_roots(3, [[1.0, 0.0, 0.0]], [3.0], n_starts=2, seed=0)
+    >>> round(res.abscissa, 9)
+    -1.0
+    >>> bool(abs(res.coeffs[1] - 3.0) < 1e-12)
+    True
+    """
+    from scipy.optimize import minimize
+
+    n = integer(degree, "degree", minimum=2, maximum=64)
+    Am = real_array(A, "A", ndim=2)
+    if Am.shape[0] not in (1, 2) or Am.shape[1] != n:
+        raise ValueError(f"A: must have shape (m, {n}) with m = 1 or 2 constraints "
+                         f"(got {Am.shape})")
+    m = Am.shape[0]
+    r = real_array(rhs, "rhs", ndim=1)
+    if r.shape != (m,):
+        raise ValueError(f"rhs: must have {m} entries (one per row of A), got {r.size}")
+    n_starts = integer(n_starts, "n_starts", minimum=1, maximum=10_000)
+    seed = integer(seed, "seed", minimum=0)
+    maxiter = integer(maxiter, "maxiter", minimum=1, maximum=100_000)
+    draws = integer(draws, "draws", minimum=1, maximum=100_000)
+    scale = positive(scale, "scale")
+    n_free = n - m
+    kmax = n_free // 2
+    if structures is None:
+        ks = list(range(kmax + 1))
+    else:
+        if isinstance(structures, (str, bytes)) or not hasattr(structures, "__iter__"):
+            raise TypeError("structures: must be a sequence of integers")
+        ks = [integer(k, "structures", minimum=0, maximum=kmax) for k in structures]
+        if not ks:
+            raise ValueError("structures: must not be empty")
+    rng = np.random.default_rng(seed)
+    bound = 50.0 * scale
+
+    best: tuple[float, np.ndarray, np.ndarray, int] = (math.inf, np.zeros(0), np.zeros(0), 0)
+    by_structure: dict[int, float] = {}
+    runs: list[float] = []
+    run_k: list[int] = []
+    for k in ks:
+        j = n_free - 2 * k
+        p = 2 * k + j
+        def draw(clustered: bool, count: int, k: int = k, j: int = j, p: int = p
+                 ) -> np.ndarray:
+            # real parts log-uniform over three decades below the scale (an optimum close to
+            # the imaginary axis needs starts there), imaginary parts around the scale
+            if not clustered:
+                re = -scale * 10.0 ** rng.uniform(-3.0, 0.3, size=(count, k + j))
+                im = scale * np.abs(rng.normal(1.0, 0.7, size=(count, k)))
+            else:                     # all chosen roots near one point
+                c_re = -scale * 10.0 ** rng.uniform(-3.0, 0.3, size=(count, 1))
+                c_im = scale * np.abs(rng.normal(1.0, 0.7, size=(count, 1)))
+                re = c_re * (1 + 0.1 * rng.normal(size=(count, k + j)))
+                im = c_im * (1 + 0.1 * rng.normal(size=(count, k)))
+            th = np.empty((count, p))
+            th[:, 0:2 * k:2], th[:, 1:2 * k:2], th[:, 2 * k:] = re[:, :k], im, re[:, k:]
+            return th
+
+        cache: dict[bytes, tuple[np.ndarray, np.ndarray]] = {}
+
+        def qparts(x: np.ndarray, k: int = k, j: int = j, p: int = p,
+                   cache: dict[bytes, tuple[np.ndarray, np.ndarray]] = cache
+                   ) -> tuple[np.ndarray, np.ndarray]:
+            key = x.tobytes()
+            if key not in cache:
+                cache.clear()
+                P, dP = _roots_poly(x[:p], k, j)
+                q, dq = _remaining_factor(P, dP, Am, r)
+                cache[key] = (q, dq)
+            return cache[key]
+
+        def cons(x: np.ndarray, k: int = k, j: int = j, p: int = p) -> np.ndarray:
+            q, _ = qparts(x)
+            s = x[p]
+            c = [s - x[2 * i] for i in range(k)] + [s - x[2 * k + ell] for ell in range(j)]
+            c += [2 * s + q[0], s * s + q[0] * s + q[1]] if m == 2 else [s + q[0]]
+            return np.array(c)
+
+        def cjac(x: np.ndarray, k: int = k, j: int = j, p: int = p) -> np.ndarray:
+            q, dq = qparts(x)
+            s = x[p]
+            rows = []
+            for idx in [2 * i for i in range(k)] + [2 * k + ell for ell in range(j)]:
+                e = np.zeros(p + 1)
+                e[idx], e[p] = -1.0, 1.0
+                rows.append(e)
+            if m == 2:
+                rows.append(np.concatenate([dq[0], [2.0]]))
+                rows.append(np.concatenate([dq[0] * s + dq[1], [2 * s + q[0]]]))
+            else:
+                rows.append(np.concatenate([dq[0], [1.0]]))
+            return np.array(rows)
+
+        def value(th: np.ndarray, k: int = k, j: int = j
+                  ) -> tuple[float, np.ndarray, np.ndarray]:
+            P, _ = _roots_poly(th, k, j, grad=False)
+            q, _ = _remaining_factor(P, None, Am, r)
+            roots = np.concatenate([_chosen_roots(th, k, j), _factor_roots(q)])
+            return float(roots.real.max()), roots, np.convolve(P, np.concatenate([[1.0], q]))
+
+        e_p = np.zeros(p + 1)
+        e_p[p] = 1.0
+        bounds = [(-bound, bound)] * p + [(None, None)]
+        kbest = math.inf
+        for s_i in range(n_starts):
+            # each start is the best of `draws` random root sets (exact abscissa): SLSQP then
+            # begins in the stable region where there is one and is not drawn to the
+            # imaginary axis, where the links can degenerate (a spurious stationary point)
+            TH = draw(s_i % 2 == 1, draws)
+            vals = _batch_abscissa(TH, k, j, Am, r)
+            if not np.any(vals < 0):          # none stable: draw more (near t -> 1/3)
+                TH = np.concatenate([TH, draw(s_i % 2 == 1, 15 * draws)])
+                vals = np.concatenate([vals, _batch_abscissa(TH[draws:], k, j, Am, r)])
+            th0 = TH[int(np.argmin(vals))]
+            try:
+                v0, _, _ = value(th0)
+                res = minimize(lambda x, p=p: x[p], np.concatenate([th0, [v0]]),
+                               jac=lambda x, e_p=e_p: e_p, method="SLSQP", bounds=bounds,
+                               constraints=[{"type": "ineq", "fun": cons, "jac": cjac}],
+                               options={"maxiter": maxiter, "ftol": 1e-16})
+                v, roots, F = value(res.x[:p])
+            except (np.linalg.LinAlgError, ValueError, FloatingPointError):
+                v, roots, F = math.inf, np.zeros(0), np.zeros(0)
+            if not math.isfinite(v):
+                v = math.inf
+            runs.append(v)
+            run_k.append(k)
+            kbest = min(kbest, v)
+            if v < best[0]:
+                best = (v, roots, F, k)
+        by_structure[k] = kbest
+    if not math.isfinite(best[0]):
+        raise ArithmeticError("A, rhs: no start gave a member of the family (singular "
+                              "constraints for every choice of roots)")
+    return RootSearchResult(best[0], best[1], best[2], best[3], by_structure, np.array(runs),
+                            np.array(run_k))

@@ -250,3 +250,41 @@ def test_minimize_abscissa_rejects_bad_refine() -> None:
         A.minimize_abscissa(fam, refine=-1)
     with pytest.raises(ValueError, match="refine_spread"):
         A.minimize_abscissa(fam, refine=1, refine_spread=0.0)
+
+
+# ------------------------------------------------------------- the root-parameterised search
+def test_root_search_reaches_a_fourfold_root_exactly() -> None:
+    """Monic quartics with c3 = 4 and c2 = 6: the mean of the real parts is -c3/4 = -1, so
+    α ≥ -1 (a proof), with equality only for (s + 1)^4 — a 4-fold root, the hardest case for
+    a coefficient search.  The root search reaches it, from clustered starts, to 1e-9 and
+    never goes below the bound."""
+    res = A.minimize_abscissa_by_roots(4, [[1.0, 0, 0, 0], [0, 1.0, 0, 0]], [4.0, 6.0],
+                                       n_starts=2, seed=0)
+    assert -1.0 - 1e-12 <= res.abscissa <= -1.0 + 1e-9
+    assert np.allclose(res.coeffs, [1, 4, 6, 4, 1], atol=1e-6)
+
+
+@given(st.integers(3, 7), st.floats(-5.0, 5.0), st.floats(-5.0, 5.0), st.integers(0, 50))
+def test_root_search_candidates_are_members_with_exact_abscissa(n: int, c1: float, c2: float,
+                                                                 seed: int) -> None:
+    """Every result is a member of the family (the constraints hold), its roots are the roots
+    of its coefficients, and it never beats the proven bound α ≥ -c_{n-1}/n (the mean of the
+    real parts)."""
+    Am = np.zeros((2, n))
+    Am[0, 0], Am[1, 1] = 1.0, 1.0                   # c_{n-1} = c1, c_{n-2} = c2
+    res = A.minimize_abscissa_by_roots(n, Am, [c1, c2], n_starts=1, seed=seed, draws=32,
+                                       maxiter=50)
+    assert np.allclose(Am @ res.coeffs[1:], [c1, c2], rtol=1e-9, atol=1e-9)
+    assert np.allclose(np.poly(res.roots).real, res.coeffs, rtol=1e-8, atol=1e-8)
+    assert res.abscissa == pytest.approx(res.roots.real.max(), abs=1e-15)
+    assert res.abscissa >= -c1 / n - 1e-9 * (1 + abs(c1))
+    assert set(res.by_structure) == set(range((n - 2) // 2 + 1))
+
+
+def test_root_search_one_constraint_and_structures() -> None:
+    # c2 = 3 for cubics: α ≥ -1, reached (e.g. by -1 and -1 ± iy); one structure only
+    res = A.minimize_abscissa_by_roots(3, [[1.0, 0.0, 0.0]], [3.0], n_starts=2, seed=0,
+                                       structures=[1])
+    assert res.abscissa == pytest.approx(-1.0, abs=1e-9)
+    assert res.structure == 1 and list(res.by_structure) == [1]
+    assert res.runs.shape == res.run_structures.shape == (2,)

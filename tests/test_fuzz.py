@@ -72,6 +72,15 @@ CASES = [
       "maxiter": ([-1, 1.5, None, 10**9], "maxiter"), "seed": ([-1, 1.5, None], "seed"),
       "refine": ([-1, 1.5, 10**9], "refine"), "refine_spread": (BAD_POS, "refine_spread"),
       "scale": (BAD_POS, "scale"), "center": ([v for v in BAD_SEQ if v is not None], "center")}),
+    (abscissa.minimize_abscissa_by_roots, [3, [[1.0, 0.0, 0.0]], [3.0]],
+     {"n_starts": 1, "draws": 4, "maxiter": 5},
+     {0: ([1, 1.5, None, "x", math.nan, 10**9], "degree"),
+      1: (BAD_MAT + [[[1.0, 0.0]], [[1.0, 0.0, 0.0]] * 3], "A"),
+      2: ([[math.nan], None, "abc", [1.0, 2.0], [[3.0]]], "rhs"),
+      "n_starts": ([0, -1, 1.5, None, 10**9], "n_starts"), "seed": ([-1, 1.5, None], "seed"),
+      "scale": (BAD_POS, "scale"), "maxiter": ([0, 1.5, None, 10**9], "maxiter"),
+      "draws": ([0, 1.5, None, 10**9], "draws"),
+      "structures": ([[2], [-1], ["x"], [1.5], [], "abc", 3, [None]], "structures")}),
     (placement.controllability_matrix, [A2, B2], {}, {0: (BAD_MAT, "A"), 1: (BAD_MAT, "B")}),
     (placement.is_controllable, [A2, B2], {}, {0: (BAD_MAT, "A"), 1: (BAD_MAT, "B"),
                                                "rtol": ([0.0, -1.0, math.nan, "x"], "rtol")}),
@@ -129,7 +138,7 @@ def test_valid_calls_of_the_fuzz_table_work(func, args, kwargs):
 
 def test_every_public_callable_is_fuzzed():
     records = {"Coeffs", "RootCounts", "RootCountsBatch", "RouthTable", "Line",
-               "MinimizationResult", "PlacementConditioningWarning", "CriticalPoint",
+               "MinimizationResult", "RootSearchResult", "PlacementConditioningWarning", "CriticalPoint",
                "InfinityCrossing", "Asymptotes", "StabilityInterval", "closed_loop_check",
                "ClosedLoopCheck", "DRegions"}
     covered = {f.__name__ for f, *_ in CASES}

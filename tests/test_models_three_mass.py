@@ -239,3 +239,65 @@ def test_worked_example_procedure_other_plants() -> None:
     with pytest.raises(ValueError, match="masses, stiffnesses"):
         tm.worked_example([1, 1, 1], [10, 1, 1])
 
+
+
+# ------------------------------------------------------- the root-parameterised optimality check
+#: max_stability_degree's ideal abscissa is accurate to ~1e-15 for t <= 0.3 and to ~1e-11
+#: (S units) just below t = 1/3 - 1e-3 (refine_optimum); the root search's candidates have an
+#: exact abscissa, so "never beats" is checked to this tolerance.
+NEVER_BEATS_TOL = 1e-10
+
+logpos = st.floats(-2.5, 2.5).map(lambda e: 10.0**e)
+plants = st.one_of(
+    st.tuples(st.tuples(logpos, logpos, logpos), st.tuples(logpos, logpos, logpos)),
+    # masses = stiffnesses = (c, 1, 1/c): t from 0.24 (c = 1) to 0.3311 (c = 100)
+    st.floats(1.0, 100.0).map(lambda c: ((c, 1.0, 1 / c), (c, 1.0, 1 / c))))
+
+
+def test_root_search_reaches_the_paper_optimum_to_1e10() -> None:
+    r = tm.max_stability_degree([1, 1, 1], [1, 1, 1])
+    res = tm.root_search(r.t, n_starts=2)          # every structure, 2 starts each
+    assert abs(res.abscissa * r.sqrt_a - r.abscissa) <= 1e-10
+    assert res.structure == 3                      # three chosen pairs: the quadruple pair
+    assert all(v >= res.abscissa - 1e-12 for v in res.by_structure.values())
+    A, rhs = tm.links_constraints(r.t)
+    assert np.allclose(A @ res.coeffs[1:], rhs, atol=1e-12)          # a closed loop
+    assert np.allclose(res.coeffs, r.normalised.F, atol=1e-6)        # the same polynomial
+
+
+@given(plants)
+def test_root_search_never_beats_max_stability_degree(mk: tuple) -> None:
+    """On plants with t in [1e-4, 0.33]: the root search (exact abscissae) never goes below
+    the algebraic optimum, and for t <= 0.3 it reaches it (to 1e-9)."""
+    from hypothesis import assume
+
+    m, k = mk
+    pl = tm.ThreeMassPlant(m, k)
+    assume(1e-4 <= pl.t <= 0.33)
+    r = tm.max_stability_degree(m, k)
+    res = tm.root_search(pl.t, n_starts=2, structures=(3,))
+    found = res.abscissa * r.sqrt_a
+    assert found >= r.abscissa - NEVER_BEATS_TOL * r.sqrt_a
+    if pl.t <= 0.3:
+        assert found <= r.abscissa + 1e-9 * r.sqrt_a
+
+
+@pytest.mark.parametrize("t", [1e-4, 0.1, 0.2, 0.3])
+def test_root_search_every_structure_never_beats(t: float) -> None:
+    """Structures with fewer complex pairs (k < 3) are searched as well: none beats the
+    quadruple pair (Theorem 1, checked)."""
+    res = tm.root_search(t, n_starts=2, seed=1)
+    x = tm.optimal_normalised(t).x
+    assert min(res.by_structure.values()) >= x - NEVER_BEATS_TOL
+    assert res.abscissa <= x + 1e-9 and res.structure == 3
+
+
+def test_root_search_is_sharper_than_the_coefficient_minimiser() -> None:
+    """The naive baseline (BFGS over the 7 controller coefficients) stops short of the optimum
+    on the paper's plant; the root search does not."""
+    r = tm.max_stability_degree([1, 1, 1], [1, 1, 1])
+    direct = tm.direct_minimisation(r.plant, n_starts=1, refine=1, seed=0, maxiter=150)
+    short = float(abscissa(direct.coeffs.tolist(), dps=40)) - r.abscissa
+    res = tm.root_search(r.t, n_starts=2, structures=(3,))
+    assert short > 1e-4                             # the baseline stalls
+    assert abs(res.abscissa * r.sqrt_a - r.abscissa) < 1e-3 * short

@@ -53,8 +53,10 @@ from rootstab_lib.models.three_mass.design import (
     cluster_spread,
     controller_scales,
     direct_minimisation,
+    links_constraints,
     max_stability_degree,
     optimum_curve,
+    root_search,
 )
 from rootstab_lib.models.three_mass.example import (
     WorkedExample,
@@ -93,6 +95,8 @@ __all__ = [
     "max_stability_degree",
     "controller_scales",
     "direct_minimisation",
+    "links_constraints",
+    "root_search",
     "OptimumCurve",
     "optimum_curve",
     "cluster_spread",

@@ -12,7 +12,7 @@ from typing import Any
 
 import numpy as np
 
-from rootstab_lib.models.three_mass.oval import NormalisedOptimum, optimal_normalised
+from rootstab_lib.models.three_mass.oval import NormalisedOptimum, check_t, optimal_normalised
 from rootstab_lib.models.three_mass.plant import ThreeMassPlant, recover_controller
 from rootstab_lib.validation import complex_array, instance, integer, real_array
 
@@ -25,6 +25,8 @@ __all__ = [
     "controller_scales",
     "direct_minimisation",
     "abscissa_curve",
+    "links_constraints",
+    "root_search",
 ]
 
 
@@ -360,3 +362,101 @@ def abscissa_curve(n: int = 121) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     n = integer(n, "n", minimum=3, maximum=100_000)
     c = optimum_curve(np.linspace(1e-4, 1 / 3 - 1e-4, n))
     return c.t, c.x, c.case
+
+
+# ------------------------------------------------------- the root-parameterised optimality check
+
+
+def links_constraints(t: Any) -> tuple[np.ndarray, np.ndarray]:
+    r"""The links (6) as affine constraints :math:`A c = r` on :math:`c = (C_8, \dots, C_0)`.
+
+    :math:`T - C_7 + C_5 = 0` and :math:`TC_8 - C_6 + C_4 = 0` with :math:`T = 1 - t`
+    (eq. (6) of Koryukin & Voevoda 2014), in the form of
+    :meth:`rootstab_lib.abscissa.AffinePolynomialFamily.from_constraints` and
+    :func:`rootstab_lib.abscissa.minimize_abscissa_by_roots` (columns in coefficient order,
+    highest power first, without the leading 1).
+
+    Parameters
+    ----------
+    t : float
+        :math:`t = b/a^2 \in [0, 1/3)`.
+
+    Returns
+    -------
+    A : ndarray, shape (2, 9)
+        The two rows.
+    rhs : ndarray, shape (2,)
+        :math:`(-T, 0)`.
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`~rootstab_lib.models.three_mass.check_t`.
+
+    Examples
+    --------
+    >>> A, rhs = links_constraints(0.24)
+    >>> F = optimal_normalised(0.24).F                    # satisfies (6)
+    >>> bool(np.allclose(A @ F[1:], rhs, atol=1e-12))
+    True
+    """
+
+    T = 1.0 - check_t(t)
+    A = np.zeros((2, 9))
+    A[0, 8 - 7], A[0, 8 - 5] = -1.0, 1.0                     # -C7 + C5 = -T
+    A[1, 8 - 8], A[1, 8 - 6], A[1, 8 - 4] = T, -1.0, 1.0     # T C8 - C6 + C4 = 0
+    return A, np.array([-T, 0.0])
+
+
+def root_search(t: Any, *, n_starts: int = 4, seed: int = 0,
+                structures: Sequence[int] | None = None, draws: int = 512,
+                maxiter: int = 200) -> Any:
+    r"""The sharp, independent optimality check: the most stable polynomial with the links (6),
+    searched over its **roots** (:func:`rootstab_lib.abscissa.minimize_abscissa_by_roots`).
+
+    Seven roots of :math:`F(S)` are chosen freely (k complex pairs and 7 − 2k real roots, every
+    structure k = 0 … 3, spread-out and clustered starts); the two links (6) then fix the
+    remaining quadratic factor uniquely, so every candidate is a closed loop of some 3/3
+    controller and its abscissa is **exact** — no clustered root is ever computed.  The
+    search knows nothing of Theorems 1–2, the oval (11) or the quadruple pair; that it ends at
+    :func:`~rootstab_lib.models.three_mass.optimal_normalised`'s :math:`x` (and never below)
+    is the check.  Normalised units :math:`S = s/\sqrt a`: multiply by :math:`\sqrt a`.
+
+    Parameters
+    ----------
+    t : float
+        :math:`t = b/a^2 \in [0, 1/3)`.
+    n_starts : int, default 4
+        Starts per structure.
+    seed : int, default 0
+        Seed of the starts (deterministic).
+    structures : sequence of int, optional
+        The numbers of complex pairs among the seven chosen roots (default all: 0, 1, 2, 3).
+    draws : int, default 512
+        Random root sets per start (the best one starts the local search).
+    maxiter : int, default 200
+        SLSQP iterations per start.
+
+    Returns
+    -------
+    rootstab_lib.abscissa.RootSearchResult
+        The best candidate in S units (``abscissa``, ``roots``, ``coeffs`` = F(S)), the best
+        abscissa per structure and every run.
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`~rootstab_lib.models.three_mass.check_t` for ``t``; as
+        :func:`~rootstab_lib.abscissa.minimize_abscissa_by_roots` for the counts.
+
+    Examples
+    --------
+    >>> res = root_search(0.24, n_starts=2, structures=(3,))
+    >>> bool(abs(res.abscissa - optimal_normalised(0.24).x) < 1e-10), res.structure
+    (True, 3)
+    """
+    from rootstab_lib.abscissa import minimize_abscissa_by_roots
+
+    A, rhs = links_constraints(t)
+    return minimize_abscissa_by_roots(9, A, rhs, n_starts=n_starts, seed=seed, scale=0.5,
+                                      structures=structures, draws=draws, maxiter=maxiter)
