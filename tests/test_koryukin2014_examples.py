@@ -377,3 +377,37 @@ def test_koryukin_errata_are_complete() -> None:
     for rec in PRINTED.values():
         if rec.expected == "differs":
             assert rec.erratum in keys
+
+
+def test_koryukin_ninth_root_infinite_on_one_arc_only(der: dict) -> None:
+    """Erratum z-infinity-one-side: the oval touches the line h1 = 0 where the bracket S of
+    (12) vanishes; there the numerator N of (9) vanishes too (N + S = 32 X h1), and z tends to
+    −∞ on the admissible arc (g2 < 0) and to +∞ on the other (g2 > 0)."""
+    _, x, q, z, t, X = der.symbols
+    S = 112 * X**2 + 48 * X * q - 6 * q**2 - 8 * X + 4 * q + t - 1
+    N = sp.cancel(-8 * x * (4 * x**2 + 3 * q - 1) * der.eq9)             # z = -N/(8 x h1)
+    N = sp.expand(N.subs(x, -sp.sqrt(X)))
+    assert sp.expand(N + S - 32 * X * der.h1) == 0
+    pt = {t: 0, X: sp.Rational(1, 28), q: sp.Rational(2, 7)}             # t = 0, exactly
+    assert der.h1.subs(pt) == 0 and S.subs(pt) == 0 and der.O.subs(pt) == 0
+    for tv in (0.0, 0.1, 0.24, 0.33):
+        c = tm.line_contact(tv)
+        assert c.g2_right < 0 < c.g2_left
+        assert c.z_right < -1e3 and c.z_left > 1e3
+        finer = tm.line_contact(tv, rel=1e-6)                             # |z| ~ 1/sqrt(step)
+        assert finer.z_right < 5 * c.z_right and finer.z_left > 5 * c.z_left
+    assert abs(tm.line_contact(0.0).X - 1 / 28) < 1e-15
+
+
+def test_koryukin_theorems_1_and_2_are_separate_claims() -> None:
+    """Erratum thm1-thm2-same-source: both theorems cite '[18, pp. 48–49, Theorem 9]'; the two
+    claims are different and are checked separately.  Theorem 2: the optimum is (15) for
+    t <= t0 and (16) for t > t0.  Theorem 1: among all root structures of the links (6), none
+    beats the quadruple pair (root-parameterised search, exact abscissae)."""
+    t0 = float(tm.threshold_t0())
+    assert [tm.optimal_normalised(tv).case for tv in (0.1, t0 - 1e-4, t0 + 1e-4, 0.3)] == \
+        [1, 1, 2, 2]
+    res = tm.root_search(0.24, n_starts=2, seed=2)
+    x = tm.optimal_normalised(0.24).x
+    assert min(res.by_structure.values()) >= x - 1e-10 and res.structure == 3
+    assert abs(res.abscissa - x) < 1e-10

@@ -275,12 +275,46 @@ ERRATA: list[Erratum] = [
         printed="'in the upper part of the oval (above the parabola) the ninth root lies to the "
                 "left of the quadruple pair'",
         correct="… on the part of the oval **below the hyperbola** $g_2 = 0$ (where $g_2<0$) "
-                "the ninth root lies to the left",
+                "the ninth root lies to the left; **above** it ($g_2 > 0$) the ninth root lies "
+                "to the **right** — both the curve and the direction are reversed",
         proof=("There is no parabola in Figs. 1–3; by (14) $z<x \\iff g_2<0$, and "
                "$g_2\\to+\\infty$ as $q\\to\\infty$, so $z<x$ holds below the hyperbola "
-               "(checked at the example's optimum, where $g_2<0$ and $z<x$)."),
+               "and $z > x$ above it (checked at the example's optimum, where $g_2<0$ and "
+               "$z<x$, and at the oval's other vertical tangent, where $g_2>0$ and $z>x$)."),
         effect="none — wording",
         test=f"{TEST_FILE}::test_koryukin_ninth_root_left_below_hyperbola",
+    ),
+    Erratum(
+        key="koryukin-z-infinity-one-side",
+        where="text after Fig. 2",
+        printed="'from (9): on the oval, approaching the line $4X+3q-1=0$, the ninth root tends "
+                "to minus infinity'",
+        correct="… tends to $-\\infty$ on the admissible arc (below the hyperbola $g_2 = 0$, "
+                "larger X) and to $+\\infty$ on the other arc ($g_2 > 0$)",
+        proof=("The oval touches the line where the bracket S of (12) vanishes too (at t = 0: "
+               "X = 1/28, q = 2/7); the numerator of (9) is $32Xh_1 - S$, so z is 0/0 there, "
+               "and on the oval $S = \\pm 8\\sqrt{Xh_1g_1}$ gives $z \\to \\mp\\infty$ on "
+               "the two arcs: at t = 0.24, z = −6758 at $X_c(1+10^{-4})$ and +6758 at "
+               "$X_c(1-10^{-4})$ (`line_contact`)."),
+        effect="none for the optimum (only the admissible arc matters), but the claim as "
+               "printed is false on half of the oval",
+        test=f"{TEST_FILE}::test_koryukin_ninth_root_infinite_on_one_arc_only",
+    ),
+    Erratum(
+        key="koryukin-thm1-thm2-same-source",
+        where="Theorems 1 and 2 (their source references)",
+        printed="Theorem 1: '[18. С. 48–49. Теорема 9]'; Theorem 2: '[18. С. 48–49. Теорема 9]' "
+                "(verbatim the same)",
+        correct="two different statements — Theorem 1 (a quadruple pair is optimal among all "
+                "polynomials with the links (6)) and Theorem 2 (which point of the oval is "
+                "optimal within that class) — are given the same source; at most one of them "
+                "can be Theorem 9 of [18] as stated (reference [18] was not available to us)",
+        proof=("The two statements are checked separately here: Theorem 2 by the candidates of "
+               "the oval ($O = O_q = 0$ and $O = g_2 = 0$) on a grid of t, Theorem 1 by the "
+               "root-parameterised search over every root structure, which finds nothing better "
+               "than the quadruple pair."),
+        effect="the citation of one theorem is probably copied from the other",
+        test=f"{TEST_FILE}::test_koryukin_theorems_1_and_2_are_separate_claims",
     ),
     Erratum(
         key="koryukin-thm2-case2-inequality",
@@ -325,7 +359,8 @@ ERRATA: list[Erratum] = [
         key="koryukin-4.17-y",
         where="example, item 4.17 (a printed closed-loop pole)",
         printed=r"imaginary part of the quadruple pair $y\sqrt a = 1{,}3296$",
-        correct=r"$y\sqrt a = 0.57959\cdot 2.23607 = 1.2960$ (digits transposed)",
+        correct=r"$y\sqrt a = 0.57959\cdot 2.23607 = 1.2960$ (a digit inserted: 1,296 → "
+                r"1,3296, not transposed digits)",
         proof="From items 4.11 and 4.15; the closed loop of plant + recovered controller has "
               "its quadruple pair at −0.3402 ± 1.2960j.",
         effect="changes a printed pole: the oscillation frequency is 1.296 rad/s, not 1.330",

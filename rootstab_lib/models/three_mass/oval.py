@@ -28,6 +28,8 @@ __all__ = [
     "optimal_normalised",
     "refine_optimum",
     "threshold_t0",
+    "LineContact",
+    "line_contact",
 ]
 
 
@@ -655,3 +657,117 @@ def candidate_curves(t: Any) -> CandidateCurves:
         if B:
             xB[i] = -math.sqrt(max(B))
     return CandidateCurves(ts, xA, g2A, xB)
+
+
+@dataclass(frozen=True)
+class LineContact:
+    """Where the oval touches the line h1 = 4X + 3q − 1 = 0, and z of (9) on its two arcs
+    (:func:`line_contact`).
+
+    Parameters
+    ----------
+    t : float
+        :math:`t = b/a^2`.
+    X, q : float
+        The contact point (h1 = 0 and the square of (12) vanish there, and so does the
+        numerator of (9): z is 0/0).
+    rel : float
+        The relative step along X to the two arcs.
+    z_right, g2_right : float
+        z of (9) and g2 of (14) on the arc at ``X (1 + rel)`` (g2 < 0: admissible).
+    z_left, g2_left : float
+        The same on the arc at ``X (1 - rel)`` (g2 > 0: the ninth root to the right).
+
+    Examples
+    --------
+    >>> c = line_contact(0.0)
+    >>> round(c.X * 28, 9), round(c.q * 7, 9)          # X = 1/28, q = 2/7 at t = 0
+    (1.0, 2.0)
+    """
+
+    t: float
+    X: float
+    q: float
+    rel: float
+    z_right: float
+    g2_right: float
+    z_left: float
+    g2_left: float
+
+
+@functools.lru_cache(maxsize=1)
+def _contact_polys() -> tuple[Any, Any]:
+    d = quadruple_pair_derivation()
+    _, _, q, _, t, X = d.symbols
+    square = 112 * X**2 + 48 * X * q - 6 * q**2 - 8 * X + 4 * q + t - 1    # (12), left
+    on_line = sp.Poly(sp.expand(square.subs(q, (1 - 4 * X) / 3)), X)
+    cX = sp.lambdify(t, on_line.all_coeffs(), "numpy")
+    cq = sp.lambdify((X, t), sp.Poly(d.O, q).all_coeffs(), "numpy")
+    return cX, cq
+
+
+def line_contact(t: Any, rel: Any = 1e-4) -> LineContact:
+    r"""The point where the oval O = 0 touches the line :math:`h_1 = 4X + 3q - 1 = 0`, and the
+    ninth root z of (9) on the oval just right and just left of it.
+
+    On the line, (12) reads :math:`S^2 = 0` (S the bracket of (12)), so the oval meets the
+    line only where S = 0 too, and touches it there (:math:`O = S^2 - 64Xh_1g_1` with
+    :math:`g_1 > 0`).  The numerator of (9) is :math:`N = 32Xh_1 - S` (sympy:
+    :math:`N + S = 32Xh_1`), so z is 0/0 at the contact point, and on the oval
+    :math:`S = \pm 8\sqrt{Xh_1g_1}` gives :math:`z = N/(8|x|h_1) 	o \mp\infty` on the two arcs:
+    **−∞ on the admissible arc** (g2 < 0, larger X) and **+∞ on the other** (g2 > 0) — the
+    paper's "z → −∞ as the oval approaches the line" holds on one side only (Koryukin &
+    Voevoda 2014, text after Fig. 2).
+
+    Parameters
+    ----------
+    t : float
+        :math:`t = b/a^2 \in [0, 0.33]` (closer to 1/3 the oval is too small for double
+        precision).
+    rel : float, default 1e-4
+        The relative step along X from the contact point to the two arcs (in (0, 1e-2]).
+
+    Returns
+    -------
+    LineContact
+        The contact point and z, g2 on both arcs.
+
+    Raises
+    ------
+    TypeError
+        If ``t`` or ``rel`` is not a real number.
+    ValueError
+        If ``t`` is outside [0, 0.33], ``rel`` is not in (0, 1e-2], or no contact point with
+        q > X > 0 exists (not seen).
+
+    Examples
+    --------
+    >>> c = line_contact(0.24)
+    >>> c.z_right < -1e3 < 1e3 < c.z_left, c.g2_right < 0 < c.g2_left
+    (True, True)
+    """
+    from rootstab_lib.validation import positive
+
+    tv = check_t(t)
+    if tv > 0.33:
+        raise ValueError(f"t: line_contact works in double precision, for t <= 0.33 (got {t!r})")
+    step = positive(rel, "rel")
+    if step > 1e-2:
+        raise ValueError(f"rel: must be small, in (0, 1e-2] (got {rel!r})")
+    cX, cq = _contact_polys()
+    roots = np.roots(np.array(cX(tv), dtype=float))
+    pts = [(r.real, (1 - 4 * r.real) / 3) for r in roots
+           if abs(r.imag) < 1e-12 and r.real > 0 and (1 - 4 * r.real) / 3 > r.real]
+    if not pts:
+        raise ValueError(f"t: no contact point of the oval and the line for t={tv!r}")
+    Xc, qc = pts[0]
+    fns = oval_functions()
+    vals = []
+    for Xv in (Xc * (1 + step), Xc * (1 - step)):
+        qs = [w.real for w in np.roots(np.array(cq(Xv, tv), dtype=float))
+              if abs(w.imag) <= 1e-6 * abs(w)]
+        if not qs:
+            raise ValueError(f"t: the oval has no point at X = {Xv!r} near the line")
+        qv = min(qs, key=lambda w: abs(w - qc))
+        vals += [float(fns.z(Xv, qv, tv)), float(fns.g2(Xv, qv, tv))]
+    return LineContact(tv, float(Xc), float(qc), step, *vals)
