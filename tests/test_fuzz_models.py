@@ -223,6 +223,8 @@ BAD_ONLY = [
       "maxiter": ([0, 1.5, None], "maxiter"),
       "structures": ([[4], [-1], ["x"], [], "abc", 3], "structures")}),
     (tm.links_constraints, [0.24], {}, {0: (BAD_NUM + [-1.0, 0.5], "t")}),
+    (tm.line_contact, [0.24], {}, {0: (BAD_NUM + [-1.0, 0.5, 0.333], "t"),
+                                   "rel": (BAD_POS + [0.5], "rel")}),
     (tm.optimum_curve, [[0.1, 0.2]], {},
      {0: ([[math.nan], None, "x", [[0.1]], [0.5], [-0.1]], "t")}),
     (tm.cluster_spread, [MP_F, 1.0, [1e-8], [1.0, 0.0, 0.0, 0.0]], {"cluster": 4},
@@ -279,7 +281,7 @@ EXCLUDED = {
     "Crossings", "Classification", "ABCoefficients", "CharacteristicDerivation",
     "ClassificationCheck", "Slopes", "Thresholds",
     "MaxStabilityResult", "OptimumCurve", "WorkedExample", "OvalFunctions", "RefinedOptimum",
-    "Candidate", "NormalisedOptimum", "CandidateCurves", "SymbolicPlant",
+    "Candidate", "NormalisedOptimum", "CandidateCurves", "SymbolicPlant", "LineContact",
     "QuadruplePairDerivation", "ExampleSystem",
     # pure symbolic derivations without arguments (cached)
     "derivation", "derive_characteristic_equation", "oval_functions", "symbolic_plant",
