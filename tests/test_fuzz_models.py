@@ -42,6 +42,7 @@ AXIS = mp.ManipulatorParams(M=2.0, m=0.5, J=1e-5, rho=5e-4, theta=10.0, c1=0.025
                             tau=2e-3, k=10.0)
 PL = mp.Plant(2, 1, 1, 1, 1)
 TMP = tm.ThreeMassPlant([1, 1, 1], [1, 1, 1])
+TMR = tm.max_stability_degree([1, 1, 1], [1, 1, 1])
 POLES5 = [-1.0, -2.0, -3.0, -4.0, -5.0]
 
 # (callable, valid positional args, valid kwargs, {arg: (bad values, name in message)})
@@ -223,6 +224,12 @@ BAD_ONLY = [
       "maxiter": ([0, 1.5, None], "maxiter"),
       "structures": ([[4], [-1], ["x"], [], "abc", 3], "structures")}),
     (tm.links_constraints, [0.24], {}, {0: (BAD_NUM + [-1.0, 0.5], "t")}),
+    (tm.rounded_controller, [TMR, 4], {},
+     {0: (BAD_OBJ + [TMP], "result"), 1: ([0, 18, 1.5, "x", math.nan], "digits")}),
+    (tm.step_response, [TMP, [0.0, 0.0, 1.0, 1.0], [1.0, 3.0, 3.0, 1.0], [0.0, 1.0]], {},
+     {0: (BAD_OBJ, "plant"), 1: ([[1.0], [math.nan] * 4, None, "x"], "controller_num"),
+      2: ([[1.0], [2.0, 0, 0, 0], [math.nan] * 4, None, "x"], "controller_den"),
+      3: ([[1.0, 2.0], [0.0, 0.0], [0.0, math.nan], None, "x", [[0.0, 1.0]]], "t")}),
     (tm.line_contact, [0.24], {}, {0: (BAD_NUM + [-1.0, 0.5, 0.333], "t"),
                                    "rel": (BAD_POS + [0.5], "rel")}),
     (tm.optimum_curve, [[0.1, 0.2]], {},
@@ -282,6 +289,7 @@ EXCLUDED = {
     "ClassificationCheck", "Slopes", "Thresholds",
     "MaxStabilityResult", "OptimumCurve", "WorkedExample", "OvalFunctions", "RefinedOptimum",
     "Candidate", "NormalisedOptimum", "CandidateCurves", "SymbolicPlant", "LineContact",
+    "RoundedController", "StepResponse",
     "QuadruplePairDerivation", "ExampleSystem",
     # pure symbolic derivations without arguments (cached)
     "derivation", "derive_characteristic_equation", "oval_functions", "symbolic_plant",

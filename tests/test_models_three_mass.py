@@ -301,3 +301,55 @@ def test_root_search_is_sharper_than_the_coefficient_minimiser() -> None:
     res = tm.root_search(r.t, n_starts=2, structures=(3,))
     assert short > 1e-4                             # the baseline stalls
     assert abs(res.abscissa * r.sqrt_a - r.abscissa) < 1e-3 * short
+
+
+# ------------------------------------------------------- fragility, zeros and time responses
+def test_paper_optimal_controller_is_non_minimum_phase() -> None:
+    """The optimal controller of the paper's plant has a complex pair of zeros in Re s > 0
+    (well conditioned: np.roots and 40-digit roots agree to 1e-10)."""
+    import mpmath as mpm
+
+    r = tm.max_stability_degree([1, 1, 1], [1, 1, 1])
+    z = r.controller_zeros
+    assert np.allclose(np.polyval(r.controller_num, z), 0, atol=1e-12)
+    rhp = z[z.real > 0]
+    assert rhp.size == 2 and np.all(np.abs(rhp.imag) > 0.5)         # a complex pair
+    exact = sorted((complex(w) for w in mpm.polyroots(r.controller_num.tolist(), extraprec=100)),
+                   key=lambda w: (w.real, w.imag))
+    assert np.allclose(sorted(z, key=lambda w: (w.real, w.imag)), exact, atol=1e-10)
+    assert np.all(r.controller_poles.real < 0)                      # the controller is stable
+
+
+def test_rounded_controller_loses_stability_like_eps_to_the_quarter() -> None:
+    r = tm.max_stability_degree([1, 1, 1], [1, 1, 1])
+    losses = {d: tm.rounded_controller(r, d).loss for d in (4, 6, 8, 10, 12)}
+    assert all(v > 0 for v in losses.values())
+    slope = np.polyfit(list(losses), np.log10(list(losses.values())), 1)[0]
+    assert -0.45 < slope < -0.15                                     # ~ -1/4 per digit
+    full = tm.rounded_controller(r)
+    assert 0 < full.loss < 0.025 and full.digits is None
+    assert np.array_equal(full.controller_num, r.controller_num)
+    assert np.allclose(full.closed_loop, r.closed_loop, rtol=1e-12, atol=1e-12)
+    with pytest.raises(ValueError, match="digits"):
+        tm.rounded_controller(r, 0)
+    with pytest.raises(TypeError, match="result"):
+        tm.rounded_controller(r.plant, 4)
+
+
+def test_step_response_matches_python_control() -> None:
+    import control
+
+    r = tm.max_stability_degree([1, 1, 1], [1, 1, 1])
+    ts = np.linspace(0, 40, 401)
+    sr = tm.step_response(r.plant, r.controller_num, r.controller_den, ts)
+    f = r.plant.closed_loop(r.controller_num, r.controller_den)
+    ref = control.step_response(control.tf(r.plant.gain * r.controller_num, f), ts)
+    assert np.allclose(sr.y, np.ravel(ref.outputs), atol=1e-8)
+    ref_u = control.step_response(
+        control.tf(np.polymul(r.plant.denominator, r.controller_num), f), ts)
+    assert np.allclose(sr.u, np.ravel(ref_u.outputs), atol=1e-7)
+    long = tm.step_response(r.plant, r.controller_num, r.controller_den, np.linspace(0, 150, 301))
+    assert abs(long.y[-1] - long.final_value) < 1e-8
+    assert sr.u[0] == pytest.approx(r.controller_num[0], rel=1e-9)  # u(0+) = b3 (feedthrough)
+    with pytest.raises(ValueError, match="t"):
+        tm.step_response(r.plant, r.controller_num, r.controller_den, [1.0, 2.0])

@@ -31,7 +31,8 @@ The package follows the paper:
 * :mod:`~rootstab_lib.models.three_mass.symbolic` — sympy derivations of (1)–(16);
 * :mod:`~rootstab_lib.models.three_mass.oval` — the oval (11)–(16) and Theorem 2's optimum;
 * :mod:`~rootstab_lib.models.three_mass.design` — the controller for any plant, checks, t-curves;
-* :mod:`~rootstab_lib.models.three_mass.example` — the worked example, items 2–4.21.
+* :mod:`~rootstab_lib.models.three_mass.example` — the worked example, items 2–4.21;
+* :mod:`~rootstab_lib.models.three_mass.response` — step responses of the closed loop.
 
 Examples
 --------
@@ -49,6 +50,7 @@ from __future__ import annotations
 from rootstab_lib.models.three_mass.design import (
     MaxStabilityResult,
     OptimumCurve,
+    RoundedController,
     abscissa_curve,
     cluster_spread,
     controller_scales,
@@ -57,6 +59,7 @@ from rootstab_lib.models.three_mass.design import (
     max_stability_degree,
     optimum_curve,
     root_search,
+    rounded_controller,
 )
 from rootstab_lib.models.three_mass.example import (
     WorkedExample,
@@ -84,6 +87,7 @@ from rootstab_lib.models.three_mass.plant import (
     recover_controller,
     shape_parameter_t,
 )
+from rootstab_lib.models.three_mass.response import StepResponse, step_response
 from rootstab_lib.models.three_mass.symbolic import (
     QuadruplePairDerivation,
     SymbolicPlant,
@@ -99,6 +103,8 @@ __all__ = [
     "direct_minimisation",
     "links_constraints",
     "root_search",
+    "RoundedController",
+    "rounded_controller",
     "OptimumCurve",
     "optimum_curve",
     "cluster_spread",
@@ -124,6 +130,8 @@ __all__ = [
     "links_residual",
     "shape_parameter_t",
     "SymbolicPlant",
+    "StepResponse",
+    "step_response",
     "QuadruplePairDerivation",
     "symbolic_plant",
     "t_range_identity",

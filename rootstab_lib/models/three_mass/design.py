@@ -27,6 +27,8 @@ __all__ = [
     "abscissa_curve",
     "links_constraints",
     "root_search",
+    "RoundedController",
+    "rounded_controller",
 ]
 
 
@@ -76,6 +78,22 @@ class MaxStabilityResult:
         """:math:`\\sqrt a`, the scale of the normalisation S = s/√a."""
         return math.sqrt(self.plant.a)
 
+    @property
+    def controller_zeros(self) -> np.ndarray:
+        """The zeros of the controller, :math:`N_c(s) = 0` (complex, by ``numpy.roots``).
+
+        The optimal controllers are often **non-minimum-phase** (a zero in Re s > 0; for the
+        paper's plant a complex pair with real part +0.033) — neither the paper nor its
+        example says so.  The zeros of a cubic with simple roots are well conditioned, so
+        double precision suffices here (unlike the closed-loop quadruple pair).
+        """
+        return np.roots(self.controller_num)
+
+    @property
+    def controller_poles(self) -> np.ndarray:
+        """The poles of the controller, :math:`D_c(s) = 0` (complex)."""
+        return np.roots(self.controller_den)
+
 
 def max_stability_degree(masses: Sequence[float], stiffnesses: Sequence[float]
                          ) -> MaxStabilityResult:
@@ -99,6 +117,20 @@ def max_stability_degree(masses: Sequence[float], stiffnesses: Sequence[float]
     ------
     TypeError, ValueError
         For masses or stiffnesses that are not 3 finite positive numbers.
+
+    Notes
+    -----
+    ``abscissa`` is the **ideal** optimum, :math:`\\sqrt a\\,x` from the normalised point of the
+    oval (to ~1e-15 relative for t ≤ 0.3; the double-precision route of
+    :func:`optimal_normalised` loses digits as t → 1/3, ~1e-11 in S units just below
+    t = 1/3 − 1e-3, where a 60-digit route takes over).  The returned **float controller**
+    does not achieve it exactly: rounding its coefficients to double precision (a relative
+    ε ≈ 1e-16) splits the quadruple pair, and eight clustered roots move like
+    :math:`\\varepsilon^{1/4}` (a 4-fold root), so the closed loop of the plant and the
+    returned controller has a slightly **worse** exact abscissa — typically by a few
+    hundredths of a percent, up to ~2 % near t = 1/3 (the worst case; at t = 0.331,
+    −0.02968 instead of −0.03025).  :func:`rounded_controller` computes what a controller
+    rounded to any number of digits achieves (closed-loop roots at 40 digits).
 
     Examples
     --------
@@ -460,3 +492,107 @@ def root_search(t: Any, *, n_starts: int = 4, seed: int = 0,
     A, rhs = links_constraints(t)
     return minimize_abscissa_by_roots(9, A, rhs, n_starts=n_starts, seed=seed, scale=0.5,
                                       structures=structures, draws=draws, maxiter=maxiter)
+
+
+# ------------------------------------------------------------- fragility: rounded controllers
+
+
+@dataclass(frozen=True)
+class RoundedController:
+    """The optimal controller rounded to some digits and what it achieves
+    (:func:`rounded_controller`).
+
+    Parameters
+    ----------
+    digits : int or None
+        Significant digits kept (None: the double-precision controller itself).
+    controller_num, controller_den : ndarray
+        The rounded :math:`(b_3, b_2, b_1, b_0)` and :math:`(1, c_2, c_1, c_0)`.
+    closed_loop : ndarray (10,)
+        :math:`D_{ob}D_c + N_{ob}N_c` with the rounded controller.
+    poles : ndarray (9,)
+        Its roots, computed with 40-digit arithmetic (complex, sorted by real part).
+    abscissa : float
+        Their largest real part: the abscissa the rounded controller achieves.
+    ideal : float
+        The ideal optimal abscissa (:attr:`MaxStabilityResult.abscissa`).
+
+    Examples
+    --------
+    >>> rc = rounded_controller(max_stability_degree([1, 1, 1], [1, 1, 1]), 4)
+    >>> rc.abscissa > rc.ideal                   # 4 digits lose stability
+    True
+    """
+
+    digits: int | None
+    controller_num: np.ndarray = field(repr=False)
+    controller_den: np.ndarray = field(repr=False)
+    closed_loop: np.ndarray = field(repr=False)
+    poles: np.ndarray = field(repr=False)
+    abscissa: float
+    ideal: float
+
+    @property
+    def loss(self) -> float:
+        """Relative loss of the degree of stability, :math:`(\\alpha - \\alpha^*)/|\\alpha^*|`
+        (> 0: worse than the ideal)."""
+        return (self.abscissa - self.ideal) / abs(self.ideal)
+
+
+def _round_sig(v: np.ndarray, digits: int) -> np.ndarray:
+    return np.array([float(f"{x:.{digits - 1}e}") for x in v])
+
+
+def rounded_controller(result: MaxStabilityResult, digits: int | None = None
+                       ) -> RoundedController:
+    r"""What the optimal controller achieves when its coefficients are rounded.
+
+    Each coefficient :math:`b_3, \dots, b_0, c_2, c_1, c_0` of the controller of
+    :func:`max_stability_degree` (formulas (5) of Koryukin & Voevoda 2014) is rounded to
+    ``digits`` significant digits (``None``: kept as the double-precision floats), the closed
+    loop :math:`D_{ob}D_c + N_{ob}N_c` is formed and its roots are computed with 40-digit
+    arithmetic (:func:`rootstab_lib.poly.mp_roots`), so the abscissa is that of the rounded
+    controller, not of a rounded root computation.  A quadruple pair splits like
+    :math:`\varepsilon^{1/4}` under a relative rounding ε of the coefficients: each digit kept
+    gains only a quarter of a digit in the poles.
+
+    Parameters
+    ----------
+    result : MaxStabilityResult
+        The optimum of :func:`max_stability_degree`.
+    digits : int or None, default None
+        Significant digits kept, 1 … 17 (``None``: the float controller as returned).
+
+    Returns
+    -------
+    RoundedController
+        The rounded controller, its closed loop, poles and achieved abscissa.
+
+    Raises
+    ------
+    TypeError
+        If ``result`` is not a :class:`MaxStabilityResult`.
+    ValueError
+        If ``digits`` is not an integer in 1 … 17.
+
+    Examples
+    --------
+    >>> r = max_stability_degree([1, 1, 1], [1, 1, 1])
+    >>> rounded_controller(r, 4).controller_num.tolist()
+    [8.067, -0.1002, 12.58, 0.6672]
+    >>> 0 < rounded_controller(r).loss < 0.01       # even double precision loses a little
+    True
+    """
+    from rootstab_lib.poly import mp_roots
+
+    instance(result, MaxStabilityResult, "result")
+    num, den = result.controller_num, result.controller_den
+    if digits is not None:
+        digits = integer(digits, "digits", minimum=1, maximum=17)
+        num = _round_sig(num, digits)
+        den = np.concatenate([[1.0], _round_sig(den[1:], digits)])
+    f = result.plant.closed_loop(num, den)
+    roots = np.array([complex(w) for w in mp_roots(f.tolist(), dps=40)])
+    roots = roots[np.argsort(roots.real, kind="stable")]
+    return RoundedController(digits, num, den, f, roots, float(roots.real.max()),
+                             result.abscissa)
