@@ -226,6 +226,9 @@ BAD_ONLY = [
     (tm.links_constraints, [0.24], {}, {0: (BAD_NUM + [-1.0, 0.5], "t")}),
     (tm.rounded_controller, [TMR, 4], {},
      {0: (BAD_OBJ + [TMP], "result"), 1: ([0, 18, 1.5, "x", math.nan], "digits")}),
+    (tm.closed_loop_poles, [TMP, [0.0, 0.0, 1.0, 1.0], [1.0, 3.0, 3.0, 1.0]], {},
+     {0: (BAD_OBJ, "plant"), 1: ([[1.0], [math.nan] * 4, None, "x"], "controller_num"),
+      2: ([[1.0], [2.0, 0, 0, 0], [math.nan] * 4, None, "x"], "controller_den")}),
     (tm.step_response, [TMP, [0.0, 0.0, 1.0, 1.0], [1.0, 3.0, 3.0, 1.0], [0.0, 1.0]], {},
      {0: (BAD_OBJ, "plant"), 1: ([[1.0], [math.nan] * 4, None, "x"], "controller_num"),
       2: ([[1.0], [2.0, 0, 0, 0], [math.nan] * 4, None, "x"], "controller_den"),
@@ -289,11 +292,11 @@ EXCLUDED = {
     "ClassificationCheck", "Slopes", "Thresholds",
     "MaxStabilityResult", "OptimumCurve", "WorkedExample", "OvalFunctions", "RefinedOptimum",
     "Candidate", "NormalisedOptimum", "CandidateCurves", "SymbolicPlant", "LineContact",
-    "RoundedController", "StepResponse",
+    "RoundedController", "StepResponse", "ThresholdClosedForm",
     "QuadruplePairDerivation", "ExampleSystem",
     # pure symbolic derivations without arguments (cached)
     "derivation", "derive_characteristic_equation", "oval_functions", "symbolic_plant",
-    "t_range_identity", "quadruple_pair_derivation", "reproduce_printed",
+    "t_range_identity", "quadruple_pair_derivation", "threshold_t0_closed_form", "reproduce_printed",
 }
 
 

@@ -411,3 +411,17 @@ def test_koryukin_theorems_1_and_2_are_separate_claims() -> None:
     x = tm.optimal_normalised(0.24).x
     assert min(res.by_structure.values()) >= x - 1e-10 and res.structure == 3
     assert abs(res.abscissa - x) < 1e-10
+
+
+def test_koryukin_t0_closed_form() -> None:
+    """t0 ≈ 0.201 (printed) is a quadratic surd: the root of an irreducible integer quadratic
+    found by eliminating q and X from O = O_q = g2 = 0 (resultants), equal to the 30-digit
+    Newton solution."""
+    import mpmath as mp
+
+    cf = tm.threshold_t0_closed_form()
+    assert cf.polynomial.degree() == 2 and cf.polynomial.is_irreducible
+    assert sp.simplify(cf.polynomial.as_expr().subs(cf.polynomial.gen, cf.value)) == 0
+    with mp.workdps(30):
+        assert abs(mp.mpf(str(sp.N(cf.value, 35))) - tm.threshold_t0(30)) < mp.mpf(10) ** -27
+    assert_printed(PRINTED["t0"], float(cf.value))

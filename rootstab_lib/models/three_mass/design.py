@@ -29,6 +29,7 @@ __all__ = [
     "root_search",
     "RoundedController",
     "rounded_controller",
+    "closed_loop_poles",
 ]
 
 
@@ -583,8 +584,6 @@ def rounded_controller(result: MaxStabilityResult, digits: int | None = None
     >>> 0 < rounded_controller(r).loss < 0.01       # even double precision loses a little
     True
     """
-    from rootstab_lib.poly import mp_roots
-
     instance(result, MaxStabilityResult, "result")
     num, den = result.controller_num, result.controller_den
     if digits is not None:
@@ -592,7 +591,52 @@ def rounded_controller(result: MaxStabilityResult, digits: int | None = None
         num = _round_sig(num, digits)
         den = np.concatenate([[1.0], _round_sig(den[1:], digits)])
     f = result.plant.closed_loop(num, den)
-    roots = np.array([complex(w) for w in mp_roots(f.tolist(), dps=40)])
-    roots = roots[np.argsort(roots.real, kind="stable")]
+    roots = closed_loop_poles(result.plant, num, den)
     return RoundedController(digits, num, den, f, roots, float(roots.real.max()),
                              result.abscissa)
+
+
+def closed_loop_poles(plant: ThreeMassPlant, controller_num: Sequence[float],
+                      controller_den: Sequence[float]) -> np.ndarray:
+    r"""The poles of the loop of ``plant`` and a 3/3 controller, computed at 40 digits.
+
+    The roots of :math:`f = D_{ob}D_c + N_{ob}N_c` (the paper's characteristic polynomial,
+    eq. (4) and the polynomial printed before (5)) by :func:`rootstab_lib.poly.mp_roots` with
+    the float coefficients taken exactly, so that a cluster of nearly multiple roots (the
+    split quadruple pair) is resolved: its roots are those of *this* polynomial, not
+    :math:`\varepsilon^{1/4}`-noise of a double-precision root finder.
+
+    Parameters
+    ----------
+    plant : ThreeMassPlant
+        The plant.
+    controller_num : sequence of 4 floats
+        :math:`N_c = [b_3, b_2, b_1, b_0]`.
+    controller_den : sequence of 4 floats
+        :math:`D_c = [1, c_2, c_1, c_0]`, monic.
+
+    Returns
+    -------
+    ndarray (9,)
+        Complex poles sorted by real part (stable sort).
+
+    Raises
+    ------
+    TypeError
+        If ``plant`` is not a ThreeMassPlant.
+    ValueError
+        If a controller is not 4 finite coefficients (denominator monic).
+
+    Examples
+    --------
+    >>> pl = ThreeMassPlant([1, 1, 1], [1, 1, 1])
+    >>> p = closed_loop_poles(pl, [8.067, -0.1002, 12.58, 0.667], [1, 3.271, 6.453, 5.031])
+    >>> round(float(p.real.max()), 4)                 # the printed controller (4.21)
+    -0.2665
+    """
+    from rootstab_lib.poly import mp_roots
+
+    instance(plant, ThreeMassPlant, "plant")
+    f = plant.closed_loop(controller_num, controller_den)
+    roots = np.array([complex(w) for w in mp_roots(f.tolist(), dps=40)])
+    return roots[np.argsort(roots.real, kind="stable")]

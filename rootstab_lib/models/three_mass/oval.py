@@ -30,6 +30,8 @@ __all__ = [
     "threshold_t0",
     "LineContact",
     "line_contact",
+    "ThresholdClosedForm",
+    "threshold_t0_closed_form",
 ]
 
 
@@ -771,3 +773,78 @@ def line_contact(t: Any, rel: Any = 1e-4) -> LineContact:
         qv = min(qs, key=lambda w: abs(w - qc))
         vals += [float(fns.z(Xv, qv, tv)), float(fns.g2(Xv, qv, tv))]
     return LineContact(tv, float(Xc), float(qc), step, *vals)
+
+
+@dataclass(frozen=True)
+class ThresholdClosedForm:
+    """The threshold t0 of Theorem 2 as an algebraic number (:func:`threshold_t0_closed_form`).
+
+    Parameters
+    ----------
+    polynomial : sympy.Poly
+        The irreducible integer polynomial in t with root t0.
+    value : sympy.Expr
+        t0 in radicals (exact).
+
+    Examples
+    --------
+    >>> threshold_t0_closed_form().polynomial.degree()
+    2
+    """
+
+    polynomial: Any
+    value: Any
+
+
+@functools.lru_cache(maxsize=1)
+def threshold_t0_closed_form() -> ThresholdClosedForm:
+    r"""The threshold :math:`t_0 \approx 0.201` of Theorem 2 in closed form.
+
+    :math:`t_0` is where O = O_q = g_2 = 0 ((11), (16), (15)) has a common solution.
+    Eliminating q by the resultants :math:`\operatorname{res}_q(O, g_2)` and
+    :math:`\operatorname{res}_q(O_q, g_2)` and then X by the resultant of their factors gives
+    polynomials in t alone (exact, sympy); the irreducible factor with the Newton solution
+    :func:`threshold_t0` as a root is a **quadratic**, so t0 is a quadratic surd.  Correct
+    because a common zero of the three polynomials is a common zero of the resultants (which
+    lie in the ideal they generate); the factor is picked by its root, not assumed.
+
+    Returns
+    -------
+    ThresholdClosedForm
+        The polynomial and the exact value.
+
+    Raises
+    ------
+    ArithmeticError
+        If no factor has the numerical t0 as a root (not seen).
+
+    Examples
+    --------
+    >>> cf = threshold_t0_closed_form()
+    >>> cf.value
+    52634/185983 - 473*sqrt(1033)/185983
+    >>> abs(float(cf.value) - float(threshold_t0())) < 1e-15
+    True
+    """
+    import mpmath as mp
+
+    d = quadruple_pair_derivation()
+    _, _, q, _, t, X = d.symbols
+    t0 = threshold_t0(30)
+    factors_1 = [f for f, _ in sp.factor_list(sp.resultant(d.O, d.g2, q))[1] if f.has(X, t)]
+    factors_2 = [f for f, _ in sp.factor_list(sp.resultant(d.Oq, d.g2, q))[1] if f.has(X, t)]
+    for f1 in factors_1:
+        for f2 in factors_2:
+            if not (f1.has(X) and f2.has(X)):
+                continue
+            for g, _ in sp.factor_list(sp.resultant(f1, f2, X))[1]:
+                if not g.has(t):
+                    continue
+                P = sp.Poly(g, t)
+                for root in sp.solve(P.as_expr(), t):
+                    val = sp.N(root, 40)
+                    with mp.workdps(30):
+                        if (abs(sp.im(val)) < 1e-25
+                                and abs(mp.mpf(str(sp.re(val))) - t0) < mp.mpf(10) ** -20):
+                            return ThresholdClosedForm(P, sp.radsimp(root))
+    raise ArithmeticError("no factor of the eliminant has t0 as a root")
