@@ -111,3 +111,48 @@ def test_chain_schematic_draws_on_given_axes_and_rejects_others() -> None:
             ch4.chain_schematic("not axes")
     finally:
         plt.close(fig)
+
+
+# ----------------------------------------------------------------- the digits-kept widget
+@pytest.mark.parametrize("digits", [1, 2, 4, 8, 16])
+def test_digits_widget_frame_extremes(digits: int) -> None:
+    fr = safe_compute(ch4.digits_widget_frame, digits=digits)
+    assert fr.message and not fr.message.startswith("⚠")
+    assert fr.data["abscissa"] > fr.data["ideal"]          # rounding never helps here
+    assert len(fr.traces) == 6
+    if digits == 1:
+        assert fr.data["abscissa"] > 0 and "unstable" in fr.message
+
+
+def test_digits_widget_frame_loss_shrinks_with_digits() -> None:
+    losses = [ch4.digits_widget_frame(d).data["loss"] for d in (2, 4, 6, 8, 10)]
+    assert all(a > b for a, b in zip(losses, losses[1:], strict=False))
+
+
+@pytest.mark.parametrize("bad", [0, 17, -3])
+def test_digits_widget_frame_rejects_bad_digits(bad: int) -> None:
+    with pytest.raises(ValueError, match="digits"):
+        ch4.digits_widget_frame(bad)
+    assert safe_compute(ch4.digits_widget_frame, digits=bad).message.startswith("⚠")
+
+
+# ----------------------------------------------------------------------- the oval figure
+@pytest.mark.parametrize("t", [0.0, 0.24])
+def test_oval_figure_marks_admissible_candidates_filled(t: float) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import to_rgba
+
+    fig, ax, o = ch4.oval_figure(t)
+    marks = [ln for ln in ax.lines if ln.get_marker() in ("o", "s") and len(ln.get_xdata())]
+    assert len(marks) == len(o.candidates)
+    for ln, c in zip(marks, o.candidates, strict=True):
+        face = ln.get_markerfacecolor()
+        filled = face != "none" and to_rgba(face)[3] > 0 and to_rgba(face)[:3] != (1, 1, 1)
+        assert filled == c.feasible               # filled = admissible, open = not
+    assert any(c.feasible for c in o.candidates) and any(not c.feasible for c in o.candidates)
+    labels = ax.get_legend_handles_labels()[1]
+    assert any("not admissible" in lab for lab in labels)
+    plt.close(fig)

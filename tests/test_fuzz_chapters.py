@@ -75,6 +75,8 @@ CASES = [
      {0: (BAD_T, "t"), "X_max": (BAD_POS, "X_max"), "q_max": (BAD_POS, "q_max"),
       "n": ([9] + BAD_COUNT[1:], "n")}),
     (c4.t_widget_frame, [0.1], {}, {0: (BAD_T, "t")}),
+    (c4.digits_widget_frame, [4], {}, {0: ([0, 17, 1.5, None, "x", math.nan], "digits")}),
+    (c4.oval_figure, [0.24], {}, {0: (BAD_T, "t"), "ax": (BAD_OPT_OBJ, "ax")}),
     (c4.plant_widget_frame, [], {},
      {k: (BAD_POS + [1e300], k) for k in ("m1", "m2", "m3", "k1", "k2", "k3")}),
     (checks.records, [], {}, {"paper": (["nope", 1, object()], "paper")}),

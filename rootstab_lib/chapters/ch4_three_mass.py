@@ -7,7 +7,11 @@ Each ``*_frame`` function maps the widget's parameters to a
 * :func:`oval_curves` — the curves of the (X, q) plane (the paper's Figs. 1–3);
 * :func:`t_widget_frame` — a t slider → the oval picture and the optimal abscissa curve;
 * :func:`plant_widget_frame` — masses and stiffnesses → the optimal controller and its poles.
-* :func:`chain_schematic` — the labelled schematic of the chain (matplotlib).
+* :func:`digits_widget_frame` — digits kept in the optimal controller → its closed-loop poles
+  and step response (the fragility of the quadruple pair);
+* :func:`chain_schematic` — the labelled schematic of the chain (matplotlib);
+* :func:`oval_figure` — the (X, q) plane of the paper's Figs. 2–3 with the candidates
+  (matplotlib).
 
 Examples
 --------
@@ -18,6 +22,7 @@ Examples
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from typing import Any
@@ -25,19 +30,22 @@ from typing import Any
 import numpy as np
 
 from rootstab_lib.models.three_mass import (
+    MaxStabilityResult,
     NormalisedOptimum,
     abscissa_curve,
     check_t,
     max_stability_degree,
     optimal_normalised,
     oval_functions,
+    rounded_controller,
+    step_response,
     threshold_t0,
 )
 from rootstab_lib.validation import in_supported_range, integer, positive
 from rootstab_lib.viz.frame import Frame, line, markers
 
-__all__ = ["OvalCurves", "WIDGET_LAYOUT", "chain_schematic", "oval_curves", "plant_widget_frame",
-           "t_widget_frame"]
+__all__ = ["OvalCurves", "WIDGET_LAYOUT", "DIGITS_LAYOUT", "chain_schematic", "digits_widget_frame",
+           "oval_curves", "oval_figure", "plant_widget_frame", "t_widget_frame"]
 
 
 @dataclass(frozen=True)
@@ -389,3 +397,163 @@ def chain_schematic(ax: Any = None) -> tuple[Any, Any]:
                  fontsize=11)
     ax.rootstab_parts = parts
     return fig, ax
+
+
+
+# ------------------------------------------------------------------ the digits-kept widget
+#: Layout of :func:`digits_widget_frame`: the s-plane (left) and the step responses (right).
+DIGITS_LAYOUT: dict[str, Any] = {
+    "xaxis": {"domain": [0.0, 0.44], "title": {"text": "Re s"}, "range": [-0.7, 0.2]},
+    "yaxis": {"title": {"text": "Im s"}, "range": [-1.8, 1.8]},
+    "xaxis2": {"domain": [0.56, 1.0], "anchor": "y2", "title": {"text": "time"},
+               "range": [0, 40]},
+    "yaxis2": {"anchor": "x2", "title": {"text": "x₃ after a unit reference step"},
+               "range": [-0.5, 1.5]},
+    "height": 440,
+}
+
+
+@functools.lru_cache(maxsize=1)
+def _paper_optimum() -> tuple[MaxStabilityResult, Any]:
+    r = max_stability_degree([1, 1, 1], [1, 1, 1])
+    ts = np.linspace(0.0, 40.0, 161)
+    return r, step_response(r.plant, r.controller_num, r.controller_den, ts)
+
+
+def digits_widget_frame(digits: int) -> Frame:
+    """Widget: digits kept in the optimal controller of the paper's plant → what it achieves.
+
+    The controller of :func:`~rootstab_lib.models.three_mass.max_stability_degree` for unit
+    masses and stiffnesses, each coefficient rounded to ``digits`` significant digits
+    (:func:`~rootstab_lib.models.three_mass.rounded_controller`, 40-digit closed-loop roots):
+    left, its closed-loop poles beside the ideal quadruple pair and ninth root (Koryukin &
+    Voevoda 2014, item 4.17); right, the step response of :math:`x_3` with the rounded and the
+    double-precision controller (:func:`~rootstab_lib.models.three_mass.step_response`).
+
+    Parameters
+    ----------
+    digits : int
+        Significant digits kept, 1 … 16.
+
+    Returns
+    -------
+    Frame
+        ``data``: ``"digits"``, ``"abscissa"`` (achieved), ``"ideal"``, ``"loss"`` (relative
+        loss of the degree of stability).
+
+    Raises
+    ------
+    TypeError
+        If ``digits`` is not an integer.
+    ValueError
+        If ``digits`` is not in 1 … 16.
+
+    Examples
+    --------
+    >>> fr = digits_widget_frame(4)
+    >>> fr.data["abscissa"] > fr.data["ideal"], round(fr.data["ideal"], 4)
+    (True, -0.3402)
+    """
+    d = integer(digits, "digits", minimum=1, maximum=16)
+    r, sr_opt = _paper_optimum()
+    rc = rounded_controller(r, d)
+    sr = step_response(r.plant, rc.controller_num, rc.controller_den, sr_opt.t)
+    ideal = r.poles
+    traces = [
+        markers(np.round(ideal.real, 6), np.round(ideal.imag, 6), name="ideal poles",
+                marker={"size": 14, "color": "rgba(0,0,0,0)",
+                        "line": {"color": "black", "width": 2}}),
+        markers(np.round(rc.poles.real, 6), np.round(rc.poles.imag, 6),
+                name=f"poles, {d} digits", marker={"size": 8, "color": "#D55E00"}),
+        line([rc.abscissa, rc.abscissa], [-1.8, 1.8], name="achieved abscissa",
+             line={"color": "#D55E00", "dash": "dot"}),
+        line([r.abscissa, r.abscissa], [-1.8, 1.8], name="ideal abscissa",
+             line={"color": "black", "dash": "dash"}),
+        line(sr_opt.t, np.round(sr_opt.y, 6), name="step, optimal controller", xaxis="x2",
+             yaxis="y2", line={"color": "black"}),
+        line(sr.t, np.round(np.clip(sr.y, -10, 10), 6), name=f"step, {d} digits", xaxis="x2",
+             yaxis="y2", line={"color": "#D55E00", "dash": "dash"}),
+    ]
+    verdict = "unstable" if rc.abscissa >= 0 else f"loses {100 * rc.loss:.1f} %"
+    msg = (f"{d} digits: abscissa {rc.abscissa:.4f} vs ideal {r.abscissa:.4f} ({verdict} of "
+           f"the degree of stability)")
+    return Frame(traces, msg, {}, data={"digits": d, "abscissa": rc.abscissa,
+                                        "ideal": r.abscissa, "loss": rc.loss},
+                 title="Digits kept in the optimal controller")
+
+
+# ------------------------------------------------------------------ the oval figure
+def oval_figure(t: float, ax: Any = None) -> tuple[Any, Any, NormalisedOptimum]:
+    r"""The (X, q) plane of the paper's Figs. 2–3 for one t, with every candidate optimum.
+
+    Draws the oval O(X, q) = 0 (11), the hyperbola g₂ = 0 (14)/(15), the line h₁ = 0 and the
+    diagonal q = X, and marks the candidates of
+    :func:`~rootstab_lib.models.three_mass.candidates`: circles for vertical tangents
+    (O = O_q = 0, (16)), squares for intersections with the hyperbola (O = g₂ = 0, (15));
+    **filled black** if admissible (q > X, h₁ > 0, g₂ ≤ 0), **open** if not; a cross on the
+    optimum of :func:`~rootstab_lib.models.three_mass.optimal_normalised`.
+
+    Parameters
+    ----------
+    t : float
+        :math:`t = b/a^2 \in [0, 1/3)`.
+    ax : matplotlib Axes, optional
+        Axes to draw on; a new figure (5.5 × 4.2 in) is made otherwise.
+
+    Returns
+    -------
+    (Figure, Axes, NormalisedOptimum)
+        The figure, the axes and the optimum drawn.
+
+    Raises
+    ------
+    TypeError
+        If ``t`` is not a real number or ``ax`` is not a matplotlib Axes.
+    ValueError
+        If ``t`` is outside [0, 1/3) or not finite.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> fig, ax, o = oval_figure(0.24)
+    >>> o.case, len(ax.get_legend_handles_labels()[1]) >= 6
+    (2, True)
+    >>> import matplotlib.pyplot as plt; plt.close(fig)
+    """
+    import matplotlib.pyplot as plt
+    from matplotlib.axes import Axes
+
+    from rootstab_lib.viz import COLORS
+
+    tv = check_t(t)
+    if ax is None:
+        fig, ax = plt.subplots(figsize=(5.5, 4.2))
+    elif not isinstance(ax, Axes):
+        raise TypeError(f"ax: expected a matplotlib Axes, got {type(ax).__name__}")
+    else:
+        fig = ax.figure
+    fns = oval_functions()
+    Xg, qg = np.meshgrid(np.linspace(0, 0.16, 400), np.linspace(0.2, 0.56, 400))
+    ax.contour(Xg, qg, fns.O(Xg, qg, tv), [0], colors=[COLORS[0]], linewidths=2)
+    ax.contour(Xg, qg, fns.g2(Xg, qg, tv), [0], colors=[COLORS[1]])
+    ax.contour(Xg, qg, fns.h1(Xg, qg, tv) * np.ones_like(Xg), [0], colors=[COLORS[2]])
+    ax.plot([0, 0.5], [0, 0.5], ":", color="grey")
+    o = optimal_normalised(tv)
+    for c in o.candidates:
+        ax.plot(c.X, c.q, "o" if c.kind == "A" else "s", ms=7, mec="k",
+                mfc="k" if c.feasible else "none")
+    ax.plot(o.X, o.q, "x", color=COLORS[3], ms=13, mew=2.5)
+    for lab, col, ls in (("oval O = 0", COLORS[0], "-"),
+                         ("hyperbola g₂ = 0 (z = x)", COLORS[1], "-"),
+                         ("line h₁ = 0 (z = ∞)", COLORS[2], "-"), ("q = X", "grey", ":")):
+        ax.plot([], [], ls, color=col, label=lab)
+    ax.plot([], [], "o", mec="k", mfc="k", label="vertical tangent (16), admissible")
+    ax.plot([], [], "o", mec="k", mfc="none", label="vertical tangent (16), not admissible")
+    ax.plot([], [], "s", mec="k", mfc="k", label="on g₂ = 0 (15), admissible")
+    ax.plot([], [], "s", mec="k", mfc="none", label="on g₂ = 0 (15), not admissible")
+    ax.plot([], [], "x", color=COLORS[3], ms=10, mew=2, label=f"optimum (case {o.case})")
+    ax.set_xlim(0, 0.16)
+    ax.set_ylim(0.2, 0.56)
+    ax.set_xlabel("X = x²")
+    ax.set_ylabel("q = x² + y²")
+    return fig, ax, o

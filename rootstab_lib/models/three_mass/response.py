@@ -53,9 +53,11 @@ def step_response(plant: ThreeMassPlant, controller_num: Sequence[float],
 
     With :math:`C = N_c/D_c` in the loop :math:`u_1 = C\,(r - x_3)` (negative feedback, as in
     the paper's :math:`f = D_{ob}D_c + N_{ob}N_c`), :math:`x_3/r = N_{ob}N_c/f` and
-    :math:`u_1/r = D_{ob}N_c/f`; both are simulated from rest by ``scipy.signal.lsim`` (exact
-    discretisation of a state-space realisation, linear interpolation of the input — exact
-    for a step).
+    :math:`u_1/r = D_{ob}N_c/f`; both are simulated from rest with one state-space realisation
+    (companion form of f).  On an evenly spaced grid the step is exactly discretised (zero-order
+    hold: :math:`x_{k+1} = \Phi x_k + \Gamma`, one matrix exponential); otherwise
+    ``scipy.signal.lsim`` is used (linear interpolation of the input, also exact for a
+    step).
 
     Parameters
     ----------
@@ -97,8 +99,25 @@ def step_response(plant: ThreeMassPlant, controller_num: Sequence[float],
     tt = real_array(t, "t", ndim=1)
     if tt.size < 2 or tt[0] != 0 or np.any(np.diff(tt) <= 0):
         raise ValueError("t: must start at 0 and increase strictly (at least 2 points)")
-    r = np.ones_like(tt)
-    _, y, _ = signal.lsim((plant.gain * num, f), r, tt)
-    _, u, _ = signal.lsim((np.polymul(plant.denominator, num), f), r, tt)
+    # one realisation (companion form of f) with two outputs, x3 and u1
+    A, B, Cy, Dy = signal.tf2ss(plant.gain * num, f)
+    _, _, Cu, Du = signal.tf2ss(np.polymul(plant.denominator, num), f)
+    C, D = np.vstack([Cy, Cu]), np.vstack([Dy, Du])
+    h = np.diff(tt)
+    if np.allclose(h, h[0], rtol=1e-12, atol=0.0):
+        # a step is constant between samples: x_{k+1} = Φ x_k + Γ exactly (zero-order hold),
+        # Φ and Γ from one matrix exponential
+        from scipy.linalg import expm
+
+        n = A.shape[0]
+        M = expm(np.block([[A, B], [np.zeros((1, n + 1))]]) * h[0])
+        Phi, Gam = M[:n, :n], M[:n, n]
+        X = np.zeros((tt.size, n))
+        for k in range(1, tt.size):
+            X[k] = Phi @ X[k - 1] + Gam
+        Y = X @ C.T + D.T
+    else:
+        _, Y, _ = signal.lsim((A, B, C, D), np.ones_like(tt), tt)
     fv = plant.gain * num[3] / f[-1] if f[-1] != 0 else float("nan")
-    return StepResponse(tt, np.asarray(y, dtype=float), np.asarray(u, dtype=float), float(fv))
+    return StepResponse(tt, np.asarray(Y[:, 0], dtype=float), np.asarray(Y[:, 1], dtype=float),
+                        float(fv))
