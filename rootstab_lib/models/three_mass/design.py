@@ -603,8 +603,9 @@ def closed_loop_poles(plant: ThreeMassPlant, controller_num: Sequence[float],
     The roots of :math:`f = D_{ob}D_c + N_{ob}N_c` (the paper's characteristic polynomial,
     eq. (4) and the polynomial printed before (5)) by mpmath's Durand–Kerner iteration at 40
     digits, started from the double-precision roots (:func:`rootstab_lib.poly.mp_roots` if it
-    does not converge), with the float coefficients taken exactly, so that a cluster of nearly multiple roots (the
-    split quadruple pair) is resolved: its roots are those of *this* polynomial, not
+    does not converge), with the float coefficients taken exactly, so that a cluster of
+    nearly multiple roots (the split quadruple pair) is resolved: its roots are those of
+    *this* polynomial, not
     :math:`\varepsilon^{1/4}`-noise of a double-precision root finder.
 
     Parameters
