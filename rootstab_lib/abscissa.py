@@ -26,7 +26,7 @@ This module is generic:
   weak-Wolfe line search (Lewis & Overton 2013), optionally polished by the derivative-free
   Nelder–Mead simplex.  :math:`\alpha(\theta)` is continuous but not Lipschitz where roots
   coincide, and its minimisers are typically exactly such points, so a local method stalls
-  (in chapter 4, 5e-4 to 5e-3 short of the optimum); a minimiser therefore only gives an
+  (in chapter 4, some 1e-3 to 1e-2 short of the optimum); a minimiser therefore only gives an
   *upper bound* of the true minimum.
 
 Examples

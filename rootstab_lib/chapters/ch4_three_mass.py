@@ -406,9 +406,9 @@ DIGITS_LAYOUT: dict[str, Any] = {
     "xaxis": {"domain": [0.0, 0.44], "title": {"text": "Re s"}, "range": [-0.7, 0.2]},
     "yaxis": {"title": {"text": "Im s"}, "range": [-1.8, 1.8]},
     "xaxis2": {"domain": [0.56, 1.0], "anchor": "y2", "title": {"text": "time"},
-               "range": [0, 40]},
-    "yaxis2": {"anchor": "x2", "title": {"text": "x₃ after a unit reference step"},
-               "range": [-0.5, 1.5]},
+               "range": [0, 100]},
+    "yaxis2": {"anchor": "x2", "type": "log", "range": [-12, 1],
+               "title": {"text": "|x₃ − x₃(∞)| after a unit reference step"}},
     "height": 440,
 }
 
@@ -416,18 +416,25 @@ DIGITS_LAYOUT: dict[str, Any] = {
 @functools.lru_cache(maxsize=1)
 def _paper_optimum() -> tuple[MaxStabilityResult, Any]:
     r = max_stability_degree([1, 1, 1], [1, 1, 1])
-    ts = np.linspace(0.0, 40.0, 161)
+    ts = np.linspace(0.0, 100.0, 201)
     return r, step_response(r.plant, r.controller_num, r.controller_den, ts)
 
 
+def _log_distance(sr: Any) -> list[float]:
+    """|y - y(inf)| for a log axis: 4 significant digits, floored at 1e-15, capped at 1e3."""
+    dist = np.clip(np.abs(sr.y - sr.final_value), 1e-15, 1e3)
+    return [float(f"{v:.4g}") for v in dist]
+
+
 def digits_widget_frame(digits: int) -> Frame:
-    """Widget: digits kept in the optimal controller of the paper's plant → what it achieves.
+    r"""Widget: digits kept in the optimal controller of the paper's plant → what it achieves.
 
     The controller of :func:`~rootstab_lib.models.three_mass.max_stability_degree` for unit
     masses and stiffnesses, each coefficient rounded to ``digits`` significant digits
     (:func:`~rootstab_lib.models.three_mass.rounded_controller`, 40-digit closed-loop roots):
     left, its closed-loop poles beside the ideal quadruple pair and ninth root (Koryukin &
-    Voevoda 2014, item 4.17); right, the step response of :math:`x_3` with the rounded and the
+    Voevoda 2014, item 4.17); right, the distance :math:`|x_3(t) - x_3(\infty)|` after a unit
+    reference step (log scale: the decay rate is the abscissa) with the rounded and the
     double-precision controller (:func:`~rootstab_lib.models.three_mass.step_response`).
 
     Parameters
@@ -469,10 +476,10 @@ def digits_widget_frame(digits: int) -> Frame:
              line={"color": "#D55E00", "dash": "dot"}),
         line([r.abscissa, r.abscissa], [-1.8, 1.8], name="ideal abscissa",
              line={"color": "black", "dash": "dash"}),
-        line(sr_opt.t, np.round(sr_opt.y, 6), name="step, optimal controller", xaxis="x2",
+        line(sr_opt.t, _log_distance(sr_opt), name="optimal controller", xaxis="x2",
              yaxis="y2", line={"color": "black"}),
-        line(sr.t, np.round(np.clip(sr.y, -10, 10), 6), name=f"step, {d} digits", xaxis="x2",
-             yaxis="y2", line={"color": "#D55E00", "dash": "dash"}),
+        line(sr.t, _log_distance(sr), name=f"{d} digits", xaxis="x2", yaxis="y2",
+             line={"color": "#D55E00", "dash": "dash"}),
     ]
     verdict = "unstable" if rc.abscissa >= 0 else f"loses {100 * rc.loss:.1f} %"
     msg = (f"{d} digits: abscissa {rc.abscissa:.4f} vs ideal {r.abscissa:.4f} ({verdict} of "
