@@ -156,3 +156,7 @@ def test_oval_figure_marks_admissible_candidates_filled(t: float) -> None:
     labels = ax.get_legend_handles_labels()[1]
     assert any("not admissible" in lab for lab in labels)
     plt.close(fig)
+
+
+def test_digits_widget_frame_accepts_a_sliders_integral_float() -> None:
+    assert ch4.digits_widget_frame(4.0).data == ch4.digits_widget_frame(4).data

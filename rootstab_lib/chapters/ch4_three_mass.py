@@ -440,7 +440,8 @@ def digits_widget_frame(digits: int) -> Frame:
     Parameters
     ----------
     digits : int
-        Significant digits kept, 1 … 16.
+        Significant digits kept, 1 … 16 (a float with an integral value, as a slider gives
+        it, is accepted).
 
     Returns
     -------
@@ -451,7 +452,7 @@ def digits_widget_frame(digits: int) -> Frame:
     Raises
     ------
     TypeError
-        If ``digits`` is not an integer.
+        If ``digits`` is not an integer (or an integral float).
     ValueError
         If ``digits`` is not in 1 … 16.
 
@@ -461,6 +462,8 @@ def digits_widget_frame(digits: int) -> Frame:
     >>> fr.data["abscissa"] > fr.data["ideal"], round(fr.data["ideal"], 4)
     (True, -0.3402)
     """
+    if isinstance(digits, float) and digits.is_integer():   # a slider's 4.0
+        digits = int(digits)
     d = integer(digits, "digits", minimum=1, maximum=16)
     r, sr_opt = _paper_optimum()
     rc = rounded_controller(r, d)
