@@ -407,7 +407,7 @@ DIGITS_LAYOUT: dict[str, Any] = {
     "yaxis": {"title": {"text": "Im s"}, "range": [-1.8, 1.8]},
     "xaxis2": {"domain": [0.56, 1.0], "anchor": "y2", "title": {"text": "time"},
                "range": [0, 100]},
-    "yaxis2": {"anchor": "x2", "type": "log", "range": [-12, 1],
+    "yaxis2": {"anchor": "x2", "type": "log", "range": [-12, 1], "exponentformat": "power",
                "title": {"text": "|x₃ − x₃(∞)| after a unit reference step"}},
     "height": 440,
 }
