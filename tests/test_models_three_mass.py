@@ -353,3 +353,12 @@ def test_step_response_matches_python_control() -> None:
     assert sr.u[0] == pytest.approx(r.controller_num[0], rel=1e-9)  # u(0+) = b3 (feedthrough)
     with pytest.raises(ValueError, match="t"):
         tm.step_response(r.plant, r.controller_num, r.controller_den, [1.0, 2.0])
+
+
+def test_cluster_radius_of_the_double_precision_quadruple_pair() -> None:
+    """np.roots splits the paper's quadruple pair by ~eps^(1/4): between 1e-8 and 1e-3."""
+    r = tm.max_stability_degree([1, 1, 1], [1, 1, 1])
+    rad = tm.cluster_radius(np.roots(r.closed_loop), r.poles[0], cluster=8)
+    assert 1e-8 < rad <= 1e-3
+    assert tm.cluster_radius(r.poles, r.poles[0], cluster=8) == 0.0      # the ideal poles
+    assert tm.cluster_radius(r.poles, r.poles[0], cluster=9) > 0.1       # plus the ninth root

@@ -20,6 +20,7 @@ __all__ = [
     "OptimumCurve",
     "optimum_curve",
     "cluster_spread",
+    "cluster_radius",
     "MaxStabilityResult",
     "max_stability_degree",
     "controller_scales",
@@ -364,6 +365,47 @@ def cluster_spread(coeffs: Sequence[Any], root: Any, eps: Any, direction: Any,
             near = sorted(rr, key=lambda w: min(abs(w - c0), abs(w - mp.conj(c0))))[:cluster]
             out.append(float(max(min(abs(w - c0), abs(w - mp.conj(c0))) for w in near)))
     return np.array(out)
+
+
+def cluster_radius(roots: Any, root: Any, cluster: int = 8) -> float:
+    r"""How far the ``cluster`` roots nearest to ``root`` (or its conjugate) lie from it.
+
+    The distance of each root to the nearer of ``root`` and its conjugate; the ``cluster``
+    smallest are the cluster, and their largest is returned.  For the eight roots of a
+    quadruple pair (Theorem 1 of Koryukin & Voevoda 2014) computed in double precision it is
+    about :math:`\varepsilon^{1/4}` times the scale — the size of the numerical split.
+
+    Parameters
+    ----------
+    roots : array_like of complex
+        Computed roots (1-D, finite).
+    root : complex
+        The centre of the cluster (its conjugate counts too).
+    cluster : int, default 8
+        Number of roots in the cluster, 1 … len(roots).
+
+    Returns
+    -------
+    float
+        The radius of the cluster.
+
+    Raises
+    ------
+    TypeError
+        If ``roots`` or ``root`` is not numeric.
+    ValueError
+        If ``roots`` is empty or not finite, or ``cluster`` is out of range.
+
+    Examples
+    --------
+    >>> cluster_radius([1 + 1e-3, 1 - 1e-3, 5.0], 1.0, cluster=2)
+    0.001
+    """
+    rr = complex_array(roots, "roots", ndim=1)
+    (c0,) = complex_array([root], "root")
+    cluster = integer(cluster, "cluster", minimum=1, maximum=rr.size)
+    dist = np.minimum(np.abs(rr - c0), np.abs(rr - np.conj(c0)))
+    return float(np.sort(dist)[cluster - 1])
 
 
 @functools.lru_cache(maxsize=8)
