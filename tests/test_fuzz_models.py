@@ -42,6 +42,7 @@ AXIS = mp.ManipulatorParams(M=2.0, m=0.5, J=1e-5, rho=5e-4, theta=10.0, c1=0.025
                             tau=2e-3, k=10.0)
 PL = mp.Plant(2, 1, 1, 1, 1)
 TMP = tm.ThreeMassPlant([1, 1, 1], [1, 1, 1])
+TMR = tm.max_stability_degree([1, 1, 1], [1, 1, 1])
 POLES5 = [-1.0, -2.0, -3.0, -4.0, -5.0]
 
 # (callable, valid positional args, valid kwargs, {arg: (bad values, name in message)})
@@ -230,6 +231,23 @@ BAD_ONLY = [
     (tm.direct_minimisation, [TMP], {},
      {0: (BAD_OBJ, "plant"), "n_starts": ([0, -1, 1.5, None], "n_starts"),
       "spread": (BAD_POS, "spread"), "refine": ([-1, 1.5, "x"], "refine")}),
+    (tm.root_search, [0.24], {"n_starts": 1, "structures": (3,), "draws": 8, "maxiter": 5},
+     {0: (BAD_NUM + [-1.0, 0.5], "t"), "n_starts": ([0, -1, 1.5, None], "n_starts"),
+      "seed": ([-1, 1.5, None], "seed"), "draws": ([0, 1.5, None], "draws"),
+      "maxiter": ([0, 1.5, None], "maxiter"),
+      "structures": ([[4], [-1], ["x"], [], "abc", 3], "structures")}),
+    (tm.links_constraints, [0.24], {}, {0: (BAD_NUM + [-1.0, 0.5], "t")}),
+    (tm.rounded_controller, [TMR, 4], {},
+     {0: (BAD_OBJ + [TMP], "result"), 1: ([0, 18, 1.5, "x", math.nan], "digits")}),
+    (tm.closed_loop_poles, [TMP, [0.0, 0.0, 1.0, 1.0], [1.0, 3.0, 3.0, 1.0]], {},
+     {0: (BAD_OBJ, "plant"), 1: ([[1.0], [math.nan] * 4, None, "x"], "controller_num"),
+      2: ([[1.0], [2.0, 0, 0, 0], [math.nan] * 4, None, "x"], "controller_den")}),
+    (tm.step_response, [TMP, [0.0, 0.0, 1.0, 1.0], [1.0, 3.0, 3.0, 1.0], [0.0, 1.0]], {},
+     {0: (BAD_OBJ, "plant"), 1: ([[1.0], [math.nan] * 4, None, "x"], "controller_num"),
+      2: ([[1.0], [2.0, 0, 0, 0], [math.nan] * 4, None, "x"], "controller_den"),
+      3: ([[1.0, 2.0], [0.0, 0.0], [0.0, math.nan], None, "x", [[0.0, 1.0]]], "t")}),
+    (tm.line_contact, [0.24], {}, {0: (BAD_NUM + [-1.0, 0.5, 0.333], "t"),
+                                   "rel": (BAD_POS + [0.5], "rel")}),
     (tm.optimum_curve, [[0.1, 0.2]], {},
      {0: ([[math.nan], None, "x", [[0.1]], [0.5], [-0.1]], "t")}),
     (tm.cluster_spread, [MP_F, 1.0, [1e-8], [1.0, 0.0, 0.0, 0.0]], {"cluster": 4},
@@ -238,6 +256,9 @@ BAD_ONLY = [
       3: ([None, [1.0], [math.nan] * 4], "direction"), "cluster": ([0, 5, 1.5, None], "cluster"),
       "dps": ([5, 1.5, None, 10**9], "dps")}),
     (tm.abscissa_curve, [], {}, {"n": (BAD_COUNT, "n")}),
+    (tm.cluster_radius, [[1.0, 2.0], 1.0], {"cluster": 1},
+     {0: ([[], None, "x", [math.nan], [[1.0]]], "roots"), 1: ([None, "x", math.nan], "root"),
+      "cluster": ([0, 3, 1.5, None], "cluster")}),
     (tm.worked_example, [], {},
      {"masses": (BAD_SEQ + [[1, 1, -1]], "masses"),
       "stiffnesses": (BAD_SEQ + [[1, 1, -1]], "stiffnesses")}),
@@ -286,11 +307,12 @@ EXCLUDED = {
     "Crossings", "Classification", "ABCoefficients", "CharacteristicDerivation",
     "ClassificationCheck", "Slopes", "Thresholds",
     "MaxStabilityResult", "OptimumCurve", "WorkedExample", "OvalFunctions", "RefinedOptimum",
-    "Candidate", "NormalisedOptimum", "CandidateCurves", "SymbolicPlant",
+    "Candidate", "NormalisedOptimum", "CandidateCurves", "SymbolicPlant", "LineContact",
+    "RoundedController", "StepResponse", "ThresholdClosedForm",
     "QuadruplePairDerivation", "ExampleSystem",
     # pure symbolic derivations without arguments (cached)
     "derivation", "derive_characteristic_equation", "oval_functions", "symbolic_plant",
-    "t_range_identity", "quadruple_pair_derivation", "reproduce_printed",
+    "t_range_identity", "quadruple_pair_derivation", "threshold_t0_closed_form", "reproduce_printed",
 }
 
 

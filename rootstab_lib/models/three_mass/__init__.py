@@ -31,7 +31,8 @@ The package follows the paper:
 * :mod:`~rootstab_lib.models.three_mass.symbolic` — sympy derivations of (1)–(16);
 * :mod:`~rootstab_lib.models.three_mass.oval` — the oval (11)–(16) and Theorem 2's optimum;
 * :mod:`~rootstab_lib.models.three_mass.design` — the controller for any plant, checks, t-curves;
-* :mod:`~rootstab_lib.models.three_mass.example` — the worked example, items 2–4.21.
+* :mod:`~rootstab_lib.models.three_mass.example` — the worked example, items 2–4.21;
+* :mod:`~rootstab_lib.models.three_mass.response` — step responses of the closed loop.
 
 Examples
 --------
@@ -49,12 +50,18 @@ from __future__ import annotations
 from rootstab_lib.models.three_mass.design import (
     MaxStabilityResult,
     OptimumCurve,
+    RoundedController,
     abscissa_curve,
+    closed_loop_poles,
+    cluster_radius,
     cluster_spread,
     controller_scales,
     direct_minimisation,
+    links_constraints,
     max_stability_degree,
     optimum_curve,
+    root_search,
+    rounded_controller,
 )
 from rootstab_lib.models.three_mass.example import (
     WorkedExample,
@@ -63,16 +70,20 @@ from rootstab_lib.models.three_mass.example import (
 from rootstab_lib.models.three_mass.oval import (
     Candidate,
     CandidateCurves,
+    LineContact,
     NormalisedOptimum,
     OvalFunctions,
     RefinedOptimum,
+    ThresholdClosedForm,
     candidate_curves,
     candidates,
     check_t,
+    line_contact,
     optimal_normalised,
     oval_functions,
     refine_optimum,
     threshold_t0,
+    threshold_t0_closed_form,
 )
 from rootstab_lib.models.three_mass.plant import (
     ThreeMassPlant,
@@ -80,6 +91,7 @@ from rootstab_lib.models.three_mass.plant import (
     recover_controller,
     shape_parameter_t,
 )
+from rootstab_lib.models.three_mass.response import StepResponse, step_response
 from rootstab_lib.models.three_mass.symbolic import (
     QuadruplePairDerivation,
     SymbolicPlant,
@@ -93,9 +105,15 @@ __all__ = [
     "max_stability_degree",
     "controller_scales",
     "direct_minimisation",
+    "links_constraints",
+    "root_search",
+    "RoundedController",
+    "rounded_controller",
+    "closed_loop_poles",
     "OptimumCurve",
     "optimum_curve",
     "cluster_spread",
+    "cluster_radius",
     "abscissa_curve",
     "WorkedExample",
     "worked_example",
@@ -109,13 +127,19 @@ __all__ = [
     "optimal_normalised",
     "refine_optimum",
     "threshold_t0",
+    "ThresholdClosedForm",
+    "threshold_t0_closed_form",
     "CandidateCurves",
     "candidate_curves",
+    "LineContact",
+    "line_contact",
     "ThreeMassPlant",
     "recover_controller",
     "links_residual",
     "shape_parameter_t",
     "SymbolicPlant",
+    "StepResponse",
+    "step_response",
     "QuadruplePairDerivation",
     "symbolic_plant",
     "t_range_identity",

@@ -12,7 +12,7 @@ from typing import Any
 
 import numpy as np
 
-from rootstab_lib.models.three_mass.oval import NormalisedOptimum, optimal_normalised
+from rootstab_lib.models.three_mass.oval import NormalisedOptimum, check_t, optimal_normalised
 from rootstab_lib.models.three_mass.plant import ThreeMassPlant, recover_controller
 from rootstab_lib.validation import complex_array, instance, integer, real_array
 
@@ -20,11 +20,17 @@ __all__ = [
     "OptimumCurve",
     "optimum_curve",
     "cluster_spread",
+    "cluster_radius",
     "MaxStabilityResult",
     "max_stability_degree",
     "controller_scales",
     "direct_minimisation",
     "abscissa_curve",
+    "links_constraints",
+    "root_search",
+    "RoundedController",
+    "rounded_controller",
+    "closed_loop_poles",
 ]
 
 
@@ -74,6 +80,22 @@ class MaxStabilityResult:
         """:math:`\\sqrt a`, the scale of the normalisation S = s/√a."""
         return math.sqrt(self.plant.a)
 
+    @property
+    def controller_zeros(self) -> np.ndarray:
+        """The zeros of the controller, :math:`N_c(s) = 0` (complex, by ``numpy.roots``).
+
+        The optimal controllers are often **non-minimum-phase** (a zero in Re s > 0; for the
+        paper's plant a complex pair with real part +0.033) — neither the paper nor its
+        example says so.  The zeros of a cubic with simple roots are well conditioned, so
+        double precision suffices here (unlike the closed-loop quadruple pair).
+        """
+        return np.roots(self.controller_num)
+
+    @property
+    def controller_poles(self) -> np.ndarray:
+        """The poles of the controller, :math:`D_c(s) = 0` (complex)."""
+        return np.roots(self.controller_den)
+
 
 def max_stability_degree(masses: Sequence[float], stiffnesses: Sequence[float]
                          ) -> MaxStabilityResult:
@@ -97,6 +119,20 @@ def max_stability_degree(masses: Sequence[float], stiffnesses: Sequence[float]
     ------
     TypeError, ValueError
         For masses or stiffnesses that are not 3 finite positive numbers.
+
+    Notes
+    -----
+    ``abscissa`` is the **ideal** optimum, :math:`\\sqrt a\\,x` from the normalised point of the
+    oval (to ~1e-15 relative for t ≤ 0.3; the double-precision route of
+    :func:`optimal_normalised` loses digits as t → 1/3, ~1e-11 in S units just below
+    t = 1/3 − 1e-3, where a 60-digit route takes over).  The returned **float controller**
+    does not achieve it exactly: rounding its coefficients to double precision (a relative
+    ε ≈ 1e-16) splits the quadruple pair, and eight clustered roots move like
+    :math:`\\varepsilon^{1/4}` (a 4-fold root), so the closed loop of the plant and the
+    returned controller has a slightly **worse** exact abscissa — typically by a few
+    hundredths of a percent, up to ~2 % near t = 1/3 (the worst case; at t = 0.331,
+    −0.02968 instead of −0.03025).  :func:`rounded_controller` computes what a controller
+    rounded to any number of digits achieves (closed-loop roots at 40 digits).
 
     Examples
     --------
@@ -331,6 +367,47 @@ def cluster_spread(coeffs: Sequence[Any], root: Any, eps: Any, direction: Any,
     return np.array(out)
 
 
+def cluster_radius(roots: Any, root: Any, cluster: int = 8) -> float:
+    r"""How far the ``cluster`` roots nearest to ``root`` (or its conjugate) lie from it.
+
+    The distance of each root to the nearer of ``root`` and its conjugate; the ``cluster``
+    smallest are the cluster, and their largest is returned.  For the eight roots of a
+    quadruple pair (Theorem 1 of Koryukin & Voevoda 2014) computed in double precision it is
+    about :math:`\varepsilon^{1/4}` times the scale — the size of the numerical split.
+
+    Parameters
+    ----------
+    roots : array_like of complex
+        Computed roots (1-D, finite).
+    root : complex
+        The centre of the cluster (its conjugate counts too).
+    cluster : int, default 8
+        Number of roots in the cluster, 1 … len(roots).
+
+    Returns
+    -------
+    float
+        The radius of the cluster.
+
+    Raises
+    ------
+    TypeError
+        If ``roots`` or ``root`` is not numeric.
+    ValueError
+        If ``roots`` is empty or not finite, or ``cluster`` is out of range.
+
+    Examples
+    --------
+    >>> cluster_radius([1 + 1e-3, 1 - 1e-3, 5.0], 1.0, cluster=2)
+    0.001
+    """
+    rr = complex_array(roots, "roots", ndim=1)
+    (c0,) = complex_array([root], "root")
+    cluster = integer(cluster, "cluster", minimum=1, maximum=rr.size)
+    dist = np.minimum(np.abs(rr - c0), np.abs(rr - np.conj(c0)))
+    return float(np.sort(dist)[cluster - 1])
+
+
 @functools.lru_cache(maxsize=8)
 def abscissa_curve(n: int = 121) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(t, x_opt(t), case(t)) on a grid of n points of (0, 1/3): the optimal normalised
@@ -360,3 +437,258 @@ def abscissa_curve(n: int = 121) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     n = integer(n, "n", minimum=3, maximum=100_000)
     c = optimum_curve(np.linspace(1e-4, 1 / 3 - 1e-4, n))
     return c.t, c.x, c.case
+
+
+# ------------------------------------------------------- the root-parameterised optimality check
+
+
+def links_constraints(t: Any) -> tuple[np.ndarray, np.ndarray]:
+    r"""The links (6) as affine constraints :math:`A c = r` on :math:`c = (C_8, \dots, C_0)`.
+
+    :math:`T - C_7 + C_5 = 0` and :math:`TC_8 - C_6 + C_4 = 0` with :math:`T = 1 - t`
+    (eq. (6) of Koryukin & Voevoda 2014), in the form of
+    :meth:`rootstab_lib.abscissa.AffinePolynomialFamily.from_constraints` and
+    :func:`rootstab_lib.abscissa.minimize_abscissa_by_roots` (columns in coefficient order,
+    highest power first, without the leading 1).
+
+    Parameters
+    ----------
+    t : float
+        :math:`t = b/a^2 \in [0, 1/3)`.
+
+    Returns
+    -------
+    A : ndarray, shape (2, 9)
+        The two rows.
+    rhs : ndarray, shape (2,)
+        :math:`(-T, 0)`.
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`~rootstab_lib.models.three_mass.check_t`.
+
+    Examples
+    --------
+    >>> A, rhs = links_constraints(0.24)
+    >>> F = optimal_normalised(0.24).F                    # satisfies (6)
+    >>> bool(np.allclose(A @ F[1:], rhs, atol=1e-12))
+    True
+    """
+
+    T = 1.0 - check_t(t)
+    A = np.zeros((2, 9))
+    A[0, 8 - 7], A[0, 8 - 5] = -1.0, 1.0                     # -C7 + C5 = -T
+    A[1, 8 - 8], A[1, 8 - 6], A[1, 8 - 4] = T, -1.0, 1.0     # T C8 - C6 + C4 = 0
+    return A, np.array([-T, 0.0])
+
+
+def root_search(t: Any, *, n_starts: int = 4, seed: int = 0,
+                structures: Sequence[int] | None = None, draws: int = 512,
+                maxiter: int = 200) -> Any:
+    r"""The sharp, independent optimality check: the most stable polynomial with the links (6),
+    searched over its **roots** (:func:`rootstab_lib.abscissa.minimize_abscissa_by_roots`).
+
+    Seven roots of :math:`F(S)` are chosen freely (k complex pairs and 7 − 2k real roots, every
+    structure k = 0 … 3, spread-out and clustered starts); the two links (6) then fix the
+    remaining quadratic factor uniquely, so every candidate is a closed loop of some 3/3
+    controller and its abscissa is **exact** — no clustered root is ever computed.  The
+    search knows nothing of Theorems 1–2, the oval (11) or the quadruple pair; that it ends at
+    :func:`~rootstab_lib.models.three_mass.optimal_normalised`'s :math:`x` (and never below)
+    is the check.  Normalised units :math:`S = s/\sqrt a`: multiply by :math:`\sqrt a`.
+
+    Parameters
+    ----------
+    t : float
+        :math:`t = b/a^2 \in [0, 1/3)`.
+    n_starts : int, default 4
+        Starts per structure.
+    seed : int, default 0
+        Seed of the starts (deterministic).
+    structures : sequence of int, optional
+        The numbers of complex pairs among the seven chosen roots (default all: 0, 1, 2, 3).
+    draws : int, default 512
+        Random root sets per start (the best one starts the local search).
+    maxiter : int, default 200
+        SLSQP iterations per start.
+
+    Returns
+    -------
+    rootstab_lib.abscissa.RootSearchResult
+        The best candidate in S units (``abscissa``, ``roots``, ``coeffs`` = F(S)), the best
+        abscissa per structure and every run.
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`~rootstab_lib.models.three_mass.check_t` for ``t``; as
+        :func:`~rootstab_lib.abscissa.minimize_abscissa_by_roots` for the counts.
+
+    Examples
+    --------
+    >>> res = root_search(0.24, n_starts=2, structures=(3,))
+    >>> bool(abs(res.abscissa - optimal_normalised(0.24).x) < 1e-10), res.structure
+    (True, 3)
+    """
+    from rootstab_lib.abscissa import minimize_abscissa_by_roots
+
+    A, rhs = links_constraints(t)
+    return minimize_abscissa_by_roots(9, A, rhs, n_starts=n_starts, seed=seed, scale=0.5,
+                                      structures=structures, draws=draws, maxiter=maxiter)
+
+
+# ------------------------------------------------------------- fragility: rounded controllers
+
+
+@dataclass(frozen=True)
+class RoundedController:
+    """The optimal controller rounded to some digits and what it achieves
+    (:func:`rounded_controller`).
+
+    Parameters
+    ----------
+    digits : int or None
+        Significant digits kept (None: the double-precision controller itself).
+    controller_num, controller_den : ndarray
+        The rounded :math:`(b_3, b_2, b_1, b_0)` and :math:`(1, c_2, c_1, c_0)`.
+    closed_loop : ndarray (10,)
+        :math:`D_{ob}D_c + N_{ob}N_c` with the rounded controller.
+    poles : ndarray (9,)
+        Its roots, computed with 40-digit arithmetic (complex, sorted by real part).
+    abscissa : float
+        Their largest real part: the abscissa the rounded controller achieves.
+    ideal : float
+        The ideal optimal abscissa (:attr:`MaxStabilityResult.abscissa`).
+
+    Examples
+    --------
+    >>> rc = rounded_controller(max_stability_degree([1, 1, 1], [1, 1, 1]), 4)
+    >>> rc.abscissa > rc.ideal                   # 4 digits lose stability
+    True
+    """
+
+    digits: int | None
+    controller_num: np.ndarray = field(repr=False)
+    controller_den: np.ndarray = field(repr=False)
+    closed_loop: np.ndarray = field(repr=False)
+    poles: np.ndarray = field(repr=False)
+    abscissa: float
+    ideal: float
+
+    @property
+    def loss(self) -> float:
+        """Relative loss of the degree of stability, :math:`(\\alpha - \\alpha^*)/|\\alpha^*|`
+        (> 0: worse than the ideal)."""
+        return (self.abscissa - self.ideal) / abs(self.ideal)
+
+
+def _round_sig(v: np.ndarray, digits: int) -> np.ndarray:
+    return np.array([float(f"{x:.{digits - 1}e}") for x in v])
+
+
+def rounded_controller(result: MaxStabilityResult, digits: int | None = None
+                       ) -> RoundedController:
+    r"""What the optimal controller achieves when its coefficients are rounded.
+
+    Each coefficient :math:`b_3, \dots, b_0, c_2, c_1, c_0` of the controller of
+    :func:`max_stability_degree` (formulas (5) of Koryukin & Voevoda 2014) is rounded to
+    ``digits`` significant digits (``None``: kept as the double-precision floats), the closed
+    loop :math:`D_{ob}D_c + N_{ob}N_c` is formed and its roots are computed with 40-digit
+    arithmetic (:func:`rootstab_lib.poly.mp_roots`), so the abscissa is that of the rounded
+    controller, not of a rounded root computation.  A quadruple pair splits like
+    :math:`\varepsilon^{1/4}` under a relative rounding ε of the coefficients: each digit kept
+    gains only a quarter of a digit in the poles.
+
+    Parameters
+    ----------
+    result : MaxStabilityResult
+        The optimum of :func:`max_stability_degree`.
+    digits : int or None, default None
+        Significant digits kept, 1 … 17 (``None``: the float controller as returned).
+
+    Returns
+    -------
+    RoundedController
+        The rounded controller, its closed loop, poles and achieved abscissa.
+
+    Raises
+    ------
+    TypeError
+        If ``result`` is not a :class:`MaxStabilityResult`.
+    ValueError
+        If ``digits`` is not an integer in 1 … 17.
+
+    Examples
+    --------
+    >>> r = max_stability_degree([1, 1, 1], [1, 1, 1])
+    >>> rounded_controller(r, 4).controller_num.tolist()
+    [8.067, -0.1002, 12.58, 0.6672]
+    >>> 0 < rounded_controller(r).loss < 0.01       # even double precision loses a little
+    True
+    """
+    instance(result, MaxStabilityResult, "result")
+    num, den = result.controller_num, result.controller_den
+    if digits is not None:
+        digits = integer(digits, "digits", minimum=1, maximum=17)
+        num = _round_sig(num, digits)
+        den = np.concatenate([[1.0], _round_sig(den[1:], digits)])
+    f = result.plant.closed_loop(num, den)
+    roots = closed_loop_poles(result.plant, num, den)
+    return RoundedController(digits, num, den, f, roots, float(roots.real.max()),
+                             result.abscissa)
+
+
+def closed_loop_poles(plant: ThreeMassPlant, controller_num: Sequence[float],
+                      controller_den: Sequence[float]) -> np.ndarray:
+    r"""The poles of the loop of ``plant`` and a 3/3 controller, computed at 40 digits.
+
+    The roots of :math:`f = D_{ob}D_c + N_{ob}N_c` (the paper's characteristic polynomial,
+    eq. (4) and the polynomial printed before (5)) by mpmath's Durand–Kerner iteration at 40
+    digits, started from the double-precision roots (:func:`rootstab_lib.poly.mp_roots` if it
+    does not converge), with the float coefficients taken exactly, so that a cluster of
+    nearly multiple roots (the split quadruple pair) is resolved: its roots are those of
+    *this* polynomial, not
+    :math:`\varepsilon^{1/4}`-noise of a double-precision root finder.
+
+    Parameters
+    ----------
+    plant : ThreeMassPlant
+        The plant.
+    controller_num : sequence of 4 floats
+        :math:`N_c = [b_3, b_2, b_1, b_0]`.
+    controller_den : sequence of 4 floats
+        :math:`D_c = [1, c_2, c_1, c_0]`, monic.
+
+    Returns
+    -------
+    ndarray (9,)
+        Complex poles sorted by real part (stable sort).
+
+    Raises
+    ------
+    TypeError
+        If ``plant`` is not a ThreeMassPlant.
+    ValueError
+        If a controller is not 4 finite coefficients (denominator monic).
+
+    Examples
+    --------
+    >>> pl = ThreeMassPlant([1, 1, 1], [1, 1, 1])
+    >>> p = closed_loop_poles(pl, [8.067, -0.1002, 12.58, 0.667], [1, 3.271, 6.453, 5.031])
+    >>> round(float(p.real.max()), 4)                 # the printed controller (4.21)
+    -0.2665
+    """
+    import mpmath as mp
+
+    from rootstab_lib.poly import mp_roots
+
+    instance(plant, ThreeMassPlant, "plant")
+    f = plant.closed_loop(controller_num, controller_den)
+    try:   # Durand–Kerner at 40 digits, started from the double-precision roots (5x faster)
+        with mp.workdps(40):
+            init = [mp.mpc(complex(w)) for w in np.roots(f)]
+            rr = mp.polyroots(f.tolist(), maxsteps=200, extraprec=80, roots_init=init)
+    except mp.libmp.NoConvergence:  # pragma: no cover - not seen; the default route
+        rr = mp_roots(f.tolist(), dps=40)
+    roots = np.array([complex(w) for w in rr])
+    return roots[np.argsort(roots.real, kind="stable")]
