@@ -203,3 +203,37 @@ def test_twin_labels_in_the_book_notation_short_title_and_legend_outside_the_plo
     box = live(compute, {"gamma3": (0.0, 1.0, 0.5)}, fixed={"rho": 1.0})
     assert isinstance(box.children[0], ipywidgets.FloatSlider)
     assert box.children[0].description == "γ₃"
+
+
+def test_live_updates_send_the_same_figure_as_figure_builds() -> None:
+    # live() sends _figure_json(frame, layout) on every move (no plotly validation, for speed):
+    # it must be the JSON of figure(frame, layout), the figure the static page shows
+    import json
+
+    import plotly.io as pio
+
+    from rootstab_lib.chapters import ch1_root_trajectories as ch1
+    from rootstab_lib.rootlocus import RootLocus
+    from rootstab_lib.viz.frontends import _figure_json
+
+    rl = RootLocus([1, 3, 2, 0], [1, 5])
+    frames = [ch1.rho_slider_frame("ex32", 1.3), ch1.family31_frame(-5.0),
+              W.root_locus_frame(rl, 2.0, rho_max=10.0), safe_compute(_compute, a=0.0),
+              Frame([line([0, 1], [0, 2])], message="a < b", layout={"yaxis": {"type": "log"}},
+                    title="t & u")]
+    for fr in frames:
+        for lay in (None, {"xaxis": {"range": [-6, 1]}, "height": 300}):
+            fast = json.loads(_figure_json(fr, lay))
+            assert fast == json.loads(pio.to_json(W.figure(fr, lay), validate=False))
+
+
+def test_live_box_has_a_plot_view_and_keeps_the_output_for_kernel_less_clients() -> None:
+    box = live(_compute, {"a": (-1.0, 1.0, 0.5, 0.5)})
+    plot, out = box.children[-2], box.children[-1]
+    assert "rootstab-live" in box._dom_classes and "rootstab-live-initial" in out._dom_classes
+    assert not plot.drawn and plot.figure_json == ""  # nothing sent before a browser asks
+    plot._on_msg(plot, {"type": "figure?"}, [])  # what the browser view sends once it renders
+    assert '"a=0.5"' in plot.figure_json
+    plot.drawn = True  # the browser drew it: from now on only the plot view is updated
+    box.children[0].value = 1.0
+    assert '"a=1"' in plot.figure_json and "a=0.5" in str(out.outputs[0]["data"]["text/html"])

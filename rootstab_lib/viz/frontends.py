@@ -49,6 +49,8 @@ Examples
 
 from __future__ import annotations
 
+import copy
+import functools
 import hashlib
 import html
 import json
@@ -355,7 +357,14 @@ def live(
         else:
             raise TypeError(f"controls[{name!r}]: must be a widget, a (min, max, step) tuple or a "
                             f"list of options, got {spec!r}")
+    # The figure is drawn twice over: an Output holding the figure's mime bundle (what a
+    # kernel-less client stores: nbclient, nbval, the stored widget state of a trusted notebook)
+    # and a small anywidget view that, once it has drawn in a browser, takes over — its updates
+    # are a ``Plotly.react`` of the existing plot, which redraws only what changed, instead of
+    # a new plot built from scratch for every move of a control.
     out = W.Output()
+    out.add_class("rootstab-live-initial")
+    plot = _live_plot_class()()
 
     def update(**params: Any) -> None:
         # Replace the Output widget's outputs directly rather than `with out: clear_output(
@@ -363,12 +372,173 @@ def live(
         # that capture path intermittently left the client waiting forever for the cell to
         # finish (measured: 3 hangs in 4 runs of chapter 2's third widget, 0 in 4 this way).
         frame = safe_compute(compute, **fixed, **params)
+        if plot.drawn:  # a browser shows the plot view: update it only
+            plot.figure_json = _figure_json(frame, layout)
+            return
+        plot.pending = (frame, layout)
         out.outputs = ()
         out.append_display_data(show(figure(frame, layout)))
 
     W.interactive_output(update, ctrl)
     note = W.HTML(f"<small>{html.escape(HTML_NOTE_LIVE)}</small>")
-    return W.VBox([*ctrl.values(), note, out])
+    box = W.VBox([*ctrl.values(), note, plot, out])
+    box.add_class("rootstab-live")
+    return box
+
+
+def _merge(dst: dict[str, Any], src: Mapping[str, Any], *, free: bool = False,
+           ) -> dict[str, Any]:
+    """Merge ``src`` into ``dst`` key by key, as ``update_layout`` does (a copy, not a view).
+
+    A string ``title`` is plotly's shorthand for ``{"text": ...}`` (as go.Figure reads it),
+    except under ``meta`` (``free``: free-form data that plotly passes through).
+    """
+    for k, v in src.items():
+        if k == "title" and isinstance(v, str) and not free:
+            v = {"text": v}
+        if isinstance(v, Mapping):
+            if not isinstance(dst.get(k), dict):
+                dst[k] = {}
+            _merge(dst[k], v, free=free or k == "meta")
+        else:
+            dst[k] = copy.deepcopy(v)
+    return dst
+
+
+@functools.cache
+def _template_json() -> str:
+    return pio.json.to_json_plotly(pio.templates[_BASE_LAYOUT["template"]].to_plotly_json())
+
+
+def _figure_json(frame: Frame, layout: Mapping[str, Any] | None = None) -> str:
+    """The JSON of ``figure(frame, layout)``, built without plotly's validation (~6x faster).
+
+    A live widget's update runs this on every move of a control: building and validating a
+    ``go.Figure`` cost ~70 ms of the ≤150 ms budget. The layouts are merged key by key as
+    ``update_layout`` merges them, and the named template is expanded once;
+    ``tests/test_viz_frontends.py`` checks the result equals ``figure``'s JSON for the chapters'
+    frames.
+    """
+    lay = _merge({}, _BASE_LAYOUT)
+    lay["template"] = json.loads(_template_json())
+    if layout:
+        _merge(lay, layout)
+    if frame.layout:
+        _merge(lay, frame.layout)
+    _merge(lay, {"title": {"text": html.escape(frame.message) if frame.message else ""}})
+    if frame.title:
+        _merge(lay, {"meta": {"rootstab": {"title": html.escape(frame.title)}}})
+    traces = [_merge({}, tr) if _has_title(tr) else tr for tr in frame.traces]
+    return pio.json.to_json_plotly({"data": traces, "layout": lay})
+
+
+def _has_title(obj: Any) -> bool:
+    return isinstance(obj, Mapping) and any(
+        k == "title" or _has_title(v) for k, v in obj.items() if isinstance(v, Mapping)
+        or k == "title")
+
+
+@functools.cache
+def _plotly_js() -> str:
+    """plotly.js as shipped by the installed plotly package (the version JupyterLab draws)."""
+    from importlib.resources import files
+
+    return (files("plotly") / "package_data" / "plotly.min.js").read_text(encoding="utf-8")
+
+
+#: The live plot's browser side (anywidget ESM). plotly.js is not a global in JupyterLab, and
+#: sending it in a synced trait would store 4.8 MB in every notebook's widget state: so the
+#: first view of a page asks its kernel for it with a custom message (never stored) and
+#: evaluates it once per page; later views reuse ``window.Plotly``. A view rendered from stored
+#: state (no kernel object behind it) gets no answer and stays empty, leaving the Output's
+#: stored figure visible.
+_LIVE_PLOT_ESM = r"""
+const CONFIG = {responsive: true, displaylogo: false, typesetMath: false};
+function ensurePlotly(model) {
+  const g = window;
+  if (g.Plotly) return Promise.resolve(g.Plotly);
+  return new Promise((resolve) => {
+    const onMsg = (msg) => {
+      if (msg && msg.type === 'plotly-js' && !g.Plotly) {
+        const define = g.define;  // a UMD bundle must not see an AMD loader: it sets g.Plotly
+        g.define = undefined;
+        try { (0, eval)(msg.source); } finally { g.define = define; }
+      }
+      if (g.Plotly) { model.off('msg:custom', onMsg); clearInterval(timer); resolve(g.Plotly); }
+    };
+    model.on('msg:custom', onMsg);
+    const ask = () => {
+      if (g.Plotly) return onMsg(null);
+      const now = Date.now();
+      if (!g.__rootstabPlotlyAsked || now - g.__rootstabPlotlyAsked > 4000) {
+        g.__rootstabPlotlyAsked = now;
+        model.send({type: 'plotly?'});
+      }
+    };
+    const timer = setInterval(ask, 500);
+    ask();
+  });
+}
+export default {
+  async render({model, el}) {
+    const div = document.createElement('div');
+    div.style.width = '100%';
+    el.appendChild(div);
+    let queue = Promise.resolve(), drawn = false;
+    const hideInitial = () => {  // the plot view shows the figure now: hide the Output's copy
+      const box = el.closest('.rootstab-live');
+      const copies = box ? box.querySelectorAll('.rootstab-live-initial') : [];
+      for (const e of copies) e.style.display = 'none';
+      model.set('drawn', true);
+      model.save_changes();
+    };
+    const draw = () => {
+      queue = queue.then(() => {
+        const text = model.get('figure_json');  // the newest state: a burst of moves draws once
+        if (!window.Plotly || !text) return;
+        const f = JSON.parse(text);
+        return window.Plotly.react(div, f.data, f.layout || {}, CONFIG).then(() => {
+          if (!drawn) { drawn = true; hideInitial(); }
+        });
+      });
+    };
+    model.on('change:figure_json', draw);
+    await ensurePlotly(model);
+    model.send({type: 'figure?'});
+    draw();
+    return () => {
+      model.off('change:figure_json', draw);
+      if (window.Plotly) window.Plotly.purge(div);
+    };
+  }
+};
+"""
+
+
+@functools.cache
+def _live_plot_class() -> type:
+    """The anywidget class of :func:`live`'s plot view (anywidget is imported on first use)."""
+    import anywidget
+    import traitlets
+
+    class LivePlot(anywidget.AnyWidget):
+        _esm = _LIVE_PLOT_ESM
+        figure_json = traitlets.Unicode("").tag(sync=True)
+        drawn = traitlets.Bool(False).tag(sync=True)
+
+        def __init__(self) -> None:
+            super().__init__()
+            self.pending: tuple[Frame, Mapping[str, Any] | None] | None = None
+            self.on_msg(self._on_msg)
+
+        def _on_msg(self, _widget: Any, content: Any, _buffers: Any) -> None:
+            kind = content.get("type") if isinstance(content, dict) else None
+            if kind == "plotly?":
+                self.send({"type": "plotly-js", "source": _plotly_js()})
+            elif kind == "figure?" and self.pending is not None:
+                self.figure_json = _figure_json(*self.pending)
+
+    return LivePlot
 
 
 class _PlotlyDisplay:

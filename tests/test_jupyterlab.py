@@ -1,0 +1,358 @@
+"""The interactive path: each chapter opened in JupyterLab, as a student would (issue 16).
+
+A JupyterLab server (the venv's, with its ``python3`` kernel and the pinned ``jupyterlab_myst``
+extension) is started on 127.0.0.1 with a free port, a random token and a temporary copy of
+``notebooks/`` (trusted with ``jupyter trust``, as the README tells a student to do), in
+temporary Jupyter config, data, runtime, settings and workspace folders. Each chapter is opened
+in headless Debian Chromium (Playwright with ``executable_path``) and the test asserts:
+
+* the notebook opens clean: not marked modified once its kernel is up (the kernel's display name
+  is the notebooks' ``"Python 3"``), and, trusted, its live widgets render from the stored widget
+  state (no ``VBox(children=...`` text repr);
+* no raw MyST in the rendered Markdown, before and after Run All: no ``{eq}``, ``{cite``,
+  ``{ref}``, ``{term}``, no ``(chN-eq-…)`` label line, no fence like "```{" or ":::{", and every
+  labelled equation shows its number;
+* Run All finishes with 0 error outputs;
+* every live control (slider, dropdown, text box) changes its figure: each is moved once, and
+  the time from the move to the redrawn figure is recorded in
+  ``benchmarks/results/jupyterlab_latency.json`` (a benchmark figure, never asserted), with the
+  per-cell execution times JupyterLab records.
+
+One test per chapter, so that the two xdist workers share them; waiting is event-driven
+(Playwright's ``wait_for_function`` polling the notebook model every 200 ms), with no sleeps.
+Set ``ROOTSTAB_LAB_SHOTS=<dir>`` to save a screenshot of each chapter's first screen after
+Run All.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import secrets
+import shutil
+import socket
+import statistics
+import subprocess
+import sys
+import time
+import urllib.request
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
+CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                 "--disable-background-networking", "--disable-component-update",
+                 "--disable-sync"]
+CHAPTERS = sorted(p.name for p in (ROOT / "notebooks").glob("0*.ipynb"))
+BENCH = ROOT / "benchmarks" / "results" / "jupyterlab_latency.json"
+#: the text of the note under every live widget (rootstab_lib.viz.frontends.HTML_NOTE_LIVE)
+LIVE_NOTE_START = "Live widget (needs a running Jupyter kernel"
+RUN_ALL_TIMEOUT_MS = 300_000
+MOVES_PER_CONTROL = 3  # each control is moved 3 times (a median per chapter, not one sample)
+PLOTLY_SNAPSHOT = re.compile(r"/cells/\d+/outputs/\d+/data/image/png: undefined -> ")
+
+pytestmark = pytest.mark.slow
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def lab(tmp_path_factory: pytest.TempPathFactory):
+    """A JupyterLab server on a temporary, trusted copy of the notebooks: (base url, token)."""
+    tmp = tmp_path_factory.mktemp("jupyterlab")
+    nbdir = tmp / "notebooks"
+    shutil.copytree(ROOT / "notebooks", nbdir, ignore=shutil.ignore_patterns(".ipynb_checkpoints"))
+    settings = tmp / "settings"
+    tracker = settings / "@jupyterlab" / "notebook-extension" / "tracker.jupyterlab-settings"
+    tracker.parent.mkdir(parents=True)
+    # every cell in the DOM (no windowing), and JupyterLab records each cell's execution times
+    tracker.write_text(json.dumps({"windowingMode": "none", "recordTiming": True}))
+    news = settings / "@jupyterlab" / "apputils-extension" / "notification.jupyterlab-settings"
+    news.parent.mkdir(parents=True)
+    news.write_text(json.dumps({"fetchNews": "false"}))  # no "official Jupyter news?" toast
+    for name in ("config", "data", "runtime", "workspaces"):
+        (tmp / name).mkdir()
+    # the kernel imports this checkout's library (ROOTSTAB_LAB_LIBRARY: another one, to
+    # measure a change against it)
+    env = dict(os.environ, PYTHONPATH=os.environ.get("ROOTSTAB_LAB_LIBRARY", str(ROOT)), JUPYTER_CONFIG_DIR=str(tmp / "config"),
+               JUPYTER_DATA_DIR=str(tmp / "data"), JUPYTER_RUNTIME_DIR=str(tmp / "runtime"),
+               JUPYTERLAB_SETTINGS_DIR=str(settings),
+               JUPYTERLAB_WORKSPACES_DIR=str(tmp / "workspaces"), JUPYTER_PLATFORM_DIRS="1")
+    jupyter = [sys.executable, "-m", "jupyter"]
+    subprocess.run([*jupyter, "trust", *map(str, sorted(nbdir.glob("*.ipynb")))], env=env,
+                   check=True, capture_output=True)
+    port, token = _free_port(), secrets.token_hex(16)
+    log = open(tmp / "lab.log", "w")  # noqa: SIM115 (closed below)
+    proc = subprocess.Popen(
+        [*jupyter, "lab", "--no-browser", "--ServerApp.ip=127.0.0.1", f"--ServerApp.port={port}",
+         f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={nbdir}",
+         "--LabApp.expose_app_in_browser=True", "--ServerApp.port_retries=0",
+         "--allow-root", "--LabApp.extension_manager=readonly", "--LabApp.news_url=None", "--LabApp.check_for_updates_class="
+         "jupyterlab.NeverCheckForUpdate"],
+        env=env, stdout=log, stderr=subprocess.STDOUT, cwd=nbdir)
+    base = f"http://127.0.0.1:{port}"
+    try:
+        for _ in range(600):
+            if proc.poll() is not None:
+                break
+            try:
+                urllib.request.urlopen(f"{base}/api/status?token={token}", timeout=2)
+                break
+            except OSError:
+                time.sleep(0.1)
+        if proc.poll() is not None:
+            pytest.fail(f"jupyter lab exited:\n{(tmp / 'lab.log').read_text()[-4000:]}")
+        yield base, token
+    finally:
+        proc.terminate()
+        try:
+            proc.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+        log.close()
+
+
+@pytest.fixture(scope="module")
+def browser():
+    if not Path(CHROMIUM).exists():
+        pytest.fail(f"Debian chromium not found at {CHROMIUM} (.ci/run installs it with apt-get)")
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as pw:
+        b = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True)
+        yield b
+        b.close()
+
+
+# ----------------------------------------------------------------------------- in the page
+_NB = "window.jupyterapp && jupyterapp.shell.currentWidget"
+
+_KERNEL_READY = f"""() => {{
+  const w = {_NB};
+  if (!w || !w.context || !w.context.isReady || !w.content || !w.sessionContext) return false;
+  const k = w.sessionContext.session && w.sessionContext.session.kernel;
+  return !!k && k.status === 'idle' && w.content.widgets.length > 0;
+}}"""
+
+_STATE = f"""() => {{
+  const w = {_NB};
+  const cells = w.content.widgets.map(c => c.model);
+  let code = 0, done = 0; const errors = [], times = [];
+  for (const m of cells) {{
+    if (m.type !== 'code') continue;
+    code++;
+    if (m.executionCount !== null) done++;
+    for (let i = 0; i < m.outputs.length; i++) {{
+      const o = m.outputs.get(i).toJSON();
+      if (o.output_type === 'error') errors.push(o.ename + ': ' + o.evalue);
+    }}
+    const ex = m.getMetadata('execution');
+    if (ex && ex['iopub.status.busy'] && ex['iopub.status.idle'])
+      times.push((Date.parse(ex['iopub.status.idle']) - Date.parse(ex['iopub.status.busy'])) / 1000);
+  }}
+  const k = w.sessionContext.session.kernel;
+  return {{code, done, errors, times, status: k.status, dirty: w.context.model.dirty}};
+}}"""
+
+# What differs between the notebook model and the file (the message of a "modified" failure).
+_DIRTY_DIFF = f"""async ([base, token, name]) => {{
+  const file = (await (await fetch(`${{base}}/api/contents/${{name}}?token=${{token}}`)).json()).content;
+  const model = {_NB}.context.model.toJSON();
+  const diff = [];
+  const cmp = (a, b, path) => {{
+    if (diff.length > 200) return;
+    if (JSON.stringify(a) === JSON.stringify(b)) return;
+    if (a && b && typeof a === 'object' && typeof b === 'object') {{
+      for (const k of new Set([...Object.keys(a), ...Object.keys(b)])) cmp(a[k], b[k], path + '/' + k);
+    }} else diff.push(path + ': ' + String(JSON.stringify(a)).slice(0, 80) + ' -> ' + String(JSON.stringify(b)).slice(0, 80));
+  }};
+  cmp(file, model, '');
+  return diff;
+}}"""
+
+_MYST_RENDERED = """() => {
+  const md = [...jupyterapp.shell.currentWidget.node.querySelectorAll('.jp-MarkdownCell')];
+  return md.length > 0 && md.every(c => c.querySelector('.jp-InputArea > .myst, .jp-MarkdownOutput'));
+}"""
+
+_RUN_ALL_DONE = f"""() => {{
+  const s = ({_STATE})();
+  return (s.errors.length > 0 || (s.done === s.code && s.status === 'idle')) ? s : false;
+}}"""
+
+# The rendered Markdown's text, and what is left of the MyST source in it.
+_MYST = """() => {
+  const PANEL = () => jupyterapp.shell.currentWidget.node;
+  const cells = [...PANEL().querySelectorAll('.jp-MarkdownCell')];
+  const raw = [];
+  const pats = [/\\{eq\\}/, /\\{cite/, /\\{ref\\}/, /\\{term\\}/, /\\{numref\\}/, /```\\{/, /:::\\{/,
+                /\\{solution/, /\\{exercise/, /\\{dropdown/, /\\{admonition/];
+  let unrendered = 0;
+  for (const c of cells) {
+    const out = c.querySelector('.jp-InputArea > .myst, .jp-MarkdownOutput');
+    if (!out || out.offsetParent === null) { unrendered++; continue; }
+    const text = out.innerText;
+    for (const line of text.split('\\n')) {
+      const s = line.trim();
+      if (/^\\(ch\\d+-eq-[^)]*\\)$/.test(s) || pats.some(p => p.test(s))) raw.push(s.slice(0, 100));
+    }
+  }
+  return {cells: cells.length, unrendered, raw};
+}"""
+
+# The live widgets: each a box whose note starts with LIVE_NOTE_START; their controls.
+_LIVE = f"""() => {{
+  const PANEL = () => jupyterapp.shell.currentWidget.node;
+  const boxes = [...PANEL().querySelectorAll('.widget-vbox')]
+    .filter(b => [...b.children].some(c => c.innerText &&
+                                    c.innerText.startsWith({json.dumps(LIVE_NOTE_START)})));
+  const reprs = [...PANEL().querySelectorAll('.jp-OutputArea-output')]
+    .filter(o => o.innerText.startsWith('VBox(children=')).length;
+  return {{boxes: boxes.length, reprs,
+          controls: boxes.map(b => [...b.children].map(c =>
+            c.classList.contains('widget-slider') ? 'slider'
+            : c.classList.contains('widget-dropdown') ? 'dropdown'
+            : c.classList.contains('widget-text') ? 'text' : null).filter(x => x))}};
+}}"""
+
+# Move control j of live box i, return the time until its figure is redrawn with new data.
+_MOVE = f"""async ([i, j]) => {{
+  const PANEL = () => jupyterapp.shell.currentWidget.node;
+  const boxes = [...PANEL().querySelectorAll('.widget-vbox')]
+    .filter(b => [...b.children].some(c => c.innerText &&
+                                    c.innerText.startsWith({json.dumps(LIVE_NOTE_START)})));
+  const box = boxes[i];
+  box.scrollIntoView({{block: 'center'}});
+  const plot = () => [...box.querySelectorAll('.js-plotly-plot')].filter(g => g.offsetParent !== null).pop();
+  const sig = g => g ? JSON.stringify([g.data, g.layout && g.layout.title]) : '';
+  for (let k = 0; k < 400 && !(plot() && plot()._fullLayout); k++)
+    await new Promise(r => setTimeout(r, 50));
+  const g0 = plot(), s0 = sig(g0);
+  if (!g0) return {{error: 'no figure'}};
+  let draws = 0; g0.on && g0.on('plotly_afterplot', () => draws++);
+  const ctl = [...box.children].filter(c => c.matches('.widget-slider, .widget-dropdown, .widget-text'))[j];
+  let what;
+  const t0 = performance.now();
+  if (ctl.classList.contains('widget-slider')) {{
+    const h = ctl.querySelector('.noUi-handle');
+    const atMax = h.getAttribute('aria-valuenow') === h.getAttribute('aria-valuemax');
+    what = atMax ? 'ArrowLeft' : 'ArrowRight';
+    h.focus();
+    h.dispatchEvent(new KeyboardEvent('keydown', {{key: what, bubbles: true}}));
+  }} else if (ctl.classList.contains('widget-dropdown')) {{
+    const s = ctl.querySelector('select');
+    s.selectedIndex = (s.selectedIndex + 1) % s.options.length;
+    what = s.value;
+    s.dispatchEvent(new Event('change', {{bubbles: true}}));
+  }} else {{
+    // a text box: alternately a bad entry (the frame then shows a message) and the original
+    const inp = ctl.querySelector('input');
+    if (inp.dataset.rsOriginal === undefined) {{
+      inp.dataset.rsOriginal = inp.value;
+      inp.value = inp.value + ' x';
+    }} else {{
+      inp.value = inp.dataset.rsOriginal;
+      delete inp.dataset.rsOriginal;
+    }}
+    what = inp.value;
+    inp.dispatchEvent(new Event('input', {{bubbles: true}}));
+    inp.dispatchEvent(new KeyboardEvent('keydown', {{key: 'Enter', bubbles: true}}));
+    inp.dispatchEvent(new Event('change', {{bubbles: true}}));
+  }}
+  for (;;) {{
+    await new Promise(r => requestAnimationFrame(r));
+    const g = plot();
+    const t = performance.now() - t0;
+    if (g && g._fullLayout && (g !== g0 || draws > 0) && sig(g) !== s0) {{
+      await new Promise(r => requestAnimationFrame(r));
+      return {{ms: performance.now() - t0, what}};
+    }}
+    if (t > 30000) return {{error: 'figure unchanged after 30 s', what}};
+  }}
+}}"""
+
+
+def _record(chapter: str, result: dict) -> None:
+    """Merge this chapter's figures into the benchmark file (xdist workers write in turn)."""
+    import fcntl
+
+    BENCH.parent.mkdir(parents=True, exist_ok=True)
+    with open(BENCH.with_suffix(".lock"), "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        data = json.loads(BENCH.read_text()) if BENCH.exists() else {}
+        data[chapter] = result
+        BENCH.write_text(json.dumps(data, indent=1, sort_keys=True) + "\n")
+
+
+@pytest.mark.parametrize("chapter", CHAPTERS)
+def test_chapter_runs_in_jupyterlab_like_the_book(lab, browser, chapter: str) -> None:
+    base, token = lab
+    page = browser.new_page(viewport={"width": 1366, "height": 900})
+    errors: list[str] = []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    page.set_default_timeout(120_000)
+    try:
+        t_open = time.monotonic()
+        # ?reset: a fresh workspace, so the chapters opened before are not reopened
+        page.goto(f"{base}/lab/tree/{chapter}?reset&token={token}", wait_until="load")
+        page.wait_for_function(_KERNEL_READY, polling=200)
+        page.wait_for_function(_MYST_RENDERED, polling=200)
+        opened = page.evaluate(_STATE)
+        if opened["dirty"]:
+            # jupyterlab-plotly writes a PNG snapshot of each plotly figure it draws into the
+            # output (by design, for export); anything else is a spurious modification
+            diff = page.evaluate(_DIRTY_DIFF, [base, token, chapter])
+            spurious = [d for d in diff if not PLOTLY_SNAPSHOT.match(d)]
+            assert diff and not spurious, f"{chapter} is modified when it opens: {spurious}"
+        before = page.evaluate(_MYST)
+        assert before["cells"] > 0 and not before["raw"] and before["unrendered"] == 0, (
+            f"raw MyST on open: {before}")
+        stored = page.evaluate(_LIVE)
+        assert stored["reprs"] == 0, f"{stored['reprs']} live widgets show a text repr"
+        t_run = time.monotonic()
+        page.evaluate("() => { jupyterapp.commands.execute('notebook:run-all-cells'); }")
+        state = page.wait_for_function(_RUN_ALL_DONE, polling=200,
+                                       timeout=RUN_ALL_TIMEOUT_MS).json_value()
+        run_all = time.monotonic() - t_run
+        assert not state["errors"], f"error outputs: {state['errors']}"
+        after = page.evaluate(_MYST)
+        assert not after["raw"] and after["unrendered"] == 0, f"raw MyST: {after}"
+        shots = os.environ.get("ROOTSTAB_LAB_SHOTS")
+        if shots:
+            page.evaluate(f"() => {{ const nb = {_NB}.content; nb.activeCellIndex = 0;"
+                          " return nb.scrollToItem(0, 'start'); }")
+            page.wait_for_timeout(300)  # let the scroll settle before the picture
+            Path(shots).mkdir(parents=True, exist_ok=True)
+            page.screenshot(path=str(Path(shots) / f"{Path(chapter).stem}.png"))
+        live = page.evaluate(_LIVE)
+        moves = []
+        for i, ctls in enumerate(live["controls"]):
+            for j, kind in enumerate(ctls):
+                # a text box's moves come in pairs (bad entry, original), so that it is left as
+                # it was and the next control's change is not masked by its error message
+                for _ in range(MOVES_PER_CONTROL + (kind == "text") * (MOVES_PER_CONTROL % 2)):
+                    r = page.evaluate(_MOVE, [i, j])
+                    assert "error" not in r, f"live widget {i}, control {j} ({kind}): {r}"
+                    moves.append({"widget": i, "control": kind, "to": r["what"],
+                                  "ms": round(r["ms"], 1)})
+        assert live["boxes"] > 0 and moves, "no live widget found"
+        assert not errors, f"page errors: {errors[:5]}"
+        lat = [m["ms"] for m in moves]
+        _record(chapter, {
+            "median_latency_ms": round(statistics.median(lat), 1),
+            "max_latency_ms": round(max(lat), 1), "moves": moves,
+            "run_all_s": round(run_all, 1), "open_s": round(t_run - t_open, 1),
+            "slowest_cells_s": sorted((round(t, 2) for t in state["times"]), reverse=True)[:5],
+        })
+    finally:
+        try:  # the kernel is not needed any more: free its CPU and memory for the next one
+            page.evaluate(f"() => {_NB}.sessionContext.shutdown()")
+        finally:
+            page.close()
