@@ -10,8 +10,9 @@ in headless Debian Chromium (Playwright with ``executable_path``) and the test a
   is the notebooks' ``"Python 3"``), and, trusted, its live widgets render from the stored widget
   state (no ``VBox(children=...`` text repr);
 * no raw MyST in the rendered Markdown, before and after Run All: no ``{eq}``, ``{cite``,
-  ``{ref}``, ``{term}``, no ``(chN-eq-…)`` label line, no fence like "```{" or ":::{", and every
-  labelled equation shows its number;
+  ``{ref}``, ``{term}``, no ``(chN-eq-…)`` label line, no fence like "```{" or ":::{"; and the
+  code the book folds (``hide-input``) is folded in JupyterLab too (``tools/fix_myst_for_lab.py``
+  sets ``jupyter.source_hidden``);
 * Run All finishes with 0 error outputs;
 * every live control (slider, dropdown, text box) changes its figure: each is moved once, and
   the time from the move to the redrawn figure is recorded in
@@ -51,10 +52,27 @@ BENCH = ROOT / "benchmarks" / "results" / "jupyterlab_latency.json"
 #: the text of the note under every live widget (rootstab_lib.viz.frontends.HTML_NOTE_LIVE)
 LIVE_NOTE_START = "Live widget (needs a running Jupyter kernel"
 RUN_ALL_TIMEOUT_MS = 300_000
+#: the chapter opened with its stored outputs (the others are opened with their outputs
+#: stripped, to save CPU): its stored live widgets must render, and opening it may change
+#: nothing but the PNG snapshots jupyterlab-plotly stores of the figures it draws
+STORED_CHAPTER = "05_your_own_system.ipynb"
 MOVES_PER_CONTROL = 3  # each control is moved 3 times (a median per chapter, not one sample)
 PLOTLY_SNAPSHOT = re.compile(r"/cells/\d+/outputs/\d+/data/image/png: undefined -> ")
 
 pytestmark = pytest.mark.slow
+
+
+def _strip_outputs(path: Path) -> None:
+    """Drop a copy's stored outputs and widget state: JupyterLab then opens it without drawing
+    ~20 stored figures that Run All draws again (half the CPU of opening a chapter)."""
+    import nbformat
+
+    nb = nbformat.read(path, as_version=nbformat.NO_CONVERT)
+    for c in nb.cells:
+        if c.cell_type == "code":
+            c.outputs, c.execution_count = [], None
+    nb.metadata.pop("widgets", None)
+    nbformat.write(nb, path)
 
 
 def _free_port() -> int:
@@ -69,6 +87,9 @@ def lab(tmp_path_factory: pytest.TempPathFactory):
     tmp = tmp_path_factory.mktemp("jupyterlab")
     nbdir = tmp / "notebooks"
     shutil.copytree(ROOT / "notebooks", nbdir, ignore=shutil.ignore_patterns(".ipynb_checkpoints"))
+    for nb in nbdir.glob("*.ipynb"):
+        if nb.name != STORED_CHAPTER:
+            _strip_outputs(nb)
     settings = tmp / "settings"
     tracker = settings / "@jupyterlab" / "notebook-extension" / "tracker.jupyterlab-settings"
     tracker.parent.mkdir(parents=True)
@@ -157,8 +178,13 @@ _STATE = f"""() => {{
     if (ex && ex['iopub.status.busy'] && ex['iopub.status.idle'])
       times.push((Date.parse(ex['iopub.status.idle']) - Date.parse(ex['iopub.status.busy'])) / 1000);
   }}
+  // cells the book folds (tags) that JupyterLab shows unfolded (no jupyter.source_hidden)
+  const unfolded = w.content.widgets.filter(c => {{
+    const tags = c.model.getMetadata('tags') || [];
+    return (tags.includes('hide-input') || tags.includes('hide-cell')) && !c.inputHidden;
+  }}).length;
   const k = w.sessionContext.session.kernel;
-  return {{code, done, errors, times, status: k.status, dirty: w.context.model.dirty}};
+  return {{code, done, errors, times, unfolded, status: k.status, dirty: w.context.model.dirty}};
 }}"""
 
 # What differs between the notebook model and the file (the message of a "modified" failure).
@@ -311,11 +337,17 @@ def test_chapter_runs_in_jupyterlab_like_the_book(lab, browser, chapter: str) ->
             diff = page.evaluate(_DIRTY_DIFF, [base, token, chapter])
             spurious = [d for d in diff if not PLOTLY_SNAPSHOT.match(d)]
             assert diff and not spurious, f"{chapter} is modified when it opens: {spurious}"
+        problems = []  # checked at the end, so that the figures are recorded in any case
+        if opened["unfolded"]:
+            problems.append(f"{opened['unfolded']} cells tagged hide-input show their code in "
+                            "JupyterLab: run tools/fix_myst_for_lab.py")
         before = page.evaluate(_MYST)
-        assert before["cells"] > 0 and not before["raw"] and before["unrendered"] == 0, (
-            f"raw MyST on open: {before}")
+        assert before["cells"] > 0 and before["unrendered"] == 0, f"MyST not rendered: {before}"
+        if before["raw"]:
+            problems.append(f"raw MyST on open: {before['raw']}")
         stored = page.evaluate(_LIVE)
-        assert stored["reprs"] == 0, f"{stored['reprs']} live widgets show a text repr"
+        if chapter == STORED_CHAPTER:  # trusted: the stored widget state is drawn
+            assert stored["reprs"] == 0 and stored["boxes"] > 0, f"stored widgets: {stored}"
         t_run = time.monotonic()
         page.evaluate("() => { jupyterapp.commands.execute('notebook:run-all-cells'); }")
         state = page.wait_for_function(_RUN_ALL_DONE, polling=200,
@@ -323,7 +355,8 @@ def test_chapter_runs_in_jupyterlab_like_the_book(lab, browser, chapter: str) ->
         run_all = time.monotonic() - t_run
         assert not state["errors"], f"error outputs: {state['errors']}"
         after = page.evaluate(_MYST)
-        assert not after["raw"] and after["unrendered"] == 0, f"raw MyST: {after}"
+        if after["raw"] or after["unrendered"]:
+            problems.append(f"raw MyST after Run All: {after}")
         shots = os.environ.get("ROOTSTAB_LAB_SHOTS")
         if shots:
             page.evaluate(f"() => {{ const nb = {_NB}.content; nb.activeCellIndex = 0;"
@@ -351,6 +384,7 @@ def test_chapter_runs_in_jupyterlab_like_the_book(lab, browser, chapter: str) ->
             "run_all_s": round(run_all, 1), "open_s": round(t_run - t_open, 1),
             "slowest_cells_s": sorted((round(t, 2) for t in state["times"]), reverse=True)[:5],
         })
+        assert not problems, "\n".join(problems)
     finally:
         try:  # the kernel is not needed any more: free its CPU and memory for the next one
             page.evaluate(f"() => {_NB}.sessionContext.shutdown()")
