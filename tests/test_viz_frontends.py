@@ -237,3 +237,16 @@ def test_live_box_has_a_plot_view_and_keeps_the_output_for_kernel_less_clients()
     plot.drawn = True  # the browser drew it: from now on only the plot view is updated
     box.children[0].value = 1.0
     assert '"a=1"' in plot.figure_json and "a=0.5" in str(out.outputs[0]["data"]["text/html"])
+
+
+def test_busy_shows_its_message_and_clears_it_even_on_error() -> None:
+    import contextlib
+    import io
+
+    with contextlib.redirect_stdout(io.StringIO()) as shown:
+        with pytest.raises(ZeroDivisionError), W.busy("dividing"):
+            1 / 0  # noqa: B018
+    assert "⏳ dividing" in shown.getvalue() and "\x1b[2K" in shown.getvalue()  # cleared
+    for bad in ("", None, 3):
+        with pytest.raises(TypeError, match="message"), W.busy(bad):
+            pass

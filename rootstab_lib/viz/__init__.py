@@ -46,6 +46,7 @@ if TYPE_CHECKING:  # for type checkers and linters; at run time names load on fi
         HTML_NOTE_LIVE,
         PARAMETER_ERRORS,
         animation_html,
+        busy,
         figure,
         live,
         safe_compute,
@@ -60,8 +61,8 @@ _WHERE: dict[str, str] = {
     **dict.fromkeys(("root_locus_figure", "root_locus_gains"), "figures"),
     **dict.fromkeys(("FIGURE_DIGITS", "Frame", "line", "markers", "locus_traces",
                      "root_locus_frame"), "frame"),
-    **dict.fromkeys(("HTML_NOTE_LIVE", "PARAMETER_ERRORS", "animation_html", "figure", "live",
-                     "safe_compute", "show", "static_slider"), "frontends"),
+    **dict.fromkeys(("HTML_NOTE_LIVE", "PARAMETER_ERRORS", "animation_html", "busy", "figure",
+                     "live", "safe_compute", "show", "static_slider"), "frontends"),
 }
 
 __all__ = [
@@ -72,6 +73,7 @@ __all__ = [
     "PARAMETER_ERRORS",
     "STYLE",
     "animation_html",
+    "busy",
     "figure",
     "line",
     "live",

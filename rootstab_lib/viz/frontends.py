@@ -49,13 +49,14 @@ Examples
 
 from __future__ import annotations
 
+import contextlib
 import copy
 import functools
 import hashlib
 import html
 import json
 import re
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -69,6 +70,7 @@ __all__ = [
     "NOTATION",
     "PARAMETER_ERRORS",
     "animation_html",
+    "busy",
     "figure",
     "live",
     "safe_compute",
@@ -599,6 +601,52 @@ def show(fig: go.Figure) -> _PlotlyDisplay:
     if not isinstance(fig, go.Figure):
         raise TypeError(f"fig: must be a plotly Figure, got {type(fig).__name__}")
     return _PlotlyDisplay(fig)
+
+
+@contextlib.contextmanager
+def busy(message: str) -> Iterator[None]:
+    """Show ``message`` while a long computation runs in a cell; remove it when done.
+
+    A cell that runs for seconds shows its reader a busy kernel and nothing else. Inside
+    ``with busy("Checking Table 1 …"):`` the cell shows "⏳ Checking Table 1 …" at once; when
+    the block ends (normally or by an exception) the message is cleared
+    (``clear_output``), before the cell displays anything else: so the stored outputs of the
+    cell are what they would be without it, and nbval's comparison is unchanged.  Use it as
+    the first thing a cell does (it clears the outputs displayed before it).
+
+    Parameters
+    ----------
+    message : str
+        What is being computed, plain text (e.g. "Checking Table 1: 103 eliminants …").
+
+    Yields
+    ------
+    None
+        The block runs while the message is shown.
+
+    Raises
+    ------
+    TypeError
+        If ``message`` is not a non-empty string.
+
+    Examples
+    --------
+    >>> import contextlib, io
+    >>> with contextlib.redirect_stdout(io.StringIO()) as shown:  # no notebook: plain print
+    ...     with busy("summing"):
+    ...         total = sum(range(10))
+    >>> total, "⏳ summing" in shown.getvalue()
+    (45, True)
+    """
+    from IPython.display import clear_output, display
+
+    if not isinstance(message, str) or not message:
+        raise TypeError(f"message: must be a non-empty string, got {message!r}")
+    display({"text/plain": f"⏳ {message}"}, raw=True)
+    try:
+        yield
+    finally:
+        clear_output()
 
 
 # --------------------------------------------------------------------------------------------
