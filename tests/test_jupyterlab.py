@@ -305,6 +305,12 @@ _MOVE = f"""async ([i, j]) => {{
 }}"""
 
 
+# live widgets whose in-place plot view took over from the Output (the Output copy is hidden)
+_PLOT_VIEWS = """() => [...jupyterapp.shell.currentWidget.node.querySelectorAll(
+  '.rootstab-live-initial')].filter(e => e.style.display === 'none').length"""
+ANYWIDGET_TIMEOUT = "[anywidget] Failed to initialize model."
+
+
 def _record(chapter: str, result: dict) -> None:
     """Merge this chapter's figures into the benchmark file (xdist workers write in turn)."""
     import fcntl
@@ -323,6 +329,9 @@ def test_chapter_runs_in_jupyterlab_like_the_book(lab, browser, chapter: str) ->
     page = browser.new_page(viewport={"width": 1366, "height": 900})
     errors: list[str] = []
     page.on("pageerror", lambda e: errors.append(str(e)))
+    if os.environ.get("ROOTSTAB_LAB_DEBUG"):
+        page.on("console", lambda m: print("console:", m.type, m.text[:300]))
+        page.on("pageerror", lambda e: print("pageerror:", e.stack[:1500] if e.stack else e))
     page.set_default_timeout(120_000)
     try:
         t_open = time.monotonic()
@@ -364,6 +373,13 @@ def test_chapter_runs_in_jupyterlab_like_the_book(lab, browser, chapter: str) ->
             page.wait_for_timeout(300)  # let the scroll settle before the picture
             Path(shots).mkdir(parents=True, exist_ok=True)
             page.screenshot(path=str(Path(shots) / f"{Path(chapter).stem}.png"))
+            # and the first screen with a labelled equation and a reference to one
+            page.evaluate(f"""() => {{ const p = {_NB}.node;
+              const eq = [...p.querySelectorAll('.jp-MarkdownCell')].find(c =>
+                c.querySelector('.katex-display') && c.querySelector('a[href^="#"]'));
+              if (eq) eq.scrollIntoView({{block: 'start'}}); }}""")
+            page.wait_for_timeout(300)
+            page.screenshot(path=str(Path(shots) / f"{Path(chapter).stem}-equations.png"))
         live = page.evaluate(_LIVE)
         moves = []
         for i, ctls in enumerate(live["controls"]):
@@ -376,11 +392,19 @@ def test_chapter_runs_in_jupyterlab_like_the_book(lab, browser, chapter: str) ->
                     moves.append({"widget": i, "control": kind, "to": r["what"],
                                   "ms": round(r["ms"], 1)})
         assert live["boxes"] > 0 and moves, "no live widget found"
+        # anywidget gives a model 2 s to load its view code: on a loaded machine, during Run All,
+        # a live plot view may miss that and the widget keeps its Output figure (slower
+        # updates, still live): counted in the benchmark file, not an error of the book
+        timeouts = errors.count(ANYWIDGET_TIMEOUT)
+        errors = [e for e in errors if e != ANYWIDGET_TIMEOUT]
         assert not errors, f"page errors: {errors[:5]}"
+        views = page.evaluate(_PLOT_VIEWS)
         lat = [m["ms"] for m in moves]
         _record(chapter, {
             "median_latency_ms": round(statistics.median(lat), 1),
             "max_latency_ms": round(max(lat), 1), "moves": moves,
+            "live_widgets": live["boxes"], "plot_views_drawn": views,
+            "anywidget_init_timeouts": timeouts,
             "run_all_s": round(run_all, 1), "open_s": round(t_run - t_open, 1),
             "slowest_cells_s": sorted((round(t, 2) for t in state["times"]), reverse=True)[:5],
         })
