@@ -239,14 +239,14 @@ def test_live_box_has_a_plot_view_and_keeps_the_output_for_kernel_less_clients()
     assert '"a=1"' in plot.figure_json and "a=0.5" in str(out.outputs[0]["data"]["text/html"])
 
 
-def test_busy_shows_its_message_and_clears_it_even_on_error() -> None:
+def test_busy_shows_its_message_before_the_block_runs() -> None:
     import contextlib
     import io
 
     with contextlib.redirect_stdout(io.StringIO()) as shown:
         with pytest.raises(ZeroDivisionError), W.busy("dividing"):
+            assert shown.getvalue() == "⏳ dividing\n"  # shown before the computation
             1 / 0  # noqa: B018
-    assert "⏳ dividing" in shown.getvalue() and "\x1b[2K" in shown.getvalue()  # cleared
     for bad in ("", None, 3):
         with pytest.raises(TypeError, match="message"), W.busy(bad):
             pass

@@ -381,7 +381,14 @@ def live(
         out.outputs = ()
         out.append_display_data(show(figure(frame, layout)))
 
-    W.interactive_output(update, ctrl)
+    # each control calls update directly (not through ipywidgets.interactive_output, whose
+    # per-move capture, clear_output and matplotlib flush add to every move's latency)
+    def moved(_change: Any) -> None:
+        update(**{k: c.value for k, c in ctrl.items()})
+
+    for c in ctrl.values():
+        c.observe(moved, names="value")
+    moved(None)
     note = W.HTML(f"<small>{html.escape(HTML_NOTE_LIVE)}</small>")
     box = W.VBox([*ctrl.values(), note, plot, out])
     box.add_class("rootstab-live")
@@ -486,7 +493,20 @@ export default {
     const div = document.createElement('div');
     div.style.width = '100%';
     el.appendChild(div);
-    let queue = Promise.resolve(), drawn = false;
+    let queue = Promise.resolve(), drawn = false, prev = null;
+    // Plotly.react compares data arrays by reference: give it the previous trace objects (and
+    // template) where the new state's are equal, so that it recomputes only the changed traces
+    const reuse = (f) => {
+      const texts = f.data.map(t => JSON.stringify(t));
+      const lay = f.layout || {};
+      const tpl = JSON.stringify(lay.template);
+      if (prev) {
+        f.data = f.data.map((t, i) => (prev.texts[i] === texts[i] ? prev.data[i] : t));
+        if (prev.tpl === tpl) lay.template = prev.template;
+      }
+      prev = {texts, data: f.data, tpl, template: lay.template};
+      return f;
+    };
     const hideInitial = () => {  // the plot view shows the figure now: hide the Output's copy
       const box = el.closest('.rootstab-live');
       const copies = box ? box.querySelectorAll('.rootstab-live-initial') : [];
@@ -498,7 +518,7 @@ export default {
       queue = queue.then(() => {
         const text = model.get('figure_json');  // the newest state: a burst of moves draws once
         if (!window.Plotly || !text) return;
-        const f = JSON.parse(text);
+        const f = reuse(JSON.parse(text));
         return window.Plotly.react(div, f.data, f.layout || {}, CONFIG).then(() => {
           if (!drawn) { drawn = true; hideInitial(); }
         });
@@ -605,14 +625,12 @@ def show(fig: go.Figure) -> _PlotlyDisplay:
 
 @contextlib.contextmanager
 def busy(message: str) -> Iterator[None]:
-    """Show ``message`` while a long computation runs in a cell; remove it when done.
+    """Tell the reader what a long cell computes, before it computes it.
 
     A cell that runs for seconds shows its reader a busy kernel and nothing else. Inside
-    ``with busy("Checking Table 1 …"):`` the cell shows "⏳ Checking Table 1 …" at once; when
-    the block ends (normally or by an exception) the message is cleared
-    (``clear_output``), before the cell displays anything else: so the stored outputs of the
-    cell are what they would be without it, and nbval's comparison is unchanged.  Use it as
-    the first thing a cell does (it clears the outputs displayed before it).
+    ``with busy("Checking Table 1 …"):`` the cell shows "⏳ Checking Table 1 …" at once, before
+    the block runs. The line stays (a deterministic text output, so the stored and the fresh
+    outputs agree: nbval does not apply ``clear_output``, so the message is not cleared).
 
     Parameters
     ----------
@@ -622,7 +640,7 @@ def busy(message: str) -> Iterator[None]:
     Yields
     ------
     None
-        The block runs while the message is shown.
+        The block runs after the message is shown.
 
     Raises
     ------
@@ -635,18 +653,15 @@ def busy(message: str) -> Iterator[None]:
     >>> with contextlib.redirect_stdout(io.StringIO()) as shown:  # no notebook: plain print
     ...     with busy("summing"):
     ...         total = sum(range(10))
-    >>> total, "⏳ summing" in shown.getvalue()
-    (45, True)
+    >>> total, shown.getvalue().strip()
+    (45, '⏳ summing')
     """
-    from IPython.display import clear_output, display
+    from IPython.display import display
 
     if not isinstance(message, str) or not message:
         raise TypeError(f"message: must be a non-empty string, got {message!r}")
     display({"text/plain": f"⏳ {message}"}, raw=True)
-    try:
-        yield
-    finally:
-        clear_output()
+    yield
 
 
 # --------------------------------------------------------------------------------------------
