@@ -1,7 +1,7 @@
 """The library installs and imports alone (issue 10, item 6).
 
-``pip install .`` needs only numpy, scipy, sympy and mpmath; matplotlib, plotly and ipywidgets
-are the ``book`` extra, python-control the ``control`` extra.  Two checks:
+``pip install .`` needs only numpy, scipy, sympy and mpmath; matplotlib, plotly, ipywidgets and
+anywidget are the ``book`` extra, python-control the ``control`` extra.  Two checks:
 
 * importing the core (the generic methods, ``models``, ``papers``) imports no plotting or
   widget library, nor ``rootstab_lib.viz``/``rootstab_lib.chapters`` — checked in a fresh
@@ -29,9 +29,10 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 #: Top-level packages the core must not import: the ``book`` extra and what comes with it.
-BOOK_ONLY = ("matplotlib", "plotly", "ipywidgets", "IPython", "contourpy")
+BOOK_ONLY = ("matplotlib", "plotly", "ipywidgets", "anywidget", "IPython", "contourpy")
 CORE_DEPS = {"numpy", "scipy", "sympy", "mpmath"}
-EXTRAS = {"book": {"matplotlib", "plotly", "ipywidgets"}, "control": {"control"}}
+EXTRAS = {"book": {"matplotlib", "plotly", "ipywidgets", "anywidget"},
+          "control": {"control"}}
 
 
 def _submodules(package: str) -> list[str]:
