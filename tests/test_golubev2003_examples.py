@@ -422,3 +422,24 @@ def test_golubev_section7_controllers_recover_only_small_tilts():
     a2 = br.max_recoverable_tilt(P, k2, hi=0.05, rel_tol=2e-2)
     assert 0 < a1 < a2 < st.max_tilt
     assert a1 < 0.0015 and a2 < 0.0035
+
+
+def test_chapter_intro_states_the_computed_errata_count():
+    """The chapter's opening paragraph gives the same count, split by kind, as ERRATUM_KINDS."""
+    import re
+    from pathlib import Path
+
+    import nbformat
+
+    from rootstab_lib.papers import golubev2003 as gp
+
+    nb = nbformat.read(Path(__file__).resolve().parents[1] / "notebooks/03_balancing_robot.ipynb",
+                       as_version=4)
+    intro = nb.cells[0].source
+    m = re.search(r"We found (\d+) errata \((\d+) errors of the paper itself, (\d+) transcription "
+                  r"notes, (\d+) omissions and (\d+) unstated conventions", intro)
+    assert m, "the opening paragraph no longer states the errata count"
+    kinds = [sum(v == k for v in gp.ERRATUM_KINDS.values())
+             for k in ("paper", "transcription", "omission", "convention")]
+    assert [int(g) for g in m.groups()] == [len(gp.ERRATA), *kinds]
+    assert set(gp.ERRATUM_KINDS) == {e.key for e in gp.ERRATA}
