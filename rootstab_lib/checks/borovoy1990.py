@@ -4,8 +4,8 @@ Each record of :data:`rootstab_lib.papers.borovoy1990.FORMULAS` is re-derived wi
 exactly, from the characteristic equation that
 :func:`rootstab_lib.models.manipulator.derive_characteristic_equation` derives from the
 equations of motion (1.1)–(1.2); :func:`formula_outcomes` returns one
-:class:`~rootstab_lib.checks.Outcome` per record (~10 s, cached).  The paper prints no numbers,
-so :func:`printed_values` is empty.
+:class:`~rootstab_lib.checks.Outcome` per record (a few seconds, cached).  The paper prints
+no numbers, so :func:`printed_values` is empty.
 
 Notation of the checks: :math:`d = J_1 - J_2 > 0`, :math:`E = d + J_1\gamma_3`,
 :math:`D_1 = \sigma\gamma_3(\sigma\gamma_3 + E/\tau)`, :math:`q = \sqrt{D_1}`; all of
@@ -79,8 +79,43 @@ def symbols() -> dict[str, Any]:
 
 
 def _zero(e: Any) -> bool:
-    """Exact test e == 0 for a rational function of the symbols (expanded numerator)."""
+    """Exact test e == 0 for a rational function of the symbols.
+
+    The expression is mapped into the field of rational functions over QQ in its own free
+    symbols (sympy's sparse ``field``; exact and canonical, so "== 0" is decided), which is
+    orders of magnitude faster than expanding the numerator as an expression tree; anything
+    that is not a rational function of its symbols (a surd, ``I``) falls back to expanding
+    the numerator.
+    """
+    e = sp.sympify(e)
+    gens = sorted(e.free_symbols, key=str)
+    if gens:
+        try:
+            field = sp.field(gens, sp.QQ)[0]
+            return field.from_expr(e) == 0
+        except (sp.polys.polyerrors.PolynomialError, sp.polys.polyerrors.CoercionFailed,
+                ValueError):
+            pass
     return sp.expand(sp.numer(sp.together(sp.expand(e)))) == 0
+
+
+def _factor(e: Any) -> Any:
+    """``factor(together(e))`` for a rational function of its symbols, computed fast.
+
+    The expression is brought to one canonical fraction in sympy's sparse field of rational
+    functions over QQ (see :func:`_zero`), and only its numerator and denominator are
+    factored (as polynomials); surds and ``I`` fall back to ``sp.factor(sp.together(e))``.
+    """
+    e = sp.sympify(e)
+    gens = sorted(e.free_symbols, key=str)
+    if gens:
+        try:
+            v = sp.field(gens, sp.QQ)[0].from_expr(e)
+            return sp.factor(v.numer.as_expr()) / sp.factor(v.denom.as_expr())
+        except (sp.polys.polyerrors.PolynomialError, sp.polys.polyerrors.CoercionFailed,
+                ValueError):
+            pass
+    return sp.factor(sp.together(e))
 
 
 def _mod_q(e: Any, S: dict[str, Any]) -> Any:
@@ -146,7 +181,7 @@ def _check_all() -> dict[str, tuple[str, str]]:  # noqa: C901  (one check per fo
     out["3.2-A"] = (V if _zero(sp.Poly(Q, z).coeff_monomial(z**2) - (a1 - b1)) else M,
                     "z² coefficient of the eliminant")
     B_printed = parse(FORMULAS["3.2-B"], _paper_symbols(S))
-    resid = sp.factor(sp.together(Q - (A * z**2 - B_printed * z + C)))
+    resid = _factor(Q - (A * z**2 - B_printed * z + C))
     okB = _zero(Q - (A * z**2 - B * z + C)) and not _zero(resid)
     out["3.2-B"] = (M if okB else V, f"with printed B the eliminant has residual ${_tex(resid)}$; "
                     "with a3 in place of a2 it is exact")
@@ -158,13 +193,14 @@ def _check_all() -> dict[str, tuple[str, str]]:  # noqa: C901  (one check per fo
     okz = all(_zero(gA * x**2 - gB * x + gC - (sD**2 - (gB**2 - 4 * gA * gC)) / (4 * gA))
               for x in ((gB - sD) / (2 * gA), (gB + sD) / (2 * gA)))
     out["3.2-z"] = (V if okz else M, "A z² − B z + C at z = (B ± s)/2A equals (s² − D)/4A")
-    Bsub = sp.factor(sp.together(B.subs(g2, S["l3"] * g1)))
+    Bsub = _factor(B.subs(g2, S["l3"] * g1))
     lin = sp.Poly(sp.expand(B * J1 * J2 * t / b), g2).coeff_monomial(g2)
     out["3.3"] = (V if Bsub == 0 and sp.simplify(lin).is_positive else M,
                   "B(l3γ1) = 0, B increasing in γ2")
     # D on gamma2 = l gamma1 is gamma1^2 (a l^2 + b l + c): Vieta for l4, l5
     ell = sp.Symbol("ell")
-    qa, qb, qc = sp.Poly(sp.expand(D.subs(g2, ell * g1) / g1**2), ell).all_coeffs()
+    Dl = _factor(D.subs(g2, ell * g1) / g1**2)        # one canonical fraction, quadratic in l
+    qa, qb, qc = (cf / sp.denom(Dl) for cf in sp.Poly(sp.expand(sp.numer(Dl)), ell).all_coeffs())
     X4 = E / t + 2 * s * g3
     s45 = 2 * (1 + g3) * d * X4 / E**2
     p45 = (1 + g3) ** 2 * d**2 * (X4**2 - 4 * D1) / E**4
@@ -201,29 +237,37 @@ def _check_all() -> dict[str, tuple[str, str]]:  # noqa: C901  (one check per fo
     okd = all(_zero((B - 2 * A * x) - sg * sD) for x, sg in zip(zz, (1, -1), strict=True))
     out["4.2"] = (V if okd else M, "B − 2Az∓ = ±√D")
     # §5 ----------------------------------------------------------------------------------
-    e5a = sp.factor(sp.together(2 * A * a2 - B - b / (J1 * J2 * t) * E / (1 + g3)
-                                * (S["l6"] * g1 - g2)))
+    e5a = _factor(2 * A * a2 - B - b / (J1 * J2 * t) * E / (1 + g3)
+                                * (S["l6"] * g1 - g2))
     Qa2 = sp.factor(Q.subs(z, a2) - (a3 - a1 * a2) * (b2 - a2))
-    f1 = sp.factor(sp.together((a3 - a1 * a2) / (g2 - S["l1"] * g1)))
+    f1 = _factor((a3 - a1 * a2) / (g2 - S["l1"] * g1))
     ok51 = e5a == 0 and Qa2 == 0 and f1.is_positive and sp.factor(b2 - a2).is_negative
     out["5.1"] = (V if ok51 else M, "2Aa2 − B = β E (l6γ1 − γ2)/(J1J2τ(1+γ3)); "
                   "A(a2 − z+)(a2 − z−) = Q(a2) = (a3 − a1a2)(b2 − a2), sign of (l1γ1 − γ2)")
-    e5b = sp.factor(sp.together(2 * A * b2 - B - b / (J1 * J2 * t) * E / (1 + g3)
-                                * (S["l7"] * g1 - g2)))
+    e5b = _factor(2 * A * b2 - B - b / (J1 * J2 * t) * E / (1 + g3)
+                                * (S["l7"] * g1 - g2))
     Qb2 = sp.factor(Q.subs(z, b2) + (a2 - b2) * (b3 - b1 * b2))
-    f2 = sp.factor(sp.together((b3 - b1 * b2) / (g2 - S["l2"] * g1)))
+    f2 = _factor((b3 - b1 * b2) / (g2 - S["l2"] * g1))
     ok52 = e5b == 0 and Qb2 == 0 and f2.is_positive
     out["5.2"] = (V if ok52 else M, "2Ab2 − B ∝ (l7γ1 − γ2); Q(b2) ∝ (l2γ1 − γ2)")
     out["5.3"] = (V if ok51 and ok52 else M,
                   "a2 < z− ⟺ 2Aa2 − B < 0 and Q(a2) > 0 (same identities as (5.1), (5.2))")
-    Kf = lambda x: x * (a2 - x) / (b2 - x)  # noqa: E731
-    diff = sp.together(Kf(zz[1]) - Kf(zz[0]))
-    claim = sD * (g2 - S["l8"] * g1) / (A * (g2 - S["l2"] * g1))
-    n1, d1 = sp.fraction(diff)
-    n2, d2 = sp.fraction(sp.together(claim))
-    r55 = sp.rem(sp.expand(n1 * d2 - n2 * d1), sD**2 - D, sD)
-    out["5.5"] = (V if sp.simplify(r55) == 0 else M,
-                  "K(z+) − K(z−) − (5.5) ≡ 0 mod sD² = D, with l = l8")
+    # K(z) = z(a2 − z)/(b2 − z) on Q(z) = 0 (second equation of (3.1)).  K(z1) − K(z2) is
+    # (z1 − z2) times a symmetric rational function R(z1 + z2, z1 z2); with z± of (3.2),
+    # z+ − z− = √D/A and (Vieta) z+ + z− = B/A, z+ z− = C/A, so (5.5) holds iff
+    # R(B/A, C/A) = (γ2 − l8γ1)/(γ2 − l2γ1).  Working with R keeps the expressions small.
+    z1, z2, e1, e2, ga2, gb2 = sp.symbols("z_1 z_2 e_1 e_2 a_2 b_2")
+    Kf = lambda x: x * (ga2 - x) / (gb2 - x)  # noqa: E731
+    Rnum = sp.cancel(sp.numer(sp.together(Kf(z1) - Kf(z2))) / (z1 - z2))
+    sym_n, rest, defs = sp.polys.polyfuncs.symmetrize(sp.expand(Rnum), z1, z2, formal=True)
+    Rn = sym_n.subs({defs[0][0]: e1, defs[1][0]: e2}) if rest == 0 else sp.nan
+    Rd = gb2**2 - gb2 * e1 + e2                            # (b2 − z1)(b2 − z2)
+    hom = lambda x: sp.expand(A * x.subs({e1: B / A, e2: C / A}))  # noqa: E731
+    Rn_, Rd_ = (hom(x.subs({ga2: a2, gb2: b2})) for x in (Rn, Rd))
+    ok55 = _zero(Rn_ * (g2 - S["l2"] * g1) - Rd_ * (g2 - S["l8"] * g1))
+    out["5.5"] = (V if ok55 else M,
+                  "K(z+) − K(z−) = (z+ − z−)·R(z+ + z−, z+z−) with z+ − z− = √D/A and "
+                  "R(B/A, C/A) = (γ2 − l8γ1)/(γ2 − l2γ1) (Vieta), with l = l8")
     out["5.5-name"] = (M if not _zero(S["l8"] - S["l3"]) else V,
                        "l8 − l3 ≠ 0: the name l3 is taken by (3.3)")
     # §6 ----------------------------------------------------------------------------------
@@ -240,26 +284,32 @@ def _check_all() -> dict[str, tuple[str, str]]:  # noqa: C901  (one check per fo
         P = sp.Poly(sp.expand(expr), eps)
         return lambda k: sp.expand(P.coeff_monomial(eps**k))
 
+    # The expansions are done with generic coefficients α1..α3, β1..β3 of (1.8) (small
+    # expressions) and the actual a1..b3 substituted into the result only.
+    al, be = sp.symbols("alpha_1:4", positive=True), sp.symbols("beta_1:4", positive=True)
+    Fg = (lam**5 + al[0] * lam**4 + al[1] * lam**3 + al[2] * lam**2
+          + K * (lam**3 + be[0] * lam**2 + be[1] * lam + be[2]))
+    actual = dict(zip(al + be, (a1, a2, a3, b1, b2, b3), strict=True))
     # lambda = i Δρ e^{iΔφ} with Δρ -> ε Δρ, Δφ -> ε Δφ, K -> ε² κ (e^{iεΔφ} to first order
     # suffices up to ε³)
-    c = orders(F.subs({lam: sp.I * eps * rr * (1 + sp.I * eps * ph), K: kap * eps**2}))
+    c = orders(Fg.subs({lam: sp.I * eps * rr * (1 + sp.I * eps * ph), K: kap * eps**2}))
     kap_s = sp.solve(sp.re(c(2)), kap)[0]
-    i3 = sp.expand(sp.im(c(3)).subs(kap, kap_s) * b3)
-    printed62 = C * rr**3 - 2 * a3 * b3 * rr**2 * ph
-    dphi = sp.solve(i3, ph)[0]
+    i3 = sp.expand(sp.im(c(3)).subs(kap, kap_s) * be[2])
+    printed62 = (al[2] * be[1] - al[1] * be[2]) * rr**3 - 2 * al[2] * be[2] * rr**2 * ph
+    dphi = sp.factor(sp.solve(i3, ph)[0].subs(actual))
     ok62 = _zero(i3 - printed62) and _zero(dphi - rr * g1 * g3 / (2 * g2))
     out["6.2"] = (V if ok62 else M, "F(iΔρe^{iΔφ}) with K = O(Δρ²): the order-2 real part "
                   "gives K, the order-3 imaginary part is the printed equation; "
                   f"$\\Delta\\varphi = {_tex(dphi)}$")
-    # gamma1 = 0: Δφ = O(Δρ³): Δφ -> ε³Δφ, K -> ε²κ + ε⁴κ2, orders up to ε⁵
-    c = orders(F.subs(g1, 0).subs({lam: sp.I * eps * rr * (1 + sp.I * eps**3 * ph),
-                                   K: kap * eps**2 + k2 * eps**4}))
+    # gamma1 = 0 (a2 = b2 = 0): Δφ = O(Δρ³): Δφ -> ε³Δφ, K -> ε²κ + ε⁴κ2, orders up to ε⁵
+    c = orders(Fg.subs({al[1]: 0, be[1]: 0}).subs(
+        {lam: sp.I * eps * rr * (1 + sp.I * eps**3 * ph), K: kap * eps**2 + k2 * eps**4}))
     kap0 = sp.solve(sp.re(c(2)), kap)[0]
     i5 = sp.expand(sp.im(c(5)).subs(kap, kap0))
-    dphi3 = sp.solve(i5, ph)[0]
+    dphi3 = sp.factor(sp.solve(i5, ph)[0].subs(actual).subs(g1, 0))
     ok63 = _zero(dphi3 + rr**3 * t * E / (2 * b * g2))
     out["6.3"] = (V if ok63 else M, f"γ1 = 0: the order-5 imaginary part gives "
-                  f"$\\Delta\\varphi = {_tex(sp.factor(dphi3))}$")
+                  f"$\\Delta\\varphi = {_tex(dphi3)}$")
     dl, ww = sp.symbols("delta W", positive=True)
     prod = sp.Poly(sp.expand((lam - dl) * (lam**2 + ww**2) ** 2), lam).all_coeffs()
     fam = sp.Poly(sp.expand(F), lam).all_coeffs()
@@ -292,12 +342,12 @@ def _check_all() -> dict[str, tuple[str, str]]:  # noqa: C901  (one check per fo
     ok57 = _zero(n / dn - 2 * d * (1 + g3) * (J1 * q - d * s) / (J1 * E**2))
     out["7-l5l7"] = (V if ok57 else M, "l5 − l7 = 2d(1+γ3)(J1√D1 − dσ)/(J1E²); √D1 "
                      "increases with γ3, vanishing difference at L1")
-    f72 = sp.factor(sp.together((S["l7"] - S["l2"]) / (L1 - g3)))
+    f72 = _factor((S["l7"] - S["l2"]) / (L1 - g3))
     out["7-l7l2"] = (V if f72.is_positive else M,
                      f"$l_7 - l_2 = (L_1 - \\gamma_3)\\cdot {_tex(f72)}$")
     L2c = (J1 / J2 - 1) / (1 + J1 / (s * t))
     L2p = parse(FORMULAS["7-L2"], _paper_symbols(S))
-    f12 = sp.factor(sp.together((S["l1"] - S["l2"]) / (L2c - g3)))
+    f12 = _factor((S["l1"] - S["l2"]) / (L2c - g3))
     okL2 = f12.is_positive and not _zero(L2p - L2c)
     out["7-L2"] = (M if okL2 else V, f"$l_1 - l_2 = (L_2 - \\gamma_3)\\cdot {_tex(f12)}$ "
                    f"with L2 = (J1/J2 − 1)/"
@@ -315,7 +365,7 @@ def _check_all() -> dict[str, tuple[str, str]]:  # noqa: C901  (one check per fo
     ok56 = _zero(n / dn - 2 * d * (1 + g3) * (J2 * q - (1 + g3) * d * s) / (J2 * E**2))
     out["7-l5l6"] = (V if ok56 else M, "l5 − l6 = 2d(1+γ3)(J2√D1 − (1+γ3)dσ)/(J2E²): "
                      "negative at γ3 = 0, zero only at L3 (T > 0)")
-    f16 = sp.factor(sp.together((S["l1"] - S["l6"]) * J2 * t * E))
+    f16 = _factor((S["l1"] - S["l6"]) * J2 * t * E)
     ok16 = _zero(f16 - (g3 * J2**2 * t * Tt - d * s * t))
     out["7-l1l6"] = (V if ok16 else M, "(l1 − l6)J2τE = γ3J2²τT − dστ: sign of γ3 − L3 "
                      "for T > 0, negative for T ≤ 0")
@@ -326,8 +376,8 @@ def _check_all() -> dict[str, tuple[str, str]]:  # noqa: C901  (one check per fo
     cub = lam**3 + a1 * lam**2 + a2 * lam + a3
     fac = _zero(cub.subs(g2, S["l1"] * g1) - (lam + a1) * (lam**2 + a2))
     Dhom = _zero(D.subs({g1: -g1, g2: -g2}, simultaneous=True) - D)
-    mid = sp.factor(sp.together(qa * ((S["l4"] + S["l5"]) / 2) ** 2
-                                + qb * (S["l4"] + S["l5"]) / 2 + qc))
+    mid = _factor(qa * ((S["l4"] + S["l5"]) / 2) ** 2
+                                + qb * (S["l4"] + S["l5"]) / 2 + qc)
     mid = sp.factor(sp.rem(sp.expand(sp.numer(mid)), q**2 - D1, q)) / sp.denom(mid)
     ab = sp.factor(a2 - b2)
     okg = (fac and Dhom and _zero(ab - b * g1 * d / (t * J1 * J2))
@@ -336,7 +386,7 @@ def _check_all() -> dict[str, tuple[str, str]]:  # noqa: C901  (one check per fo
                          "D(−γ1, −γ2) = D(γ1, γ2) and D < 0 on γ2 = ½(l4 + l5)γ1 for either "
                          "sign of γ1; a2 − b2 = βdγ1/(τJ1J2) changes sign with γ1")
     Cf = b**2 * g1 * g2 * g3 / (J1 * J2 * t**2 * (1 + g3))
-    Bl3 = sp.factor(sp.together(D.subs(g2, S["l3"] * g1)))
+    Bl3 = _factor(D.subs(g2, S["l3"] * g1))
     ok2x = _zero(C - Cf) and Bl3.is_negative
     out["4-twice"] = (M if ok2x else V, "C = β²γ1γ2γ3/(J1J2τ²(1+γ3)): C < 0 (one positive "
                       f"root of (3.2)) when γ1γ2 < 0; "
@@ -351,7 +401,7 @@ def _check_all() -> dict[str, tuple[str, str]]:  # noqa: C901  (one check per fo
 def formula_outcomes() -> dict[str, Outcome]:
     """Re-do the check of every record of :data:`~rootstab_lib.papers.borovoy1990.FORMULAS`.
 
-    Sympy, exact; ~10 s, cached.  Each check derives the quantity the formula states (from
+    Sympy, exact; a few seconds, cached.  Each check derives the quantity the formula states (from
     the characteristic equation (1.7)–(1.8) of
     :func:`rootstab_lib.models.manipulator.derive_characteristic_equation`) and compares.
 
