@@ -62,12 +62,16 @@ from typing import Any
 import numpy as np
 
 from rootstab_lib.poly import count_rhp_roots_batch, is_hurwitz_batch
-from rootstab_lib.validation import real_array, real_scalar
+from rootstab_lib.validation import integer, real_array, real_scalar
 
 __all__ = [
     "DDecomposition",
     "Line",
     "DRegions",
+    "BoundaryCurve",
+    "DFaces",
+    "KPlaneCurve",
+    "k_plane_curve",
     "stable_parameter_set",
     "hurwitz_scan",
 ]
@@ -480,6 +484,314 @@ class DDecomposition:
         shape = C.shape[:-1]
         return count_rhp_roots_batch(C.reshape(-1, C.shape[-1])).reshape(shape)
 
+    # ------------------------------------------------------------------ faces
+    def frequency_range(self, xlim: Any, ylim: Any) -> tuple[float, float]:
+        r"""Frequencies that hold every point of the complex boundary inside a window.
+
+        A root :math:`j\omega` of :math:`F` obeys Cauchy's bounds
+        :math:`|a_n|/(|a_n| + \max_{i<n}|a_i|) \le \omega < 1 + \max_{i>0}|a_i|/|a_0|`; the
+        coefficients are affine in (x, y), so over the rectangle their moduli are largest at
+        a corner and, where they keep one sign, smallest at a corner.  Where :math:`a_0`
+        (or :math:`a_n`) changes sign inside the window (an infinity or real-root line crosses
+        it) the bound does not exist and the range is widened by ``1e6`` on that side.
+
+        Parameters
+        ----------
+        xlim, ylim : (float, float)
+            The window, ``lo < hi``, finite.
+
+        Returns
+        -------
+        (float, float)
+            ``(omega_lo, omega_hi)`` with ``0 < omega_lo < omega_hi``.
+
+        Raises
+        ------
+        ValueError
+            Non-finite or empty window.
+        TypeError
+            Non-numeric input.
+
+        Examples
+        --------
+        >>> dd = DDecomposition([1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 0])
+        >>> lo, hi = dd.frequency_range((0.1, 3.0), (0.1, 3.0))
+        >>> bool(lo <= 1 / 3 ** 0.5 and 3 ** 0.5 <= hi)        # x = 1/ω², y = ω² in the window
+        True
+        """
+        (x0, x1), (y0, y1) = _window(xlim, "xlim"), _window(ylim, "ylim")
+        C = self._coefficients(np.array([x0, x0, x1, x1]), np.array([y0, y1, y0, y1]))
+        big = np.max(np.abs(C), axis=0)
+        lead, last = C[:, 0], C[:, -1]
+        tiny = np.finfo(float).tiny
+        if np.all(lead > 0) or np.all(lead < 0):
+            hi = 1.0 + float(np.max(big[1:])) / float(np.min(np.abs(lead)))
+        else:
+            hi = 1e6 * (1.0 + float(np.max(big[1:])) / max(float(big[0]), tiny))
+        if np.all(last > 0) or np.all(last < 0):
+            lo = float(np.min(np.abs(last))) / (float(np.min(np.abs(last)))
+                                                + float(np.max(big[:-1])))
+        else:
+            lo = 1e-6 * hi / (1.0 + hi * hi) if hi > 0 else 1e-6
+        lo = max(lo, 1e-12 * hi)
+        return lo, hi
+
+    def _gradient_at(self, x: np.ndarray, y: np.ndarray, s: np.ndarray) -> np.ndarray:
+        """∇(x,y) Re s of the root s of F(·; x, y) (implicit function theorem)."""
+        c = self._coefficients(x, y)
+        n = c.shape[-1] - 1
+        powers = np.arange(n - 1, -1, -1)
+        dcoef = c[..., :-1] * (powers + 1)
+        dF = np.sum(dcoef * s[..., None] ** powers, axis=-1)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            gx = -(np.polyval(self.px, s) / dF).real
+            gy = -(np.polyval(self.py, s) / dF).real
+        return np.stack([gx, gy], axis=-1)
+
+    def boundaries(self, xlim: Any, ylim: Any, *, resolution: int = 200,
+                   omega: Any = None) -> list[BoundaryCurve]:
+        r"""The D-decomposition boundaries inside a window, as curves with their hatching.
+
+        The complex boundary (2) is sampled on each interval between singular frequencies
+        (where it may run off to infinity), over :meth:`frequency_range` unless ``omega``
+        gives the range, and refined by bisection in ω until consecutive points inside the
+        window are less than half a pixel (of a ``resolution``-pixel grid) apart. Straight
+        boundaries (real-root line, infinity line, consistent singular lines) are clipped to
+        the window. Factors common to the whole family (a power of s: roots fixed at 0;
+        leading zeros) are divided out first. Each point carries the **hatch vector**: the
+        direction in which a root enters the right half-plane when the point moves off the
+        boundary — on the complex boundary and the singular lines
+        :math:`\nabla\,\mathrm{Re}\,s` of the root on the axis (implicit-function theorem,
+        :meth:`crossing_gradient`), on the real-root line the same for :math:`s = 0`, on the
+        infinity line the side where the large root :math:`\approx -a_1/a_0` has a positive
+        real part (:math:`a_0a_1 < 0`). A complex crossing moves two roots, the others one.
+
+        Parameters
+        ----------
+        xlim, ylim : (float, float)
+            The window, ``lo < hi``, finite.
+        resolution : int
+            Pixels per side of the grid that sets the refinement (8 ≤ resolution ≤ 4000).
+        omega : (float, float), optional
+            The frequency range ``0 < lo < hi`` of the complex boundary (default: automatic).
+
+        Returns
+        -------
+        list of BoundaryCurve
+            The complex boundary first (one curve per interval between singular frequencies),
+            then the lines; points outside the window are NaN-separated out.
+
+        Raises
+        ------
+        ValueError
+            Non-finite or empty window, resolution out of range, bad ``omega``; a family
+            whose determinant Δ(ω) of (2) vanishes identically (no boundary curve).
+        TypeError
+            Non-numeric input.
+
+        Examples
+        --------
+        >>> dd = DDecomposition([1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 0])
+        >>> (cb,) = dd.boundaries((0.1, 3.0), (0.1, 3.0), resolution=50)
+        >>> cb.kind, cb.roots_crossing
+        ('complex', 2)
+        >>> i = np.nanargmin(np.abs(cb.x - 1.0))                  # the point (1, 1), ω = 1
+        >>> bool(cb.hatch[i, 0] < 0 and cb.hatch[i, 1] < 0)        # hatched towards xy < 1
+        True
+        """
+        xw, yw = _window(xlim, "xlim"), _window(ylim, "ylim")
+        red = self._reduced()
+        if red is not self:
+            return red.boundaries(xw, yw, resolution=resolution, omega=omega)
+        if not np.any(self.determinant(np.linspace(0.3, 3.0, 7))):
+            raise ValueError("px, py: Delta(omega) vanishes identically (P_x(jω), P_y(jω) "
+                             "have proportional real and imaginary parts): the complex "
+                             "boundary is not a curve")
+        res = integer(resolution, "resolution", minimum=8, maximum=4000)
+        if omega is None:
+            wlo, whi = self.frequency_range(xw, yw)
+        else:
+            wlo, whi = _window(omega, "omega")
+            if wlo <= 0:
+                raise ValueError("omega: frequencies must be > 0")
+        px_x, px_y = (xw[1] - xw[0]) / res, (yw[1] - yw[0]) / res
+        sing = self._singular_merged()
+        cuts = [w for w, _ in sing if wlo < w < whi]
+        edges = [wlo, *cuts, whi]
+        out: list[BoundaryCurve] = []
+        for a, b in zip(edges[:-1], edges[1:], strict=True):
+            a1 = a * (1 + 1e-9) if a in cuts else a
+            b1 = b * (1 - 1e-9) if b in cuts else b
+            w = self._refine(np.geomspace(a1, b1, 1500), xw, yw, px_x, px_y)
+            x, y = self.complex_boundary(w)
+            inside = _inside(x, y, xw, yw, px_x, px_y)
+            if not np.any(inside):
+                continue
+            with np.errstate(divide="ignore", invalid="ignore"):
+                g = self.crossing_gradient(w)
+            nan = ~inside
+            x, y, g = x.copy(), y.copy(), g.copy()
+            x[nan] = y[nan] = np.nan
+            g[nan] = np.nan
+            out.append(BoundaryCurve("complex", x, y, w, g, 2))
+        lines = []
+        rr = self.real_root_boundary()
+        if rr is not None:
+            lines.append(("real", rr, 0.0))
+        for ws, ln in sing:
+            if ln is not None:
+                lines.append(("singular", ln, ws))
+        inf = self.infinity_boundary()
+        if inf is not None:
+            lines.append(("infinity", inf, math.inf))
+        for kind, ln, w0 in lines:
+            pts = _clip_line(ln, xw, yw, min(px_x, px_y) / 2)
+            if pts is None:
+                continue
+            x, y = pts
+            if kind == "infinity":
+                a1 = self._coefficients(x, y)[..., 1]
+                g = -np.sign(a1)[:, None] * np.array([self.px[0], self.py[0]])[None, :]
+                g = np.where(a1[:, None] == 0, np.nan, g)
+            else:
+                g = self._gradient_at(x, y, np.full(x.shape, 1j * w0))
+            out.append(BoundaryCurve(kind, x, y, np.full(x.shape, w0), g,
+                                     2 if kind == "singular" else 1))
+        return out
+
+    def _singular_merged(self) -> list[tuple[float, Line | None]]:
+        """Singular frequencies with multiple roots of Δ merged (numerically they split into
+        close pairs), each with its boundary line if (2) is consistent there (else None)."""
+        ws = self.singular_frequencies()
+        groups: list[list[float]] = []
+        for w in ws:
+            if groups and w - groups[-1][-1] <= 1e-6 * w:
+                groups[-1].append(w)
+            else:
+                groups.append([w])
+        out: list[tuple[float, Line | None]] = []
+        for g in groups:
+            w = float(np.mean(g))
+            R0, I0, Rx, Ix, Ry, Iy = (float(v) for v in self._system(np.array(w)))
+            if abs(Rx) + abs(Ry) >= abs(Ix) + abs(Iy):
+                a, b, c, (ox, oy, oc) = Rx, Ry, R0, (Ix, Iy, I0)
+            else:
+                a, b, c, (ox, oy, oc) = Ix, Iy, I0, (Rx, Ry, R0)
+            scale = max(abs(a), abs(b), abs(c), abs(ox), abs(oy), abs(oc), 1e-300)
+            k = (ox * a + oy * b) / (a * a + b * b) if (a or b) else 0.0
+            ok = (a or b) and abs(oc - k * c) <= 1e-6 * scale
+            out.append((w, Line(a, b, c) if ok else None))
+        return out
+
+    def _reduced(self) -> DDecomposition:
+        """The family without the factors common to P0, Px, Py: a power of s (a root fixed
+        at 0, never in the RHP) and leading zeros (a lower formal degree); ``self`` if none."""
+        M = np.vstack([self.p0, self.px, self.py])
+        nz = np.flatnonzero(np.any(M != 0, axis=0))
+        lead, trail = int(nz[0]), M.shape[1] - 1 - int(nz[-1])
+        if lead == 0 and trail == 0:
+            return self
+        M = M[:, lead:M.shape[1] - trail]
+        return DDecomposition(M[0], M[1], M[2], names=self.names)
+
+    def _refine(self, w: np.ndarray, xw: tuple[float, float], yw: tuple[float, float],
+                px_x: float, px_y: float) -> np.ndarray:
+        """Bisect in ω until consecutive boundary points near the window are < ½ pixel apart."""
+        for _ in range(40):
+            x, y = self.complex_boundary(w)
+            dx, dy = np.diff(x) / px_x, np.diff(y) / px_y
+            long_ = np.hypot(dx, dy) > 0.5
+            lo_x, hi_x = np.fmin(x[:-1], x[1:]), np.fmax(x[:-1], x[1:])
+            lo_y, hi_y = np.fmin(y[:-1], y[1:]), np.fmax(y[:-1], y[1:])
+            near = ((hi_x >= xw[0] - px_x) & (lo_x <= xw[1] + px_x)
+                    & (hi_y >= yw[0] - px_y) & (lo_y <= yw[1] + px_y))
+            bad = long_ & near & np.isfinite(dx) & np.isfinite(dy)
+            if not np.any(bad) or w.size > 400_000:
+                break
+            mid = np.sqrt(w[:-1][bad] * w[1:][bad])
+            w = np.sort(np.concatenate([w, mid]))
+        return w
+
+    def faces(self, xs: Any, ys: Any, *, omega: Any = None) -> DFaces:
+        r"""The faces of the D-decomposition on the grid ``xs × ys``, one root count each.
+
+        The boundaries (:meth:`boundaries`) are drawn into the grid as walls (every cell that
+        holds a boundary point; consecutive points are less than half a cell apart, so a wall
+        is an 8-connected chain and separates the 4-connected cells on its two sides).  The
+        faces are the 4-connected components of the remaining cells; the RHP count is
+        constant on a face (no boundary crosses it), so it is computed **once per face**, at
+        the cell farthest from the walls (:meth:`rhp_count`).  Wall cells take the count of
+        the nearest face.
+
+        Parameters
+        ----------
+        xs, ys : array_like of float
+            Increasing, equally spaced 1-D grids of the two parameters (at least 4 points).
+        omega : (float, float), optional
+            The frequency range of the complex boundary (default: automatic).
+
+        Returns
+        -------
+        DFaces
+            ``label`` (face of each cell, 0 on walls), ``count`` (RHP count per cell, from
+            its face), ``face_count`` (face → count), ``face_point`` (face → the point where
+            it was counted), ``wall``, ``boundaries``.
+
+        Raises
+        ------
+        ValueError
+            Non-1-D, too short, non-increasing or non-finite grids, bad ``omega``, Δ(ω) ≡ 0
+            (as :meth:`boundaries`).
+        TypeError
+            Non-numeric input.
+
+        Examples
+        --------
+        >>> dd = DDecomposition([1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 0])
+        >>> f = dd.faces(np.linspace(0.1, 3, 60), np.linspace(0.1, 3, 60))
+        >>> sorted(f.face_count.values())                   # xy < 1 (two RHP roots), xy > 1
+        [0, 2]
+        >>> int(f.count[-1, -1]), int(f.count[0, 0])
+        (0, 2)
+        """
+        from scipy import ndimage
+
+        xs, ys = _grid(xs, "xs"), _grid(ys, "ys")
+        dx, dy = xs[1] - xs[0], ys[1] - ys[0]
+        xw = (xs[0] - dx / 2, xs[-1] + dx / 2)
+        yw = (ys[0] - dy / 2, ys[-1] + dy / 2)
+        res = int(min(4000, 2 * max(xs.size, ys.size)))
+        bnd = self.boundaries(xw, yw, resolution=res, omega=omega)
+        wall = np.zeros((ys.size, xs.size), dtype=bool)
+        for c in bnd:
+            ok = np.isfinite(c.x) & np.isfinite(c.y)
+            i = np.floor((c.y[ok] - yw[0]) / dy).astype(int)
+            j = np.floor((c.x[ok] - xw[0]) / dx).astype(int)
+            keep = (i >= 0) & (i < ys.size) & (j >= 0) & (j < xs.size)
+            wall[i[keep], j[keep]] = True
+        label, nf = ndimage.label(~wall)
+        face_count: dict[int, int] = {}
+        face_point: dict[int, tuple[float, float]] = {}
+        count = np.full(wall.shape, -2, dtype=int)
+        if nf:
+            # distance to the nearest wall or window edge (the edge padded as a wall)
+            dist = ndimage.distance_transform_edt(np.pad(~wall, 1))[1:-1, 1:-1]
+            pos = ndimage.maximum_position(dist, label, np.arange(1, nf + 1))
+            ii = np.array([p[0] for p in pos])
+            jj = np.array([p[1] for p in pos])
+            cnt = self.rhp_count(xs[jj], ys[ii])
+            lut = np.concatenate([[-2], cnt])
+            count = lut[label]
+            for k in range(nf):
+                face_count[k + 1] = int(cnt[k])
+                face_point[k + 1] = (float(xs[jj[k]]), float(ys[ii[k]]))
+            if wall.any():
+                _, (ni, nj) = ndimage.distance_transform_edt(wall, return_indices=True)
+                count = count[ni, nj]
+        return DFaces(xs=xs, ys=ys, label=label, count=count, wall=wall,
+                      face_count=face_count, face_point=face_point, boundaries=bnd)
+
+
     def regions(self, xs: Any, ys: Any) -> DRegions:
         r"""The regions of the D-decomposition on the grid ``xs × ys``.
 
@@ -562,6 +874,263 @@ class DRegions:
     label: np.ndarray
     region_count: dict[int, int]
     stable: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class BoundaryCurve:
+    r"""One boundary of a D-decomposition inside a window (:meth:`DDecomposition.boundaries`).
+
+    Parameters
+    ----------
+    kind : str
+        ``"complex"`` (a pair :math:`\pm j\omega` on the axis, eq. (2)), ``"real"`` (a root
+        through 0), ``"singular"`` (a whole line at a singular frequency), ``"infinity"``
+        (a root through infinity).
+    x, y : numpy.ndarray
+        The points (NaN outside the window).
+    omega : numpy.ndarray
+        The frequency of the axis root at each point (0 on the real-root line, inf on the
+        infinity line).
+    hatch : numpy.ndarray
+        Shape ``(len(x), 2)``: a vector pointing to the side of the boundary on which
+        ``roots_crossing`` roots have entered the right half-plane (NaN where undefined).
+    roots_crossing : int
+        2 for a complex pair, 1 for a real root.
+
+    Examples
+    --------
+    >>> dd = DDecomposition([1, 1, 0], [0, 0, 1], [0, 1, 0])         # s² + (1 + y)s + x
+    >>> [c.kind for c in dd.boundaries((-1, 1), (-2, 1), resolution=20)]
+    ['complex', 'real']
+    """
+
+    kind: str
+    x: np.ndarray
+    y: np.ndarray
+    omega: np.ndarray
+    hatch: np.ndarray
+    roots_crossing: int
+
+
+@dataclass(frozen=True, eq=False)
+class DFaces:
+    """The faces of a D-decomposition on a grid (:meth:`DDecomposition.faces`).
+
+    Parameters
+    ----------
+    xs, ys : numpy.ndarray
+        The grid.
+    label : numpy.ndarray
+        Face of each cell (1-based), 0 on wall cells; shape ``(len(ys), len(xs))``.
+    count : numpy.ndarray
+        Right-half-plane root count of each cell, taken from its face (wall cells: from
+        the nearest face; -1 where the degree drops).
+    wall : numpy.ndarray
+        Cells that hold a boundary point.
+    face_count : dict of int to int
+        Face → its RHP count (computed once, at ``face_point``).
+    face_point : dict of int to (float, float)
+        Face → the grid point (farthest from the walls) where its count was computed.
+    boundaries : list of BoundaryCurve
+        The boundaries that cut the faces.
+
+    Examples
+    --------
+    >>> dd = DDecomposition([1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 0])
+    >>> f = dd.faces(np.linspace(0.1, 3, 40), np.linspace(0.1, 3, 40))
+    >>> len(f.face_count), bool(f.stable[-1, -1])
+    (2, True)
+    """
+
+    xs: np.ndarray
+    ys: np.ndarray
+    label: np.ndarray
+    count: np.ndarray
+    wall: np.ndarray
+    face_count: dict[int, int]
+    face_point: dict[int, tuple[float, float]]
+    boundaries: list[BoundaryCurve]
+
+    @property
+    def stable(self) -> np.ndarray:
+        """Boolean mask of the cells whose face has no RHP root (``count == 0``).
+
+        Examples
+        --------
+        >>> dd = DDecomposition([1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 0])
+        >>> dd.faces(np.linspace(0.1, 3, 40), np.linspace(0.1, 3, 40)).stable.shape
+        (40, 40)
+        """
+        return self.count == 0
+
+
+@dataclass(frozen=True, eq=False)
+class KPlaneCurve:
+    r"""The D-curve of a one-parameter family in the complex K-plane (:func:`k_plane_curve`).
+
+    Parameters
+    ----------
+    omega : numpy.ndarray
+        Frequencies ω ≥ 0 of the samples.
+    K : numpy.ndarray
+        :math:`K(j\omega) = -\Phi(j\omega)/\Psi(j\omega)` (complex; the curve for ω < 0 is
+        its mirror image in the real axis).
+    crossings : list of (float, float)
+        ``(omega, K)`` where the curve meets the real axis: at these real K a root of
+        :math:`\Phi + K\Psi` lies at :math:`j\omega` (ω = 0: a real root through 0).
+
+    Examples
+    --------
+    >>> c = k_plane_curve([1, 3, 2, 0], [1, 5], omega=[0.5, 1.0])
+    >>> [(round(w, 6), round(k, 6)) for w, k in c.crossings]       # s³ + 3s² + 2s + K(s + 5)
+    [(0.0, 0.0), (2.236068, 3.0)]
+    """
+
+    omega: np.ndarray
+    K: np.ndarray
+    crossings: list[tuple[float, float]]
+
+
+def k_plane_curve(phi: Any, psi: Any, *, omega: Any = None) -> KPlaneCurve:
+    r"""One-parameter D-decomposition: the curve :math:`K(j\omega) = -\Phi(j\omega)/\Psi(j\omega)`.
+
+    For :math:`F = \Phi + K\Psi` with real K, a root is on the imaginary axis at
+    :math:`j\omega` exactly when :math:`K = -\Phi(j\omega)/\Psi(j\omega)` is real, i.e. where
+    the D-curve of the complex K-plane meets the real axis (Neimark 1948).  Those points are
+    the positive roots of the polynomial :math:`\mathrm{Im}[\Phi(j\omega)
+    \overline{\Psi(j\omega)}]` in ω (and ω = 0 if :math:`\Psi(0) \ne 0`); their K are the
+    critical values of eqs. (7) and (9) of Bendrikov & Fonseca Araujo 1971 (:math:`\rho_k`).
+    Hatching (Neimark's rule): for ω increasing the side on the left of the curve is the
+    side of one more root in the left half-plane, when the leading coefficient of F is
+    positive.
+
+    Parameters
+    ----------
+    phi, psi : array_like of float
+        Coefficients of Φ and Ψ (highest power first), Ψ of degree ≤ that of Φ.
+    omega : array_like of float, optional
+        Frequencies ≥ 0 to sample (default: automatic, geometric from below the smallest to
+        above the largest root modulus and crossing frequency, plus the crossings).
+
+    Returns
+    -------
+    KPlaneCurve
+        The samples and the real-axis crossings (sorted by ω).
+
+    Raises
+    ------
+    ValueError
+        Empty or non-finite input, Ψ of higher degree than Φ or zero, negative ω; Φ/Ψ even
+        (K(jω) real for every ω).
+    TypeError
+        Non-numeric input.
+
+    Examples
+    --------
+    >>> c = k_plane_curve([1, 3, 2, 0], [1, 5])
+    >>> [round(k, 6) for w, k in c.crossings if w > 0]        # the stability limit K = 3
+    [3.0]
+    >>> bool(np.all(np.isfinite(c.K)))
+    True
+    """
+    ph = np.trim_zeros(_vec(phi, "phi"), "f")
+    ps = np.trim_zeros(_vec(psi, "psi"), "f")
+    if ph.size == 0:
+        raise ValueError("phi: must not be the zero polynomial")
+    if ps.size == 0:
+        raise ValueError("psi: must not be the zero polynomial")
+    if ps.size > ph.size:
+        raise ValueError("psi: degree exceeds that of phi")
+
+    def jw(c: np.ndarray) -> np.ndarray:             # coefficients in ω of c(jω)
+        n = c.size - 1
+        return np.array([c[i] * (1j) ** (n - i) for i in range(n + 1)])
+
+    prod = np.polymul(jw(ph), np.conj(jw(ps))).imag
+    scale = float(np.max(np.abs(prod))) if prod.size else 0.0
+    prod = np.trim_zeros(np.where(np.abs(prod) > 1e-13 * scale, prod, 0.0), "f")
+    if prod.size == 0:
+        raise ValueError("phi, psi: K(jω) is real for every ω (Φ/Ψ is an even function of "
+                         "p); the crossings of the imaginary axis form a continuum")
+    cross_w: list[float] = []
+    if prod.size > 1:
+        r = np.roots(prod)
+        cross_w = sorted({float(v.real) for v in r
+                          if abs(v.imag) <= 1e-7 * max(1.0, abs(v)) and v.real > 1e-12})
+    crossings = []
+    for w in [0.0, *cross_w]:
+        den = np.polyval(ps, 1j * w)
+        if abs(den) <= 1e-12 * float(np.sum(np.abs(ps)) * max(1.0, w) ** (ps.size - 1)):
+            continue
+        crossings.append((w, float((-np.polyval(ph, 1j * w) / den).real) + 0.0))
+    if omega is None:
+        mods = np.abs(np.concatenate([np.roots(ph) if ph.size > 1 else [],
+                                      np.roots(ps) if ps.size > 1 else [],
+                                      cross_w]))
+        mods = mods[mods > 0]
+        lo = 0.1 * float(mods.min()) if mods.size else 0.1
+        hi = 10.0 * float(mods.max()) if mods.size else 10.0
+        w = np.unique(np.concatenate([[0.0], np.geomspace(lo, hi, 800), cross_w]))
+    else:
+        w = np.atleast_1d(real_array(omega, "omega"))
+        if w.ndim != 1 or np.any(w < 0):
+            raise ValueError("omega: must be a 1-D array of frequencies >= 0")
+    with np.errstate(divide="ignore", invalid="ignore"):
+        K = -np.polyval(ph, 1j * w) / np.polyval(ps, 1j * w)
+    return KPlaneCurve(omega=w, K=K, crossings=crossings)
+
+
+def _window(lim: Any, name: str) -> tuple[float, float]:
+    v = real_array(lim, name, ndim=1)
+    if v.size != 2 or not v[0] < v[1]:
+        raise ValueError(f"{name}: must be a pair (lo, hi) with lo < hi")
+    return float(v[0]), float(v[1])
+
+
+def _grid(g: Any, name: str) -> np.ndarray:
+    v = real_array(g, name, ndim=1)
+    if v.size < 4:
+        raise ValueError(f"{name}: needs at least 4 points")
+    d = np.diff(v)
+    if not np.all(d > 0) or not np.allclose(d, d[0], rtol=1e-6, atol=0):
+        raise ValueError(f"{name}: must be increasing and equally spaced")
+    return v
+
+
+def _inside(x: np.ndarray, y: np.ndarray, xw: tuple[float, float], yw: tuple[float, float],
+            mx: float, my: float) -> np.ndarray:
+    with np.errstate(invalid="ignore"):
+        return ((x >= xw[0] - mx) & (x <= xw[1] + mx) & (y >= yw[0] - my) & (y <= yw[1] + my))
+
+
+def _clip_line(ln: Line, xw: tuple[float, float], yw: tuple[float, float],
+               step: float) -> tuple[np.ndarray, np.ndarray] | None:
+    """Points of the line a x + b y + c = 0 inside the window, ``step`` apart (scaled)."""
+    sx, sy = xw[1] - xw[0], yw[1] - yw[0]
+    # work in window-normalised coordinates u = (x - x0)/sx, v = (y - y0)/sy
+    a, b = ln.a * sx, ln.b * sy
+    c = ln.c + ln.a * xw[0] + ln.b * yw[0]
+    nrm = math.hypot(a, b)
+    a, b, c = a / nrm, b / nrm, c / nrm
+    p0 = np.array([-a * c, -b * c])               # the foot of the perpendicular from 0
+    d = np.array([-b, a])
+    tmin, tmax = -math.inf, math.inf              # slab clipping to [-m, 1 + m]^2
+    m = 0.01
+    for k in (0, 1):
+        if abs(d[k]) > 1e-12:
+            t0, t1 = sorted(((-m - p0[k]) / d[k], (1 + m - p0[k]) / d[k]))
+            tmin, tmax = max(tmin, t0), min(tmax, t1)
+        elif not -m <= p0[k] <= 1 + m:
+            return None
+    if not tmin < tmax:
+        return None
+    n = int(min(200_000, max(2, math.ceil((tmax - tmin) / (step / max(sx, sy)) * 2))))
+    t = np.linspace(tmin, tmax, n)
+    u, v = p0[0] + t * d[0], p0[1] + t * d[1]
+    ok = (u >= -0.01) & (u <= 1.01) & (v >= -0.01) & (v <= 1.01)
+    if not np.any(ok):
+        return None
+    return xw[0] + u[ok] * sx, yw[0] + v[ok] * sy
 
 
 def _omega(omega: Any) -> np.ndarray:

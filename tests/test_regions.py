@@ -21,6 +21,7 @@ from rootstab_lib.regions import (
     DDecomposition,
     Line,
     hurwitz_scan,
+    k_plane_curve,
     stable_parameter_set,
 )
 from rootstab_lib.rootlocus import RootLocus
@@ -175,3 +176,93 @@ def test_d_decomposition_of_a_cubic_family_at_fixed_K() -> None:
     X, Y = np.meshgrid(np.linspace(-1, 3, 41), np.linspace(-1, 5, 41))
     ok = (np.abs(Y) > 1e-9) & (np.abs(Y - 2 * X) > 1e-9)
     assert np.array_equal(reg.stable[ok], ((Y > 0) & (Y < 2 * X))[ok])
+
+
+# ---------------------------------------------------------------------- faces and hatching
+def _far_from_walls(wall: np.ndarray, d: float) -> np.ndarray:
+    from scipy import ndimage
+
+    return ndimage.distance_transform_edt(~wall) >= d if wall.any() else np.ones_like(wall)
+
+
+@given(p0=st.lists(st.integers(-4, 4), min_size=4, max_size=4),
+       px=st.lists(st.integers(-3, 3), min_size=4, max_size=4),
+       py=st.lists(st.integers(-3, 3), min_size=4, max_size=4))
+def test_face_labels_match_pixel_counts(p0: list[int], px: list[int], py: list[int]) -> None:
+    """One count per face (from the boundaries) = the root count at every pixel of the face
+    (an independent, per-pixel route), away from the walls; families of degree 3."""
+    p0 = [1, *p0]                                  # monic: the degree never drops
+    px, py = [0, *px], [0, *py]
+    M = np.array([px, py], float)
+    if not np.any(px) or not np.any(py) or np.linalg.matrix_rank(M) < 2:
+        return
+    dd = DDecomposition(p0, px, py)
+    if not np.any(dd.determinant(np.linspace(0.3, 3.0, 7))):
+        with pytest.raises(ValueError, match="px, py"):
+            dd.faces(np.linspace(-3, 3, 41), np.linspace(-3, 3, 41))
+        return
+    xs = np.linspace(-3, 3, 41)
+    ys = np.linspace(-2.5, 3.5, 41)
+    f = dd.faces(xs, ys)
+    X, Y = np.meshgrid(xs, ys)
+    pix = dd.rhp_count(X, Y)
+    far = _far_from_walls(f.wall, 2.0)
+    assert np.array_equal(f.count[far], pix[far])
+    assert set(np.unique(f.label[~f.wall])) == set(f.face_count)
+    for k, (x, y) in f.face_point.items():
+        assert int(dd.rhp_count(x, y)) == f.face_count[k]
+
+
+def test_faces_of_vyshnegradsky_and_hatch_sides() -> None:
+    """xy = 1 splits the quadrant into two faces (0 and 2 RHP roots); the hatch vectors of the
+    complex boundary point to the side with two more RHP roots, at every sampled point."""
+    xs = np.linspace(0.1, 3, 60)
+    f = VYSH.faces(xs, xs)
+    assert sorted(f.face_count.values()) == [0, 2]
+    (cb,) = f.boundaries
+    ok = np.isfinite(cb.x) & (cb.x > 0.2) & (cb.x < 2.9) & (cb.y > 0.2) & (cb.y < 2.9)
+    h = cb.hatch[ok] / np.linalg.norm(cb.hatch[ok], axis=1)[:, None]
+    step = 0.02
+    plus = VYSH.rhp_count(cb.x[ok] + step * h[:, 0], cb.y[ok] + step * h[:, 1])
+    minus = VYSH.rhp_count(cb.x[ok] - step * h[:, 0], cb.y[ok] - step * h[:, 1])
+    assert ok.sum() > 50 and np.all(plus - minus == 2)
+
+
+def test_hatch_of_real_and_infinity_lines() -> None:
+    """s² + (1 + y)s + x: the real-root line x = 0 is hatched towards x < 0 (one root in the
+    RHP there); x s² + (1 + y)s + 1: the infinity line x = 0 towards x < 0 (the large root
+    ≈ −(1 + y)/x > 0)."""
+    dd = DDecomposition([1, 1, 0], [0, 0, 1], [0, 1, 0])
+    real = [c for c in dd.boundaries((-1, 1), (-0.5, 1), resolution=20) if c.kind == "real"][0]
+    assert real.roots_crossing == 1 and np.all(real.hatch[:, 0] < 0)
+    inf = DDecomposition([0, 1, 1], [1, 0, 0], [0, 1, 0])
+    line = [c for c in inf.boundaries((-1, 1), (0.5, 1), resolution=20)
+            if c.kind == "infinity"][0]
+    assert np.all(line.hatch[:, 0] < 0)
+
+
+def test_frequency_range_contains_the_boundary_in_the_window() -> None:
+    lo, hi = VYSH.frequency_range((0.5, 2.0), (0.5, 2.0))
+    assert lo <= 1 / math.sqrt(2) and hi >= math.sqrt(2)          # x = 1/ω², y = ω²
+
+
+@given(phi=st.lists(st.integers(1, 9), min_size=4, max_size=6),
+       psi=st.lists(st.integers(-5, 9), min_size=2, max_size=3).filter(lambda c: c[0] != 0))
+def test_k_plane_crossings_are_the_critical_values(phi: list[int], psi: list[int]) -> None:
+    """The real-axis crossings of K(jω) = −Φ(jω)/Ψ(jω) put a root of Φ + KΨ at jω, and they
+    are the critical points of the root locus (exact, RootLocus) on the imaginary axis."""
+    if np.polymul(phi, psi[::-1]).size and not np.any(
+            np.polymul([c * 1j ** (len(phi) - 1 - i) for i, c in enumerate(phi)],
+                       np.conj([c * 1j ** (len(psi) - 1 - i) for i, c in enumerate(psi)])).imag):
+        with pytest.raises(ValueError, match="phi, psi"):
+            k_plane_curve(phi, psi)
+        return
+    c = k_plane_curve(phi, psi)
+    for w, K in c.crossings:
+        F = np.polyadd(np.array(phi, float), K * np.array(psi, float))
+        assert abs(np.polyval(F, 1j * w)) <= 1e-7 * np.polyval(np.abs(F), max(w, 1.0))
+    rl = RootLocus(phi, psi)
+    crit = sorted(float(cp.rho) for cp in rl.critical_points(exact=False) if cp.omega > 0)
+    mine = sorted(K for w, K in c.crossings if w > 0)
+    assert len(crit) == len(mine) and np.allclose(crit, mine, rtol=1e-6, atol=1e-9)
+
