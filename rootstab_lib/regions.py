@@ -977,7 +977,9 @@ class KPlaneCurve:
         its mirror image in the real axis).
     crossings : list of (float, float)
         ``(omega, K)`` where the curve meets the real axis: at these real K a root of
-        :math:`\Phi + K\Psi` lies at :math:`j\omega` (ω = 0: a real root through 0).
+        :math:`\Phi + K\Psi` lies at :math:`j\omega` (ω = 0: a real root through 0); roots
+        common to Φ and Ψ (on the axis for every K) are left out, as in
+        :meth:`rootstab_lib.rootlocus.RootLocus.critical_points`.
 
     Examples
     --------
@@ -1060,9 +1062,13 @@ def k_plane_curve(phi: Any, psi: Any, *, omega: Any = None) -> KPlaneCurve:
     crossings = []
     for w in [0.0, *cross_w]:
         den = np.polyval(ps, 1j * w)
-        if abs(den) <= 1e-12 * float(np.sum(np.abs(ps)) * max(1.0, w) ** (ps.size - 1)):
-            continue
-        crossings.append((w, float((-np.polyval(ph, 1j * w) / den).real) + 0.0))
+        num = np.polyval(ph, 1j * w)
+        if (abs(den) <= 1e-6 * float(np.polyval(np.abs(ps), w))
+                and abs(num) <= 1e-6 * float(np.polyval(np.abs(ph), w))):
+            continue                      # a root of Φ and Ψ: common to the whole family
+        if abs(den) <= 1e-6 * float(np.polyval(np.abs(ps), w)):
+            continue                      # Ψ(jω) = 0 alone: K = ∞, no finite crossing
+        crossings.append((w, float((-num / den).real) + 0.0))
     if omega is None:
         mods = np.abs(np.concatenate([np.roots(ph) if ph.size > 1 else [],
                                       np.roots(ps) if ps.size > 1 else [],

@@ -166,3 +166,43 @@ def test_mechanism_schematic_draws_on_a_given_axes_and_rejects_bad_params() -> N
         ch2.mechanism_schematic(p.plant())
     with pytest.raises(TypeError, match="params"):
         ch2.mechanism_schematic({"M": 1.0})
+
+
+# ------------------------------------------------------------------ D-decomposition
+def test_d_decomposition_faces_agree_with_the_analytic_stable_sets() -> None:
+    """At K = 1, γ3 = 0.1 (teaching plant) the faces' counts (one per face) agree with the
+    analytic classification (K in the stable set of (γ1, γ2)) at every cell off the walls."""
+    pl = ManipulatorParams(M=1, m=2, J=1, rho=1, theta=1, c1=1, c2=1, tau=1, k=1).plant()
+    f = ch2.d_decomposition(pl, 0.1, 1.0, (0.01, 3.0), (0.01, 7.0), n=60)
+    X, Y = np.meshgrid(f.xs, f.ys)
+    inK = M.classify(pl, X, Y, 0.1).contains(1.0)
+    assert np.array_equal(f.stable[~f.wall], inK[~f.wall])
+    assert sorted(set(f.face_count.values())) == [0, 2, 4]
+    assert {c.kind for c in f.boundaries} >= {"complex"}
+
+
+def test_k_plane_crossings_are_K_plus_and_K_minus() -> None:
+    """The real-axis crossings of K(iω) = −Φ5/Ψ3 are exactly K± of (3.2) (and K = 0 at ω = 0)."""
+    from rootstab_lib.regions import k_plane_curve
+
+    pl = ManipulatorParams(M=1, m=2, J=1, rho=1, theta=1, c1=1, c2=1, tau=1, k=1).plant()
+    s = slopes(pl, 0.1)
+    for g2 in (0.5 * (float(s.l5) + float(s.l2)), 0.5 * (float(s.l2) + float(s.l1)),
+               1.1 * float(s.l8)):
+        phi, psi = phi_psi(pl, 1.0, g2, 0.1)
+        kc = k_plane_curve([float(v) for v in phi], [float(v) for v in psi])
+        c = M.crossings(pl, 1.0, g2, 0.1)
+        got = sorted(k for w, k in kc.crossings if w > 0)
+        assert np.allclose(got, sorted([float(c.K_plus), float(c.K_minus)]), rtol=1e-9)
+        assert [k for w, k in kc.crossings if w == 0] == [0.0]
+    ax = ch2.k_plane_figure(pl, 1.0, 0.5 * (float(s.l5) + float(s.l2)), 0.1)
+    assert sorted(t.get_text().split(" ")[0] for t in ax.texts) == ["K₊", "K₋"]
+
+
+def test_draw_d_decomposition_labels_each_large_face_once() -> None:
+    pl = ManipulatorParams(M=1, m=2, J=1, rho=1, theta=1, c1=1, c2=1, tau=1, k=1).plant()
+    f = ch2.d_decomposition(pl, 0.1, 1.0, (0.01, 3.0), (0.01, 7.0), n=40)
+    ax = ch2.draw_d_decomposition(f)
+    assert sorted(t.get_text() for t in ax.texts) == ["0", "2", "4"]
+    with pytest.raises(TypeError, match="faces"):
+        ch2.draw_d_decomposition(None)

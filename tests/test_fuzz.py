@@ -61,6 +61,9 @@ CASES = [
      {0: (BAD_SEQ, "phi"), 1: (BAD_SEQ, "psi"), "lower": ([math.nan, "x", None], "lower")}),
     (regions.hurwitz_scan, [[1, 3, 2, 0], [1, 5], [1.0]], {},
      {0: (BAD_SEQ[:6], "phi"), 1: (BAD_SEQ[:6], "psi"), 2: (BAD_SEQ[:6], "K")}),
+    (regions.k_plane_curve, [[1, 3, 2, 0], [1, 5]], {},
+     {0: (BAD_SEQ, "phi"), 1: (BAD_SEQ + [[1, 2, 3, 4, 5]], "psi"),
+      "omega": ([[math.nan], "abc", object(), [-1.0], [[1.0]]], "omega")}),
     (abscissa.abscissa, [[1, 2]], {}, {0: (BAD_SEQ + [[1.0]], "coeffs"), "dps": ([5, "x"], "dps")}),
     (abscissa.AffinePolynomialFamily, [[1.0, 0.0, 0.0], [[0.0], [1.0], [0.0]]], {},
      {0: (BAD_SEQ, "offset"), 1: (BAD_MAT, "basis")}),
@@ -131,7 +134,7 @@ def test_every_public_callable_is_fuzzed():
     records = {"Coeffs", "RootCounts", "RootCountsBatch", "RouthTable", "Line",
                "MinimizationResult", "PlacementConditioningWarning", "CriticalPoint",
                "InfinityCrossing", "Asymptotes", "StabilityInterval", "closed_loop_check",
-               "ClosedLoopCheck", "DRegions"}
+               "ClosedLoopCheck", "DRegions", "BoundaryCurve", "DFaces", "KPlaneCurve"}
     covered = {f.__name__ for f, *_ in CASES}
     for mod in (poly, regions, abscissa, placement, rootlocus):
         for n in mod.__all__:

@@ -37,6 +37,7 @@ BAD_KEY = [None, 1, "nope", "borovoy1990/nope", object()]
 
 RP = RobotParams()
 MP1 = ManipulatorParams(M=1, m=1, J=1, rho=1, theta=0, c1=1, c2=1, tau=1, k=1)
+D2_FACES = c2.d_decomposition(MP1.plant(), 0.1, 1.0, (0.01, 3.0), (0.01, 7.0), n=8)
 FORMULA = next(r for r in papers.borovoy1990.FORMULAS.values() if r.expr)
 
 # (callable, valid positional args, valid kwargs, {arg: (bad values, name in message)})
@@ -56,6 +57,16 @@ CASES = [
       "n": (BAD_COUNT, "n")}),
     (c2.mechanism_schematic, [MP1], {},
      {0: (BAD_OBJ, "params"), "ax": (BAD_OPT_OBJ, "ax")}),
+    (c2.d_decomposition, [MP1.plant(), 0.1, 1.0, (0.01, 3.0), (0.01, 7.0)], {"n": 8},
+     {0: (BAD_OBJ, "plant"), 1: (BAD_GAMMA3, "gamma3"), 2: (BAD_POS, "K"),
+      3: ([None, (1.0, 0.0), (math.nan, 1.0), ("x", 1.0)], "gamma1_range"),
+      4: ([None, (2.0, 2.0), (0.0, math.inf)], "gamma2_range"), "n": (BAD_COUNT, "n")}),
+    (c2.draw_d_decomposition, [D2_FACES], {},
+     {0: (BAD_OBJ, "faces"), "ax": (BAD_OPT_OBJ, "ax"),
+      "min_label_cells": ([0, -1, 1.5, None, "x"], "min_label_cells")}),
+    (c2.k_plane_figure, [MP1.plant(), 1.0, 2.0, 0.1], {},
+     {0: (BAD_OBJ, "plant"), 1: (BAD_NUM, "gamma1"), 2: (BAD_NUM + [0.0], "gamma2"),
+      3: (BAD_GAMMA3, "gamma3"), "ax": (BAD_OPT_OBJ, "ax")}),
     (c3.robot_schematic, [], {},
      {"params": (BAD_OPT_OBJ, "params"), "alpha": (BAD_NUM, "alpha"),
       "beta": (BAD_NUM, "beta"), "phi": (BAD_NUM, "phi"), "ax": (BAD_OPT_OBJ, "ax")}),

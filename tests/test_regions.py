@@ -266,3 +266,15 @@ def test_k_plane_crossings_are_the_critical_values(phi: list[int], psi: list[int
     mine = sorted(K for w, K in c.crossings if w > 0)
     assert len(crit) == len(mine) and np.allclose(crit, mine, rtol=1e-6, atol=1e-9)
 
+
+
+def test_bad_input_of_the_face_methods() -> None:
+    for call, name in ((lambda: VYSH.faces([0, 1, 2], [0, 1, 2, 3]), "xs"),
+                       (lambda: VYSH.faces([0, 1, 2, 3], [0, 1, 3, 2]), "ys"),
+                       (lambda: VYSH.boundaries((1, 0), (0, 1)), "xlim"),
+                       (lambda: VYSH.boundaries((0, 1), (0, math.nan)), "ylim"),
+                       (lambda: VYSH.boundaries((0, 1), (0, 1), resolution=2), "resolution"),
+                       (lambda: VYSH.boundaries((0, 1), (0, 1), omega=(-1, 1)), "omega"),
+                       (lambda: VYSH.frequency_range("ab", (0, 1)), "xlim")):
+        with pytest.raises((ValueError, TypeError), match=name):
+            call()

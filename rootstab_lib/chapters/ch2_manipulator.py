@@ -37,8 +37,8 @@ from rootstab_lib.rootlocus import RootLocus
 from rootstab_lib.validation import integer, positive, real_scalar
 from rootstab_lib.viz.frame import Frame, line, markers
 
-__all__ = ["KIND_COLORS", "fig3_frame", "mechanism_schematic", "root_locus_frame",
-           "stability_map_frame"]
+__all__ = ["KIND_COLORS", "d_decomposition", "draw_d_decomposition", "fig3_frame",
+           "k_plane_figure", "mechanism_schematic", "root_locus_frame", "stability_map_frame"]
 
 #: Colour of each kind of stable set (:data:`rootstab_lib.models.manipulator.LABELS`).
 KIND_COLORS = {"none": "#d9d9d9", "all": "#009E73", "all_but_point": "#009E73", "low": "#56B4E9",
@@ -447,3 +447,230 @@ def mechanism_schematic(params: ManipulatorParams, ax: Any = None) -> Any:
     ax.set_aspect("equal")
     ax.set_axis_off()
     return fig
+
+
+def _axes(ax: Any, figsize: tuple[float, float]) -> Any:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+
+    if ax is None:
+        fig = Figure(figsize=figsize)
+        return fig.add_subplot(1, 1, 1)
+    if not isinstance(ax, Axes):
+        raise TypeError(f"ax: expected a matplotlib Axes, got {type(ax).__name__}")
+    return ax
+
+
+def d_decomposition(plant: Plant, gamma3: float, K: float, gamma1_range: tuple[float, float],
+                    gamma2_range: tuple[float, float], n: int = 120) -> Any:
+    r"""The D-decomposition of (1.7) in the (γ1, γ2) plane at fixed γ3 and K (its faces).
+
+    The coefficients of (1.7)–(1.8) are affine in (γ1, γ2) (eq. (1.8): :math:`a_2, b_2
+    \propto \gamma_1`, :math:`a_3, b_3 \propto \gamma_2`), so the generic
+    :class:`rootstab_lib.regions.DDecomposition` applies; its faces carry one RHP count each.
+
+    Parameters
+    ----------
+    plant : Plant
+        The plant (eq. (1.4)).
+    gamma3 : float
+        γ3 > 0 (eq. (1.5)).
+    K : float
+        The stiffness parameter K > 0 of (1.8).
+    gamma1_range, gamma2_range : (float, float)
+        The window, ``lo < hi``.
+    n : int, default 120
+        Grid points per side (8 ≤ n ≤ 1000).
+
+    Returns
+    -------
+    rootstab_lib.regions.DFaces
+        The faces (``count``, ``label``, ``face_count``, ``boundaries`` with hatching).
+
+    Raises
+    ------
+    ValueError
+        Non-positive ``gamma3`` or ``K``, a bad window or ``n``.
+    TypeError
+        ``plant`` is not a Plant; non-numeric input.
+
+    Examples
+    --------
+    >>> pl = ManipulatorParams(M=1, m=2, J=1, rho=1, theta=1, c1=1, c2=1, tau=1, k=1).plant()
+    >>> f = d_decomposition(pl, 0.1, 1.0, (0.01, 3.0), (0.01, 7.0), n=40)
+    >>> sorted(set(f.face_count.values()))
+    [0, 2, 4]
+    """
+    from rootstab_lib.regions import DDecomposition
+
+    if not isinstance(plant, Plant):
+        raise TypeError(f"plant: expected Plant, got {type(plant).__name__}")
+    g3 = positive(gamma3, "gamma3")
+    Kv = positive(K, "K")
+    n = integer(n, "n", minimum=8, maximum=1000)
+    lims = []
+    for name, r in (("gamma1_range", gamma1_range), ("gamma2_range", gamma2_range)):
+        if not isinstance(r, (tuple, list)) or len(r) != 2:
+            raise TypeError(f"{name}: expected a pair (lo, hi)")
+        lo, hi = real_scalar(r[0], name), real_scalar(r[1], name)
+        if not lo < hi:
+            raise ValueError(f"{name}: must have lo < hi")
+        lims.append((float(lo), float(hi)))
+    c = [np.array(characteristic_coefficients(plant, a, b, g3, Kv), float)
+         for a, b in ((0.0, 0.0), (1.0, 0.0), (0.0, 1.0))]
+    dd = DDecomposition(c[0], c[1] - c[0], c[2] - c[0], names=("γ1", "γ2"))
+    return dd.faces(np.linspace(*lims[0], n), np.linspace(*lims[1], n))
+
+
+def draw_d_decomposition(faces: Any, ax: Any = None, *, min_label_cells: int = 25) -> Any:
+    r"""Draw a D-decomposition: faces shaded by their RHP count, boundaries hatched.
+
+    The boundary curves of :meth:`rootstab_lib.regions.DDecomposition.boundaries` are drawn
+    with short ticks on the side where the roots have entered the right half-plane (the
+    crossing direction :math:`\nabla\,\mathrm{Re}\,s`; the classical hatching, as in the
+    paper's Fig. 2), double ticks where a complex pair crosses; each face large enough gets its
+    count, computed once for the face.
+
+    Parameters
+    ----------
+    faces : rootstab_lib.regions.DFaces
+        The faces (:meth:`~rootstab_lib.regions.DDecomposition.faces`, :func:`d_decomposition`).
+    ax : matplotlib.axes.Axes, optional
+        Where to draw (default: a new figure).
+    min_label_cells : int, default 25
+        Faces with fewer cells get no count label.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes; its ``texts`` hold the face labels (the counts).
+
+    Raises
+    ------
+    TypeError
+        ``faces`` is not a DFaces, ``ax`` not an Axes.
+    ValueError
+        ``min_label_cells`` < 1.
+
+    Examples
+    --------
+    >>> from rootstab_lib.regions import DDecomposition
+    >>> f = DDecomposition([1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 0]).faces(
+    ...     np.linspace(0.1, 3, 40), np.linspace(0.1, 3, 40))
+    >>> sorted(t.get_text() for t in draw_d_decomposition(f).texts)
+    ['0', '2']
+    """
+    from matplotlib.colors import ListedColormap
+
+    from rootstab_lib.regions import DFaces
+
+    if not isinstance(faces, DFaces):
+        raise TypeError(f"faces: expected DFaces, got {type(faces).__name__}")
+    min_cells = integer(min_label_cells, "min_label_cells", minimum=1)
+    ax = _axes(ax, (6.4, 4.2))
+    xs, ys = faces.xs, faces.ys
+    top = max(4, int(faces.count.max()))
+    greys = ["#009E73"] + [str(0.93 - 0.5 * k / top) for k in range(1, top + 1)]
+    ax.pcolormesh(xs, ys, np.clip(faces.count, 0, top), cmap=ListedColormap(greys),
+                  vmin=-0.5, vmax=top + 0.5, shading="nearest", rasterized=True, alpha=0.55)
+    ax.set_xlim(xs[0], xs[-1])
+    ax.set_ylim(ys[0], ys[-1])
+    sx, sy = xs[-1] - xs[0], ys[-1] - ys[0]
+    style = {"complex": ("#D55E00", "-"), "real": ("k", "-"), "singular": ("#CC79A7", "--"),
+             "infinity": ("#0072B2", "-.")}
+    for c in faces.boundaries:
+        col, ls = style[c.kind]
+        ax.plot(c.x, c.y, ls, color=col, lw=1.4, zorder=3)
+        ok = np.flatnonzero(np.isfinite(c.x) & np.all(np.isfinite(c.hatch), axis=1))
+        if ok.size < 2:
+            continue
+        u, v = (c.x[ok] - xs[0]) / sx, (c.y[ok] - ys[0]) / sy       # axes fractions
+        arc = np.concatenate([[0], np.cumsum(np.hypot(np.diff(u), np.diff(v)))])
+        pick = ok[np.unique(np.searchsorted(arc, np.arange(0, arc[-1], 0.025)))]
+        hu, hv = c.hatch[pick, 0] * sx, c.hatch[pick, 1] * sy  # the gradient in axes units
+        nrm = np.hypot(hu, hv)
+        nrm = np.where(nrm > 0, nrm, np.nan)
+        tu, tv = hu / nrm, hv / nrm                                # unit normal, axes units
+        for k in range(c.roots_crossing):                          # two ticks: a pair
+            x0 = c.x[pick] - 0.007 * k * tv * sx
+            y0 = c.y[pick] + 0.007 * k * tu * sy
+            ax.plot(np.stack([x0, x0 + 0.018 * tu * sx]), np.stack([y0, y0 + 0.018 * tv * sy]),
+                    "-", color=col, lw=0.8, zorder=3)
+    for k, (x, y) in faces.face_point.items():
+        if np.count_nonzero(faces.label == k) >= min_cells:
+            ax.text(x, y, str(faces.face_count[k]), ha="center", va="center", fontsize=9,
+                    bbox={"boxstyle": "circle,pad=0.2", "fc": "white", "ec": "0.4"}, zorder=4)
+    return ax
+
+
+def k_plane_figure(plant: Plant, gamma1: float, gamma2: float, gamma3: float,
+                   ax: Any = None) -> Any:
+    r"""The D-curve of (1.7) in the complex K-plane: :math:`K(i\omega) = -\Phi_5/\Psi_3`.
+
+    Where the curve meets the real axis, K is a value at which a pair :math:`\pm i\omega`
+    of (1.7) sits on the imaginary axis: exactly :math:`K_\pm` of eq. (3.2)
+    (:func:`rootstab_lib.regions.k_plane_curve`; ω = 0 gives K = 0, the double zero).
+
+    Parameters
+    ----------
+    plant : Plant
+        The plant (eq. (1.4)).
+    gamma1, gamma2, gamma3 : float
+        The point of eq. (1.5) (γ3 > 0, γ2 ≠ 0).
+    ax : matplotlib.axes.Axes, optional
+        Where to draw (default: a new figure).
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes; ``ax.texts`` label the real-axis crossings.
+
+    Raises
+    ------
+    ValueError
+        γ3 ≤ 0, γ2 = 0, non-finite input.
+    TypeError
+        ``plant`` not a Plant, ``ax`` not an Axes.
+
+    Examples
+    --------
+    >>> pl = ManipulatorParams(M=1, m=2, J=1, rho=1, theta=1, c1=1, c2=1, tau=1, k=1).plant()
+    >>> ax = k_plane_figure(pl, 1.0, 2.5, 0.1)
+    >>> sorted(t.get_text().split(" ")[0] for t in ax.texts)
+    ['K₊', 'K₋']
+    """
+    from rootstab_lib.regions import k_plane_curve
+
+    if not isinstance(plant, Plant):
+        raise TypeError(f"plant: expected Plant, got {type(plant).__name__}")
+    g1 = real_scalar(gamma1, "gamma1")
+    g2 = real_scalar(gamma2, "gamma2")
+    g3 = positive(gamma3, "gamma3")
+    if g2 == 0:
+        raise ValueError("gamma2: must be nonzero (condition (1.6))")
+    ax = _axes(ax, (6.0, 4.0))
+    phi, psi = phi_psi(plant, float(g1), float(g2), float(g3))
+    kc = k_plane_curve([float(v) for v in phi], [float(v) for v in psi])
+    cr = crossings(plant, float(g1), float(g2), float(g3))
+    Ks = [float(cr.K_plus), float(cr.K_minus)]
+    span = max([abs(k) for k in Ks if np.isfinite(k)] + [1.0]) * 1.6
+    Kc = np.where(np.abs(kc.K.real) < 4 * span, kc.K, np.nan)
+    inside = np.abs(Kc.real) <= span
+    hmax = float(np.nanmax(np.abs(Kc.imag[inside]))) if np.any(inside) else span
+    hmax = max(hmax, 1e-3 * span)
+    ax.plot(Kc.real, Kc.imag, "-", color="#D55E00", lw=1.4, label="K(iω), ω > 0")
+    ax.plot(Kc.real, -Kc.imag, ":", color="#D55E00", lw=1.0, label="ω < 0 (mirror image)")
+    ax.axhline(0, color="0.3", lw=0.7)
+    pos = [(w, k) for w, k in kc.crossings if w > 0]
+    for i, (w, k) in enumerate(sorted(pos, key=lambda p: p[1])):
+        name = "K₊" if abs(k - Ks[0]) <= 1e-6 * max(1, abs(k)) else "K₋"
+        ax.plot([k], [0], "o", color="k", ms=5, zorder=4)
+        ax.annotate(f"{name} = {k:.3g}\n(ω = {w:.3g})", (k, 0), xytext=(4, 10 if i % 2 else -24),
+                    textcoords="offset points", fontsize=8)
+    ax.axvspan(0, 4 * span, color="#009E73", alpha=0.06, lw=0)
+    ax.set_xlim(-span, span)
+    ax.set_ylim(-1.4 * hmax, 1.4 * hmax)
+    ax.set_xlabel("Re K")
+    ax.set_ylabel("Im K")
+    ax.legend(loc="lower left", fontsize=8)
+    return ax
