@@ -20,7 +20,7 @@ from rootstab_lib.models.manipulator.equation import (
     characteristic_coefficients_batch,
 )
 from rootstab_lib.models.manipulator.params import ManipulatorParams, Plant, _plant
-from rootstab_lib.poly import count_rhp_roots, count_rhp_roots_batch, is_hurwitz
+from rootstab_lib.poly import count_rhp_roots_batch, is_hurwitz
 from rootstab_lib.validation import positive, real_array
 
 __all__ = [
@@ -224,6 +224,8 @@ def rhp_count_changes(params: ManipulatorParams | Plant, gamma1: float, gamma2: 
     1
     """
     Ka = real_array(K, "K", ndim=1)
-    n = [count_rhp_roots(characteristic_coefficients(params, gamma1, gamma2, gamma3, float(k)))
-         for k in Ka]
-    return sum(a != b for a, b in zip(n[:-1], n[1:], strict=True))
+    characteristic_coefficients(params, gamma1, gamma2, gamma3, float(Ka[0]))   # validates
+    C = characteristic_coefficients_batch(params, float(gamma1), float(gamma2),
+                                          float(gamma3), Ka)
+    n = count_rhp_roots_batch(C)          # the one float rule, vectorised over the walk
+    return int(np.count_nonzero(n[:-1] != n[1:]))
