@@ -398,3 +398,34 @@ def test_nonpositive_gammas_are_never_stable() -> None:
         assert stable_K_intervals(pl, *g) == []
         assert not any(is_hurwitz(characteristic_coefficients(pl, *g, K))
                        for K in (Fraction(1, 100), 1, 100))
+
+
+def test_named_quantities_are_the_library_slopes_and_thresholds() -> None:
+    """The sympy block of named quantities (formula and dimensionless form) evaluates to
+    slopes() and thresholds() on several plants; the dimensionless form equals scale·formula."""
+    import sympy as sp
+
+    from rootstab_lib.models.manipulator import named_quantities
+
+    nq = named_quantities()
+    assert list(nq) == [f"l{i}" for i in range(1, 9)] + ["D1", "L0", "L1", "L2", "L3", "T"]
+    for J1, J2, sig, tau, g3 in ((2.0, 1.0, 1.0, 1.0, 0.1), (1.0, 0.2, 5.0, 0.5, 2.0),
+                                 (3.0, 2.5, 0.3, 2.0, 0.7)):
+        pl = Plant(J1, J2, sig, 1.0, tau)
+        lib = {**M.slopes(pl, g3).as_dict(), **M.thresholds(pl).as_dict()}
+        E = J1 - J2 + J1 * g3
+        lib["D1"] = sig * g3 * (sig * g3 + E / tau)
+        for name, q in nq.items():
+            env = {str(v): val for v, val in zip(
+                ("J_1", "J_2", "sigma", "tau", "gamma_3"), (J1, J2, sig, tau, g3), strict=True)}
+            val = float(q.expr.subs({sp.Symbol(k, positive=True): v for k, v in env.items()}))
+            if name == "L3" and not math.isfinite(float(lib["L3"])):
+                assert float(lib["T"]) <= 0
+                continue
+            assert math.isclose(val, float(lib[name]), rel_tol=1e-12), name
+            dl = q.dimensionless.subs({sp.Symbol("j", positive=True): J2 / J1,
+                                       sp.Symbol("s", positive=True): sig * tau / J1,
+                                       sp.Symbol("gamma_3", positive=True): g3})
+            sc = float(q.scale.subs({sp.Symbol("tau", positive=True): tau,
+                                     sp.Symbol("J_1", positive=True): J1}))
+            assert math.isclose(float(dl), sc * val, rel_tol=1e-12), name

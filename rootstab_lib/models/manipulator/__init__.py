@@ -120,8 +120,10 @@ from rootstab_lib.models.manipulator.scans import (
     rhp_count_changes,
 )
 from rootstab_lib.models.manipulator.slopes import (
+    NamedQuantity,
     Slopes,
     Thresholds,
+    named_quantities,
     slopes,
     thresholds,
 )
@@ -162,6 +164,8 @@ __all__ = [
     "rhp_count_changes",
     "Slopes",
     "Thresholds",
+    "named_quantities",
+    "NamedQuantity",
     "slopes",
     "thresholds",
 ]

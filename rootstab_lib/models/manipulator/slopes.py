@@ -7,7 +7,7 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass
 from fractions import Fraction
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -15,8 +15,10 @@ from rootstab_lib.models.manipulator.params import ManipulatorParams, Plant, _pl
 from rootstab_lib.validation import real_array
 
 __all__ = [
+    "NamedQuantity",
     "Slopes",
     "Thresholds",
+    "named_quantities",
     "slopes",
     "thresholds",
 ]
@@ -214,3 +216,101 @@ def thresholds(params: ManipulatorParams | Plant) -> Thresholds:
     return Thresholds(L0, L1, L2, L3, T)
 
 
+
+
+class NamedQuantity(NamedTuple):
+    r"""One named quantity of Borovoy 1990 (:func:`named_quantities`).
+
+    Parameters
+    ----------
+    name : str
+        ``"l1"`` … ``"l8"``, ``"D1"``, ``"L0"`` … ``"L3"``, ``"T"``.
+    expr : sympy.Expr
+        In the plant constants :math:`J_1, J_2, \sigma, \tau` and :math:`\gamma_3`.
+    dimensionless : sympy.Expr
+        The same quantity made dimensionless (``scale`` times ``expr``) in
+        :math:`j = J_2/J_1`, :math:`s = \sigma\tau/J_1` and :math:`\gamma_3`.
+    scale : sympy.Expr
+        The factor: τ for a slope (1/s) and for T, :math:`\tau^2/J_1^2` for :math:`D_1`, 1 for
+        the thresholds (already dimensionless).
+    where : str
+        The paper's equation that defines it.
+    meaning : str
+        What happens on it.
+
+    Examples
+    --------
+    >>> q = named_quantities()["l1"]
+    >>> q.where, str(q.dimensionless)
+    ('§2', '1 + s/j')
+    """
+
+    name: str
+    expr: Any
+    dimensionless: Any
+    scale: Any
+    where: str
+    meaning: str
+
+
+def named_quantities() -> dict[str, NamedQuantity]:
+    r"""The slopes :math:`l_1 \dots l_8`, :math:`D_1`, the thresholds :math:`L_0 \dots L_3` and
+    T of Borovoy 1990 (§§2–7) as sympy formulas, each also in dimensionless form.
+
+    The formulas are those of :func:`slopes` and :func:`thresholds` (with :math:`L_2` and the
+    name :math:`l_8` corrected, see the errata), written once more symbolically;
+    ``tests/test_models_manipulator.py`` evaluates them against :func:`slopes` /
+    :func:`thresholds` on several plants.  Dimensionless form: time in units of τ, inertia in
+    units of :math:`J_1` — :math:`J_2 = jJ_1`, :math:`\sigma = sJ_1/\tau` (the two numbers of
+    :meth:`Plant.dimensionless`); :math:`\tau l_i`, :math:`\tau T`, :math:`\tau^2D_1/J_1^2`
+    and :math:`L_i` then depend on :math:`j, s, \gamma_3` only.  The central line
+    :math:`l_5` is the upper root of :math:`D = B^2 - 4AC = 0` on the rays
+    :math:`\gamma_2 = l\gamma_1`: between :math:`l_4` and :math:`l_5` (3.2) has no real root,
+    so no pair crosses the axis; above :math:`l_5` the two crossings :math:`K_\mp` exist.
+
+    Returns
+    -------
+    dict of str to NamedQuantity
+        In the order l1 … l8, D1, L0 … L3, T.
+
+    Examples
+    --------
+    >>> q = named_quantities()
+    >>> list(q)[:3], str(q["L1"].dimensionless)
+    (['l1', 'l2', 'l3'], '(1 - j)/(1 + 1/s)')
+    """
+    import sympy as sp
+
+    J1, J2, s_, t, g3 = sp.symbols("J_1 J_2 sigma tau gamma_3", positive=True)
+    j, s = sp.symbols("j s", positive=True)
+    d = J1 - J2
+    E = d + J1 * g3
+    D1 = s_ * g3 * (s_ * g3 + E / t)
+    q = sp.sqrt(D1)
+    T = 1 / t + (2 - J1 / J2) * s_ / J2
+    rows = [
+        ("l1", s_ / J2 + 1 / t, "§2", "(2.1) has an imaginary pair: the initial points cross"),
+        ("l2", (1 + g3) * (s_ / J1 + 1 / t), "§2", "Ψ3 has an imaginary pair: the limit points"),
+        ("l3", (1 + g3) * d / (E * t), "(3.3)", "B = 0"),
+        ("l4", (1 + g3) * d * (E / t + 2 * s_ * g3 - 2 * q) / E**2, "(3.4)", "D = 0, lower root"),
+        ("l5", (1 + g3) * d * (E / t + 2 * s_ * g3 + 2 * q) / E**2, "(3.4)",
+         "D = 0, upper root: the central line, above it K₋ and K₊ exist"),
+        ("l6", (1 + g3) * d * (2 * s_ / J2 + 1 / t) / E, "(5.1)", "2Aa2 = B"),
+        ("l7", (1 + g3) * d * (2 * s_ / J1 + 1 / t) / E, "(5.2)", "2Ab2 = B"),
+        ("l8", (1 + g3) * (s_ / J2 + 1 / t), "(5.5)", "K₊ = K₋ (printed as l3)"),
+        ("D1", D1, "(3.4)", "the discriminant in l4, l5"),
+        ("L0", -(1 - J2 / J1), "(7.2)", "second root of J1²D1 = d²σ² (negative)"),
+        ("L1", (1 - J2 / J1) / (1 + J1 / (s_ * t)), "(7.2)", "l2 = l5 = l7"),
+        ("L2", (J1 / J2 - 1) / (1 + J1 / (s_ * t)), "§7", "l1 = l2 (corrected)"),
+        ("L3", (1 - J2 / J1) * J1 * s_ / (J2**2 * T), "(7.4)", "l1 = l5 = l6 (T > 0)"),
+        ("T", T, "(7.4)", "sign decides whether L3 exists"),
+    ]
+    scale = {"D1": t**2 / J1**2, "T": t}
+    # each quantity is homogeneous (a slope has the dimension of σ/J and of 1/τ), so
+    # scale·q(J1, J2, σ, τ) = q(1, j, s, 1): the dimensionless form is a plain substitution
+    unit = {J1: 1, J2: j, s_: s, t: 1}
+    out = {}
+    for name, e, where, meaning in rows:
+        k = scale.get(name, t if name.startswith("l") else sp.Integer(1))
+        out[name] = NamedQuantity(name, e, e.subs(unit), k, where, meaning)
+    return out
