@@ -206,3 +206,13 @@ def test_draw_d_decomposition_labels_each_large_face_once() -> None:
     assert sorted(t.get_text() for t in ax.texts) == ["0", "2", "4"]
     with pytest.raises(TypeError, match="faces"):
         ch2.draw_d_decomposition(None)
+
+
+def test_stability_map_message_names_the_top_of_the_all_K_wedge() -> None:
+    """Below L1 the all-K wedge ends at l5; for L1 < γ3 < L3 it reaches l2 (below L2) or l1
+    (above L2), above l5 — the message must say so, not "below l5"."""
+    th = thresholds(Plant.dimensionless(0.5, 1.0))
+    L1, L2, L3 = float(th.L1), float(th.L2), float(th.L3)
+    for g3, name in ((0.5 * L1, "l5"), (0.5 * (L1 + L2), "l2"), (0.5 * (L2 + L3), "l1")):
+        msg = ch2.stability_map_frame(g3, 0.5, 1.0).message
+        assert f"below γ2 = {name}γ1" in msg, msg

@@ -113,7 +113,17 @@ def stability_map_frame(gamma3: float, j2_over_j1: float = 0.5,
         traces.append(line([0, 1], [0, sl[name]], name=f"γ2 = {name} γ1",
                            line={"width": 1.5, "dash": "dot" if name in ("l6", "l7") else
                                  "solid"}))
-    msg = (f"γ3 = {gamma3:.3g}: stable for all K>0 below γ2 = l5γ1 (l5τ = {sl['l5']:.3g}); "
+    # the all-K wedge: the bands of kind "all" / "all_but_point" from the γ1 axis upwards
+    # (up to l5 for γ3 < L1; up to l2 or l1 above L1, where l5 itself is stable)
+    top = 0.0
+    for lo, hi, lab in ray_kinds(pl, gamma3):
+        if lab not in ("all", "all_but_point") or lo > top:
+            break
+        top = hi
+    line_name = next((k for k, v in sl.items() if abs(v - top) <= 1e-9 * max(1.0, abs(top))),
+                     None)
+    where_ = f"{line_name}γ1 ({line_name}τ = {top:.3g})" if line_name else f"{top:.3g}γ1"
+    msg = (f"γ3 = {gamma3:.3g}: stable for all K>0 below γ2 = {where_}; "
            f"never above l8τ = {sl['l8']:.3g}")
     return Frame(traces, msg, title="Stability map (γ₁, γ₂)",
                  layout={"xaxis": {"title": "γ1 (units with τ = β = J1 = 1)",
