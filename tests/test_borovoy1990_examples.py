@@ -393,6 +393,17 @@ def test_borovoy_section4_roots_cross_at_most_twice(checks: dict) -> None:
         assert np.sign(C) == np.sign(g2)
     # the printed "exactly two" is contradicted by the cases with 0 and 1 crossing above
     assert checks["4-twice"].verdict == "misprint"
+    # "twice iff D, B, C > 0" counts K of both signs; in the K > 0 problem both crossing
+    # values must be positive too: at gamma3 = 0.25, gamma2 = (l5 + l2)/2, D, B, C > 0 but
+    # K+ ~ -1.02, K- ~ -8.79 (the issue's counterexample) and nothing crosses for K > 0
+    g3c = 0.25
+    s25 = slopes(pl, g3c)
+    g2c = 0.5 * (float(s25.l5) + float(s25.l2))
+    c = crossings(pl, 1.0, g2c, g3c)
+    assert c.D > 0 and c.B > 0 and c.C > 0
+    assert round(float(c.K_plus), 2) == -1.02 and round(float(c.K_minus), 2) == -8.79
+    assert _rhp_changes(pl, (1.0, g2c, g3c), Kpos) == 0
+    assert _rhp_changes(pl, (1.0, g2c, g3c), -Kpos) == 2
 
 
 def test_borovoy_sections2_to_5_slope_conditions_need_gamma1_positive(checks: dict) -> None:
@@ -428,3 +439,82 @@ def test_borovoy_sections2_to_5_slope_conditions_need_gamma1_positive(checks: di
         if float(c.D) > 0:
             assert (float(c.a2) > float(c.z_plus)) == (rr < s["l1"] and rr < s["l6"])
     assert checks["2-5-gamma1"].verdict == "misprint"
+
+
+def test_borovoy_section9_no_touching_on_l5_between_L1_and_L3() -> None:
+    """§9: "on γ2 = l5γ1 the roots touch the axis without crossing".  True for γ3 < L1 and
+    γ3 > L3 (the double crossing value K5 = K± is positive), false for L1 < γ3 < L3: there K5
+    < 0, so for K > 0 no root reaches the axis at all (stable for every K > 0, exact intervals
+    of RootLocus)."""
+    pl = Plant(2, 1, 1, 1, 1)                     # L1 = 1/6, L3 = 1
+    th = thresholds(pl)
+    L1, L3 = float(th.L1), float(th.L3)
+    for g3, touches in ((0.5 * L1, True), (0.3, False), (0.5, False), (0.9, False),
+                        (2.0 * L3, True)):
+        s = slopes(pl, g3)
+        c = crossings(pl, 1.0, float(s.l5) * (1 + 1e-9), g3)
+        K5 = 0.5 * (float(c.K_plus) + float(c.K_minus))
+        assert (K5 > 0) == touches, g3
+        # just above l5: a tiny forbidden band around K5 where it touches, none where not
+        iv = stable_K_intervals(pl, 1.0, float(s.l5) * (1 + 1e-6), g3)
+        assert (len(iv) == 2) == touches and iv[-1].upper == math.inf
+        if touches:
+            assert iv[0].upper < K5 < iv[1].lower
+        else:
+            assert [(i.lower, i.upper) for i in iv] == [(0, math.inf)]
+
+
+def test_borovoy_section9_remaining_cases_not_analogous_between_L1_and_L3() -> None:
+    """§9 ends "the remaining cases are analogous".  For L1 < γ3 < L3 they are not: (9.1) fails
+    and the points just above l5 are stable for every K > 0 (K± < 0), where below L1 they have
+    the two-interval set (0, K-) ∪ (K+, ∞); the all-K wedge reaches up to l2 (L1 < γ3 < L2) or
+    l1 (L2 < γ3 < L3) instead of l5."""
+    pl = Plant(2, 1, 1, 1, 1)
+    th = thresholds(pl)
+    below = slopes(pl, 0.5 * float(th.L1))
+    iv = stable_K_intervals(pl, 1.0, 0.5 * (float(below.l5) + float(below.l2)), 0.5 * float(th.L1))
+    assert len(iv) == 2                                            # (0, K-) ∪ (K+, ∞)
+    for g3, top in ((0.5 * (float(th.L1) + float(th.L2)), "l2"),
+                    (0.5 * (float(th.L2) + float(th.L3)), "l1")):
+        s = slopes(pl, g3).as_dict()
+        assert float(s[top]) > float(s["l5"])
+        for r in np.linspace(float(s["l5"]), float(s[top]), 7)[1:-1]:
+            assert [(i.lower, i.upper) for i in stable_K_intervals(pl, 1.0, r, g3)] == \
+                [(0, math.inf)]
+        ivt = stable_K_intervals(pl, 1.0, float(s[top]) * 1.02, g3)
+        assert ivt[-1].upper < math.inf or ivt[0].lower > 0          # not all K above it
+
+
+def test_borovoy_fig2_caption_count_jumps_by_two_across_l1() -> None:
+    """Fig. 2's caption: crossing a hatched boundary changes the number of right roots of
+    (2.1) "by one".  Across γ2 = 0 (a real root through 0) it does; across γ2 = l1γ1 (a pair
+    ±iω) it jumps by two, 0 ↔ 2 (exact Routh counts on both sides)."""
+    pl = Plant(2, 1, 1, 1, 1)
+    g3 = Fraction(1, 10)
+    l1 = Fraction(2)
+    for g1 in (Fraction(1, 2), 1, 3):
+        n = [count_rhp_roots(phi_psi(pl, g1, r * g1, g3)[0][:4])
+             for r in (l1 * Fraction(99, 100), l1 * Fraction(101, 100))]
+        assert n == [0, 2]
+        n0 = [count_rhp_roots(phi_psi(pl, g1, r, g3)[0][:4])
+              for r in (Fraction(1, 100), Fraction(-1, 100))]
+        assert n0 == [0, 1]
+
+
+def test_borovoy_section5_a2_above_z_plus_is_two_conditions() -> None:
+    """§5: "a2 > z+, тогда 2Aa2 − B > 0 [и] (2Aa2 − B)² > D" — two conditions joined by "and"
+    (the «и» is missing in the text); with γ1 > 0 they are γ2 < l1γ1 and γ2 < l6γ1 (5.1)."""
+    pl = Plant(2, 1, 1, 1, 1)
+    g3 = 0.1
+    s = slopes(pl, g3)
+    J1, J2, sig, tau, beta = 2.0, 1.0, 1.0, 1.0, 1.0
+    for r in np.linspace(0.5 * float(s.l5), 1.5 * float(s.l8), 41):
+        c = crossings(pl, 1.0, r, g3)
+        if not c.D > 0:
+            continue
+        a2 = beta * 1.0 / (J2 * tau)
+        X = 2 * float(c.A) * a2 - float(c.B)
+        both = X > 0 and X**2 > float(c.D)
+        assert (a2 > float(c.z_plus)) == both
+        assert both == (r < float(s.l1) and r < float(s.l6))
+    assert sig == 1.0 and J1 == 2.0

@@ -225,9 +225,12 @@ ERRATA: list[Erratum] = [
         key="borovoy-sec4-at-most-twice", where="§4, after (4.2)",
         printed=r"при выполнении условий $\omega \neq 0$, $\Delta_0 \neq 0$, $D \neq 0$ "
                 r"корни (1.7) пересекают мнимую ось ровно два раза с изменением $K$",
-        correct=r"at most twice: twice iff $D > 0$, $B > 0$, $C > 0$ (both $z_\mp > 0$); once "
-                r"iff $C < 0$, i.e. $\gamma_1\gamma_2 < 0$; never if $D < 0$ or "
-                r"$B < 0 < C$",
+        correct=r"at most twice, counting real $K$ of both signs: twice iff $D > 0$, $B > 0$, "
+                r"$C > 0$ (both $z_\mp > 0$); once iff $C < 0$, i.e. $\gamma_1\gamma_2 < 0$; "
+                r"never if $D < 0$ or $B < 0 < C$. In the paper's problem ($K > 0$) a crossing "
+                r"counts only if its $K_\mp > 0$: at $J_1 = 2$, $J_2 = \sigma = \beta = \tau = 1$"
+                r", $\gamma_3 = 0.25$, $\gamma_2/\gamma_1 = \tfrac12(l_5 + l_2)$, $D, B, C > 0$ "
+                r"but $K_+ \approx -1.02$, $K_- \approx -8.79$: no crossing for $K > 0$",
         proof=r"$C = \beta^2\gamma_1\gamma_2\gamma_3/(J_1J_2\tau^2(1+\gamma_3))$ (sympy); "
               r"a brute-force count of right roots over a grid of real $K \neq 0$ at "
               r"$J_1 = 2$, $J_2 = \sigma = \beta = \tau = 1$, $\gamma_3 = 0.1$, "
@@ -237,4 +240,56 @@ ERRATA: list[Erratum] = [
         effect="overstatement; §9 itself uses the correct count (no crossing for "
                "0 < γ2 < l5γ1)",
         test=_T + "test_borovoy_section4_roots_cross_at_most_twice"),
+    Erratum(
+        key="borovoy-sec5-missing-and", where="§5, before (5.1)",
+        printed=r"«Пусть $a_2 > z_+$, тогда $2Aa_2 - B > 0$ $(2Aa_2 - B)^2 > D$»",
+        correct=r"$2Aa_2 - B > 0$ **и** $(2Aa_2 - B)^2 > D$ (two conditions joined by «и»)",
+        proof=r"On a grid of rays $\gamma_2 = r\gamma_1$ with $D > 0$ ($J_1 = 2$, "
+              r"$J_2 = \sigma = \beta = \tau = 1$, $\gamma_3 = 0.1$) $a_2 > z_+$ holds exactly "
+              r"when both inequalities hold, i.e. when $\gamma_2 < l_1\gamma_1$ and "
+              r"$\gamma_2 < l_6\gamma_1$ (5.1).",
+        effect="garbled symbol (a word lost in the OCR text, as «K → > 0» in §9)",
+        test=_T + "test_borovoy_section5_a2_above_z_plus_is_two_conditions"),
+    Erratum(
+        key="borovoy-sec9-touch-on-l5", where=r"§9, the case $\gamma_2 = l_5\gamma_1$",
+        printed=r"«здесь произойдет касание корнями мнимой оси без перехода в правую "
+                r"полуплоскость»",
+        correct=r"true for $\gamma_3 < L_1$ and $\gamma_3 > L_3$; for "
+                r"$L_1 \le \gamma_3 \le L_3$ the double crossing value "
+                r"$K_5 = K_+ = K_-$ on $l_5$ is $\le 0$ or infinite, so for $K > 0$ no root "
+                r"touches the axis (stable for every $K > 0$)",
+        proof=r"At $J_1 = 2$, $J_2 = \sigma = \beta = \tau = 1$ ($L_1 = 1/6$, $L_3 = 1$) "
+              r"and $\gamma_1 = 1$: $K_5 > 0$ at $\gamma_3 = 1/12$ and $2$, $K_5 < 0$ at "
+              r"$\gamma_3 = 0.3, 0.5, 0.9$; just above $l_5$ the exact stable set is "
+              r"$(0, \infty)$ there, and has a small gap around $K_5$ where $K_5 > 0$.",
+        effect="false claim (statement), not a misprint",
+        test=_T + "test_borovoy_section9_no_touching_on_l5_between_L1_and_L3"),
+    Erratum(
+        key="borovoy-sec9-not-analogous", where="§9, last sentence",
+        printed=r"«Все оставшиеся случаи для различных значений $\gamma_2$ рассматриваются "
+                "аналогично.»",
+        correct=r"for $L_1 < \gamma_3 < L_3$ they are not analogous: (9.1) fails, $K_\pm < 0$ "
+                r"just above $l_5$, and the set stable for every $K > 0$ reaches up to $l_2$ "
+                r"($L_1 < \gamma_3 < L_2$) or $l_1$ ($L_2 < \gamma_3 < L_3$), not $l_5$ "
+                r"(chapter 2, the atlas)",
+        proof=r"Exact stable sets (RootLocus) at $J_1 = 2$, $J_2 = \sigma = \beta = \tau = 1$: "
+              r"below $L_1$ a point between $l_5$ and $l_2$ has $(0, K_-) \cup (K_+, \infty)$; "
+              r"at $\gamma_3 = \tfrac12(L_1 + L_2)$ every ray between $l_5$ and $l_2$, at "
+              r"$\gamma_3 = \tfrac12(L_2 + L_3)$ every ray between $l_5$ and $l_1$, has "
+              r"$(0, \infty)$.",
+        effect="false claim (statement), not a misprint",
+        test=_T + "test_borovoy_section9_remaining_cases_not_analogous_between_L1_and_L3"),
+    Erratum(
+        key="borovoy-fig2-by-one", where="§2, caption of Fig. 2",
+        printed="«Штриховкой выделена сторона границы области, при переходе на которую "
+                "соответствующее число корней с положительной действительной частью "
+                "уменьшается на единицу»",
+        correct=r"by one across $\gamma_2 = 0$ (a real root through 0); by two across "
+                r"$\gamma_2 = l_1\gamma_1$ (a pair $\pm i\omega$): the count jumps "
+                r"$0 \leftrightarrow 2$ there",
+        proof=r"Exact Routh counts of (2.1) at $J_1 = 2$, $J_2 = \sigma = \beta = \tau = 1$, "
+              r"$\gamma_3 = 0.1$: 0 at $\gamma_2 = 0.99\,l_1\gamma_1$, 2 at "
+              r"$1.01\,l_1\gamma_1$; 0 at $\gamma_2 = 0.01$, 1 at $-0.01$.",
+        effect="overstatement in a caption",
+        test=_T + "test_borovoy_fig2_caption_count_jumps_by_two_across_l1"),
 ]
