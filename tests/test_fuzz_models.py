@@ -271,12 +271,13 @@ EXCLUDED = {
     "Coefficients", "Derivation", "FGammaExtrema", "K4ZeroDesign", "RegionCoefficients",
     "RelayTrajectory", "SimResult", "Strip", "RayKind", "AtlasSegment", "AtlasRow",
     "Crossings", "Classification", "ABCoefficients", "CharacteristicDerivation",
-    "ClassificationCheck", "Slopes", "Thresholds", "NamedQuantity",
+    "ClassificationCheck", "Slopes", "Thresholds", "NamedQuantity", "MechanicsDerivation",
     "MaxStabilityResult", "OptimumCurve", "WorkedExample", "OvalFunctions", "RefinedOptimum",
     "Candidate", "NormalisedOptimum", "CandidateCurves", "SymbolicPlant",
     "QuadruplePairDerivation", "ExampleSystem",
     # pure symbolic derivations without arguments (cached)
-    "derivation", "derive_characteristic_equation", "named_quantities", "oval_functions", "symbolic_plant",
+    "derivation", "derive_characteristic_equation", "named_quantities",
+    "derive_equations_of_motion", "oval_functions", "symbolic_plant",
     "t_range_identity", "quadruple_pair_derivation", "reproduce_printed",
 }
 

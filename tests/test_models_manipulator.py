@@ -429,3 +429,16 @@ def test_named_quantities_are_the_library_slopes_and_thresholds() -> None:
             sc = float(q.scale.subs({sp.Symbol("tau", positive=True): tau,
                                      sp.Symbol("J_1", positive=True): J1}))
             assert math.isclose(float(dl), sc * val, rel_tol=1e-12), name
+
+
+def test_equations_of_motion_derived_from_free_bodies_are_eq_1_1() -> None:
+    """Newton for rod, effector and shaft (ideal gear) plus the armature circuit with L = 0
+    give the paper's (1.1) exactly, with c1 = k_t/R and c2 = b + k_t k_e/R."""
+    import sympy as sp
+
+    d = M.derive_equations_of_motion()
+    assert d.residuals == [0, 0, 0]
+    kt, ke, R, b = sp.symbols("k_t k_e R b", positive=True)
+    assert sp.simplify(d.motor_constants["c1"] - kt / R) == 0
+    assert sp.simplify(d.motor_constants["c2"] - (b + kt * ke / R)) == 0
+    assert len(d.free_body) == 3 and len(d.neglected) >= 5

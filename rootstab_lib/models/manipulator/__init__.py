@@ -94,11 +94,13 @@ from rootstab_lib.models.manipulator.crossings import (
 from rootstab_lib.models.manipulator.equation import (
     ABCoefficients,
     CharacteristicDerivation,
+    MechanicsDerivation,
     ab_coefficients,
     characteristic_coefficients,
     characteristic_coefficients_batch,
     check_gammas,
     derive_characteristic_equation,
+    derive_equations_of_motion,
     phi_psi,
 )
 from rootstab_lib.models.manipulator.motion import (
@@ -150,6 +152,8 @@ __all__ = [
     "characteristic_coefficients",
     "CharacteristicDerivation",
     "derive_characteristic_equation",
+    "derive_equations_of_motion",
+    "MechanicsDerivation",
     "state_matrix",
     "time_response",
     "ManipulatorParams",

@@ -28,6 +28,8 @@ __all__ = [
     "phi_psi",
     "characteristic_coefficients",
     "derive_characteristic_equation",
+    "derive_equations_of_motion",
+    "MechanicsDerivation",
 ]
 
 
@@ -415,3 +417,105 @@ def derive_characteristic_equation() -> CharacteristicDerivation:
     )
 
 
+
+
+class MechanicsDerivation(NamedTuple):
+    r"""The equations (1.1)–(1.2) of Borovoy 1990 from first principles
+    (:func:`derive_equations_of_motion`).
+
+    Parameters
+    ----------
+    free_body : list of sympy.Eq
+        Newton for the rod, the end effector and the motor shaft, with the gear force
+        F and its reaction torque ρF (virtual work through the ideal gear x = ρφ).
+    armature : sympy.Eq
+        The armature circuit :math:`L\,di/dt + Ri + k_e\dot\varphi = u` and the motor torque
+        :math:`k_t i` (the shaft equation uses it).
+    quasi_static : sympy.Eq
+        The armature current with L = 0.
+    motor_constants : dict
+        ``{"c1": k_t/R, "c2": b + k_t k_e/R}`` — the paper's constants of (1.1).
+    paper : list of sympy.Eq
+        The paper's (1.1) in these symbols.
+    residuals : list of sympy.Expr
+        Derived minus printed, each exactly 0.
+    neglected : list of str
+        The effects the model leaves out.
+
+    Examples
+    --------
+    >>> d = derive_equations_of_motion()
+    >>> d.residuals
+    [0, 0, 0]
+    """
+
+    free_body: list[Any]
+    armature: Any
+    quasi_static: Any
+    motor_constants: dict[str, Any]
+    paper: list[Any]
+    residuals: list[Any]
+    neglected: list[str]
+
+
+def derive_equations_of_motion() -> MechanicsDerivation:
+    r"""Derive (1.1) of Borovoy 1990 from free-body diagrams and the armature circuit.
+
+    * Rod (mass M): viscous guide friction :math:`-\theta\dot x`, the sensor spring
+      :math:`\nu\varepsilon` (stretched by ε, pulling the rod forward), the gear force F.
+    * End effector (mass m, at :math:`x + \varepsilon`): only the spring, :math:`-\nu\varepsilon`.
+    * Motor shaft (inertia J): motor torque :math:`k_t i`, bearing friction
+      :math:`-b\dot\varphi`, and the reaction of the gear, :math:`-\rho F` — an ideal gear
+      with :math:`x = \rho\varphi` transmits power without loss, :math:`F\dot x = (\rho F)
+      \dot\varphi`.
+    * Armature: :math:`L\,di/dt + Ri + k_e\dot\varphi = u`; with the electrical time constant
+      L/R neglected against the mechanical ones, :math:`i = (u - k_e\dot\varphi)/R`, so the
+      shaft equation is the paper's with :math:`c_1 = k_t/R`, :math:`c_2 = b + k_tk_e/R`.
+
+    The amplifier law (1.2), :math:`\tau\dot u = -u - kv`, is a first-order lag (the paper's
+    model of the amplifier delay) and is taken as stated.  Why this is the paper's (1.1): the
+    residuals (derived − printed) are simplified to exactly 0 by sympy.
+
+    Returns
+    -------
+    MechanicsDerivation
+        The equations, the motor constants, the residuals and the neglected effects.
+
+    Examples
+    --------
+    >>> d = derive_equations_of_motion()
+    >>> sorted(d.motor_constants)
+    ['c1', 'c2']
+    """
+    import sympy as sp
+
+    t = sp.Symbol("t")
+    M, m, J, th, nu, rho, kt, ke, R, L, b = sp.symbols(
+        "M m J theta nu rho k_t k_e R L b", positive=True)
+    x, e, ph, i, u, F = (sp.Function(n)(t) for n in ("x", "varepsilon", "varphi", "i", "u",
+                                                     "F"))
+    d = sp.diff
+    rod = sp.Eq(M * d(x, t, 2), -th * d(x, t) + nu * e + F)
+    eff = sp.Eq(m * d(x + e, t, 2), -nu * e)
+    shaft = sp.Eq(J * d(ph, t, 2), kt * i - b * d(ph, t) - rho * F)
+    arm = sp.Eq(L * d(i, t) + R * i + ke * d(ph, t), u)
+    i_qs = sp.solve(arm.subs(L, 0), i)[0]
+    c1, c2 = kt / R, b + kt * ke / R
+    shaft_qs = sp.Eq(shaft.lhs, shaft.rhs.subs(i, i_qs))
+    C1, C2 = sp.symbols("c_1 c_2", positive=True)
+    paper = [sp.Eq(M * d(x, t, 2), -th * d(x, t) + nu * e + F),
+             sp.Eq(J * d(ph, t, 2), -C2 * d(ph, t) + C1 * u - rho * F),
+             sp.Eq(m * (d(x, t, 2) + d(e, t, 2)), -nu * e)]
+    derived = [rod, shaft_qs, eff]
+    res = [sp.simplify((dv.lhs - dv.rhs) - (pv.lhs - pv.rhs).subs({C1: c1, C2: c2}))
+           for dv, pv in zip(derived, paper, strict=True)]
+    neglected = [
+        "armature inductance (L/R small against the mechanical time constants)",
+        "backlash, friction and elasticity of the gear (ideal gear x = ρφ)",
+        "elasticity of the rod and of the base (rigid bodies)",
+        "Coulomb (dry) friction in the guide; only viscous friction θ and b",
+        "damping of the force sensor (a pure spring ν)",
+        "gravity (a horizontal axis) and saturation of the amplifier",
+    ]
+    return MechanicsDerivation([rod, eff, shaft], arm, sp.Eq(i, i_qs),
+                               {"c1": c1, "c2": c2}, paper, res, neglected)
