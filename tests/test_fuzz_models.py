@@ -305,14 +305,16 @@ EXCLUDED = {
     "Coefficients", "Derivation", "FGammaExtrema", "K4ZeroDesign", "RegionCoefficients",
     "RelayTrajectory", "SimResult", "EnergyBalance", "Strip", "RayKind", "AtlasSegment", "AtlasRow",
     "Crossings", "Classification", "ABCoefficients", "CharacteristicDerivation",
-    "ClassificationCheck", "Slopes", "Thresholds",
+    "ClassificationCheck", "Slopes", "Thresholds", "NamedQuantity", "MechanicsDerivation",
     "MaxStabilityResult", "OptimumCurve", "WorkedExample", "OvalFunctions", "RefinedOptimum",
     "Candidate", "NormalisedOptimum", "CandidateCurves", "SymbolicPlant", "LineContact",
     "RoundedController", "StepResponse", "ThresholdClosedForm",
     "QuadruplePairDerivation", "ExampleSystem",
     # pure symbolic derivations without arguments (cached)
-    "derivation", "derive_characteristic_equation", "oval_functions", "symbolic_plant",
-    "t_range_identity", "quadruple_pair_derivation", "threshold_t0_closed_form", "reproduce_printed",
+    "derivation", "derive_characteristic_equation", "named_quantities",
+    "derive_equations_of_motion", "oval_functions", "symbolic_plant",
+    "t_range_identity", "quadruple_pair_derivation", "threshold_t0_closed_form",
+    "reproduce_printed",
 }
 
 

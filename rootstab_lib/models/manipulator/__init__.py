@@ -94,11 +94,13 @@ from rootstab_lib.models.manipulator.crossings import (
 from rootstab_lib.models.manipulator.equation import (
     ABCoefficients,
     CharacteristicDerivation,
+    MechanicsDerivation,
     ab_coefficients,
     characteristic_coefficients,
     characteristic_coefficients_batch,
     check_gammas,
     derive_characteristic_equation,
+    derive_equations_of_motion,
     phi_psi,
 )
 from rootstab_lib.models.manipulator.motion import (
@@ -120,8 +122,10 @@ from rootstab_lib.models.manipulator.scans import (
     rhp_count_changes,
 )
 from rootstab_lib.models.manipulator.slopes import (
+    NamedQuantity,
     Slopes,
     Thresholds,
+    named_quantities,
     slopes,
     thresholds,
 )
@@ -148,6 +152,8 @@ __all__ = [
     "characteristic_coefficients",
     "CharacteristicDerivation",
     "derive_characteristic_equation",
+    "derive_equations_of_motion",
+    "MechanicsDerivation",
     "state_matrix",
     "time_response",
     "ManipulatorParams",
@@ -162,6 +168,8 @@ __all__ = [
     "rhp_count_changes",
     "Slopes",
     "Thresholds",
+    "named_quantities",
+    "NamedQuantity",
     "slopes",
     "thresholds",
 ]
