@@ -395,3 +395,33 @@ def test_checker_reads_objectives_only_near_the_top() -> None:
     problems = chapter_problems(nb, 7, OTHER)
     assert any("no 'Learning objectives'" in p for p in problems), problems
     assert any("no 'Prerequisites'" in p for p in problems), problems
+
+
+# ------------------------------------------------------------------ JupyterLab folds what the book folds
+def _lab_fixer():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("fix_myst_for_lab", ROOT / "tools/fix_myst_for_lab.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+@pytest.mark.parametrize("path", sorted((ROOT / "notebooks").glob("0*.ipynb")), ids=lambda p: p.stem)
+def test_notebook_folds_in_jupyterlab_what_the_book_folds(path: Path) -> None:
+    """Every hide-input / hide-output tag is mirrored in jupyter.source_hidden / outputs_hidden.
+
+    (JupyterLab ignores the tags; run ``.venv/bin/python tools/fix_myst_for_lab.py`` to fix.)
+    The full JupyterLab check is tests/test_jupyterlab.py; this one costs milliseconds.
+    """
+    assert _lab_fixer().fix_notebook(path, write=False) == 0
+
+
+def test_lab_fixer_fixes_a_tagged_cell() -> None:
+    fixer = _lab_fixer()
+    cell = nbformat.v4.new_code_cell("1", metadata={"tags": ["hide-input", "hide-output"]})
+    assert fixer.fix_cell(cell) is True
+    assert cell.metadata["jupyter"] == {"source_hidden": True, "outputs_hidden": True}
+    assert fixer.fix_cell(cell) is False  # idempotent
+    md = nbformat.v4.new_markdown_cell("x", metadata={"tags": ["hide-output"]})
+    assert fixer.fix_cell(md) is False  # a Markdown cell has no output to hide
