@@ -86,8 +86,6 @@ def test_borovoy_section2_vyshnegradsky_initial_and_limit_points() -> None:
             phi, psi = phi_psi(pl, g1, r * g1, g3)
             assert is_hurwitz(phi[:4]) == in1
             assert is_hurwitz(psi) == in2
-    # the reference [4] (Bulgakov) is where the diagram is taken from; see the erratum
-    assert any(e.key == "borovoy-ref4-bulgakov" for e in B.ERRATA)
 
 
 def test_borovoy_section2_roots_leave_zero_along_the_imaginary_axis() -> None:

@@ -108,6 +108,9 @@ def test_every_erratum_names_an_existing_test(paper: str) -> None:
     keys = [e.key for e in errata]
     assert len(keys) == len(set(keys)), "duplicate erratum keys"
     for e in errata:
+        if e.bibliographic:  # a name or a reference: nothing to compute, no test claimed
+            assert not e.test
+            continue
         assert e.test, f"{e.key}: no test named"
         test = e.test.split("::")[-1]
         assert test in names, f"{e.key}: test {e.test} does not exist"
@@ -117,3 +120,14 @@ def test_every_erratum_names_an_existing_test(paper: str) -> None:
         if rec.expected == "differs":
             assert rec.erratum in keys, f"{rec.where} {rec.quantity}: unknown erratum {rec.erratum}"
     assert "Traceback" not in errata_report(paper)
+
+
+def test_bibliographic_erratum_names_no_test_and_says_so() -> None:
+    from rootstab_lib.papers import Erratum, errata_markdown
+
+    e = Erratum("ref-x", "References, [4]", "В. В.", "Б. В.", "the book's title page", "none",
+                bibliographic=True)
+    text = errata_markdown([e])
+    assert "bibliographic" in text and "*test:*" not in text
+    with pytest.raises(ValueError, match="ref-y"):
+        Erratum("ref-y", "[4]", "a", "b", "c", "none", test="t::x", bibliographic=True)

@@ -207,7 +207,11 @@ class Erratum:
     effect : str
         Its effect on the paper's conclusions ("none — typographical", "changes ρ_k by 10×"...).
     test : str
-        Name of the test that re-does the computation (``tests/...::test_name``).
+        Name of the test that re-does the computation (``tests/...::test_name``). Empty for a
+        bibliographic erratum.
+    bibliographic : bool
+        A name or a reference, checked by reading the source, not by a computation: the
+        appendix says so instead of naming a test (default ``False``).
 
     Examples
     --------
@@ -224,6 +228,12 @@ class Erratum:
     proof: str
     effect: str
     test: str = ""
+    bibliographic: bool = False
+
+    def __post_init__(self) -> None:
+        if self.bibliographic and self.test:
+            raise ValueError(f"erratum {self.key}: a bibliographic erratum names no test "
+                             "(nothing is computed)")
 
 
 @dataclass(frozen=True)
@@ -458,7 +468,10 @@ def errata_markdown(errata: list[Erratum], records: dict[str, list[str]] | None 
                  f"- *correct:* {one_line(e.correct)}",
                  f"- *proof:* {one_line(e.proof)}",
                  f"- *effect:* {one_line(e.effect)}"]
-        if e.test:
+        if e.bibliographic:
+            lines.append("- *check:* bibliographic: checked against the cited source by "
+                         "reading, not by a computation")
+        elif e.test:
             lines.append(f"- *test:* `{e.test}`")
         if records and records.get(e.key):
             lines.append("- *records:* " + ", ".join(f"`{k}`" for k in records[e.key]))

@@ -187,16 +187,14 @@ ERRATA: list[Erratum] = [
         printed="диаграммы Вышнегородского",
         correct="Вышнеградского (I. A. Vyshnegradsky), as in §2",
         proof="Spelling of the name; §2 spells it correctly.",
-        effect="none",
-        test=_T + "test_borovoy_section8_unstable_if_gamma1_or_gamma2_nonpositive"),
+        effect="none", bibliographic=True),
     Erratum(
         key="borovoy-ref4-bulgakov", where="References, [4]",
         printed="Булгаков В. В. Колебания. М.: Гостехиздат, 1954",
         correct="Булгаков Б. В. (Boris V. Bulgakov)",
         proof="The author of 'Колебания' (Gostekhizdat, 1954, 892 pp.) is B. V. Bulgakov; "
               "the initial Б is printed as В.",
-        effect="bibliographic",
-        test=_T + "test_borovoy_section2_vyshnegradsky_initial_and_limit_points"),
+        effect="none", bibliographic=True),
     Erratum(
         key="borovoy-sec2-5-gamma1-positive",
         where="§2 (Vyshnegradsky lines), (3.4), (5.1)–(5.4)",
