@@ -250,3 +250,28 @@ def test_busy_shows_its_message_before_the_block_runs() -> None:
     for bad in ("", None, 3):
         with pytest.raises(TypeError, match="message"), W.busy(bad):
             pass
+
+
+def test_live_gives_an_integer_parameter_an_integer_slider() -> None:
+    """A (min, max, step, value) tuple of ints is an IntSlider: a FloatSlider's keyboard steps
+    accumulate round-off (JupyterLab sent 6.000000000000001 for 4 → 5 → 6 with step 1), which an
+    integer-only compute function rejects."""
+    import ipywidgets
+
+    seen = []
+
+    def compute(n: int) -> Frame:
+        if not isinstance(n, int):
+            raise TypeError(f"n: must be an integer (got {type(n).__name__})")
+        seen.append(n)
+        return Frame([line([0, 1], [0, n])], message=f"n = {n}")
+
+    box = live(compute, {"n": (1, 16, 1, 4)})
+    sl = box.children[0]
+    assert isinstance(sl, ipywidgets.IntSlider) and (sl.min, sl.max, sl.step, sl.value) == (1, 16, 1, 4)
+    for v in (5, 6, 7):
+        sl.value = v
+    assert seen == [4, 5, 6, 7]
+    # a float in the tuple keeps the float slider
+    box = live(lambda n: Frame([], message=f"{n!r}"), {"n": (1.0, 16, 1, 4)})
+    assert isinstance(box.children[0], ipywidgets.FloatSlider)

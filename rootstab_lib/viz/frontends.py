@@ -315,7 +315,8 @@ def live(
         The widget's pure function.
     controls : mapping
         Parameter name → an ipywidgets control (``FloatSlider``...), or a ``(min, max, step)``
-        / ``(min, max, step, value)`` tuple for a float slider, or a list of options.
+        / ``(min, max, step, value)`` tuple for a float slider (an integer slider if all are
+        ``int``), or a list of options.
     fixed : mapping, optional
         Parameters passed unchanged.
     layout : mapping, optional
@@ -351,9 +352,15 @@ def live(
         elif isinstance(spec, tuple) and len(spec) in (3, 4):
             lo, hi, step = spec[:3]
             value = spec[3] if len(spec) == 4 else (lo + hi) / 2
-            ctrl[name] = W.FloatSlider(value=value, min=lo, max=hi, step=step,
-                                       description=_notation(name),
-                                       continuous_update=False, readout_format=".4g")
+            if all(isinstance(v, int) and not isinstance(v, bool) for v in spec):
+                # an integer parameter gets an IntSlider: a FloatSlider's keyboard steps
+                # accumulate round-off (6.000000000000001 seen in JupyterLab for step 1)
+                ctrl[name] = W.IntSlider(value=value, min=lo, max=hi, step=step,
+                                         description=_notation(name), continuous_update=False)
+            else:
+                ctrl[name] = W.FloatSlider(value=value, min=lo, max=hi, step=step,
+                                           description=_notation(name),
+                                           continuous_update=False, readout_format=".4g")
         elif isinstance(spec, list):
             ctrl[name] = W.Dropdown(options=spec, description=_notation(name))
         else:
@@ -522,6 +529,10 @@ export default {
         return window.Plotly.react(div, f.data, f.layout || {}, CONFIG).then(() => {
           if (!drawn) { drawn = true; hideInitial(); }
         });
+      }).catch((e) => {
+        // one failed draw must not stop the next ones (a rejected queue would skip them all)
+        prev = null;
+        console.error('rootstab live plot: draw failed', e);
       });
     };
     model.on('change:figure_json', draw);
