@@ -11,7 +11,7 @@ BIN := $(VENV)/bin
 VENDOR := book/vendor
 HTML := book/_build/html
 
-.PHONY: book test venv vendor lint bench serve nbcheck clean check-book-tools check-test-tools
+.PHONY: book test labtest venv vendor lint bench serve nbcheck clean check-book-tools check-test-tools
 
 # ---------------------------------------------------------------------------- prerequisites
 # Checked first, in a second, before anything is installed: a missing program stops make with
@@ -77,6 +77,10 @@ book: check-book-tools venv vendor
 test: check-test-tools venv vendor
 	$(BIN)/ruff check rootstab_lib tests benchmarks
 	$(BIN)/python -m pytest -p no:cacheprovider -n 2 --dist loadgroup
+
+# The interactive path for every chapter (tests/test_jupyterlab.py; `make test` runs chapter 5 only)
+labtest: check-test-tools venv vendor
+	ROOTSTAB_LAB_CHAPTERS=all $(BIN)/python -m pytest -p no:cacheprovider -n 2 tests/test_jupyterlab.py
 
 lint: venv
 	$(BIN)/ruff check rootstab_lib tests benchmarks

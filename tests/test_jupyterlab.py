@@ -47,7 +47,16 @@ CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
 CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                  "--disable-background-networking", "--disable-component-update",
                  "--disable-sync"]
-CHAPTERS = sorted(p.name for p in (ROOT / "notebooks").glob("0*.ipynb"))
+ALL_CHAPTERS = sorted(p.name for p in (ROOT / "notebooks").glob("0*.ipynb"))
+#: which chapters run: ``make test`` runs the tutorial chapter only (the whole interactive path:
+#: server, MyST, stored widgets, Run All, every control, latency) because Run All of all five
+#: chapters costs ~4 min of the 2-core budget of ``make test``; ``make labtest`` sets
+#: ``ROOTSTAB_LAB_CHAPTERS=all``; a comma-separated list of notebook names selects others
+_SELECTED = os.environ.get("ROOTSTAB_LAB_CHAPTERS", "05_your_own_system.ipynb")
+CHAPTERS = ALL_CHAPTERS if _SELECTED == "all" else [c.strip() for c in _SELECTED.split(",") if c.strip()]
+_UNKNOWN = sorted(set(CHAPTERS) - set(ALL_CHAPTERS))
+if _UNKNOWN:
+    raise ValueError(f"ROOTSTAB_LAB_CHAPTERS names no chapter: {_UNKNOWN} (known: {ALL_CHAPTERS})")
 BENCH = ROOT / "benchmarks" / "results" / "jupyterlab_latency.json"
 #: the text of the note under every live widget (rootstab_lib.viz.frontends.HTML_NOTE_LIVE)
 LIVE_NOTE_START = "Live widget (needs a running Jupyter kernel"
