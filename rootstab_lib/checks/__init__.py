@@ -475,8 +475,10 @@ def errata_report(paper: str) -> str:
 
     Examples
     --------
-    >>> errata_report("borovoy1990").splitlines()[0]
-    '11 errata recorded.'
+    >>> from rootstab_lib.papers import borovoy1990
+    >>> first = errata_report("borovoy1990").splitlines()[0]
+    >>> first == f"{len(borovoy1990.ERRATA)} errata recorded."
+    True
     """
     module = load_paper(_check_paper_name(paper))
     errata = list(getattr(module, "ERRATA", []))

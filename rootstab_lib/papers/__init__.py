@@ -213,6 +213,11 @@ class Erratum:
         A name or a reference, checked by reading the source, not by a computation: the
         appendix says so instead of naming a test (default ``False``).
 
+    Raises
+    ------
+    ValueError
+        If a bibliographic erratum names a test (nothing is computed for it).
+
     Examples
     --------
     >>> e = Erratum("paper-eq9", "eq. (9)", "$b_{m-j}$", "$b_{m+j-2i-1}$",

@@ -216,8 +216,8 @@ ERRATA: list[Erratum] = [
               r"$a_2 - b_2 \propto \gamma_1$. E.g. $J_1 = 2$, $J_2 = \sigma = \beta = \tau = 1$,"
               r" $\gamma_3 = 0.1$, $(\gamma_1, \gamma_2) = (-1, -3)$: printed (5.1) holds "
               r"but $a_2 = -1 < z_+ \approx -0.127$.",
-        effect="none on §§8–9 (γ1 ≤ 0 is disposed of in §8 by the argument of §4 alone); an "
-               "unstated hypothesis γ1 > 0",
+        effect="overstatement, not a misprint: an unstated hypothesis γ1 > 0; none on §§8–9 "
+               "(γ1 ≤ 0 is disposed of in §8 by the argument of §4 alone)",
         test=_T + "test_borovoy_sections2_to_5_slope_conditions_need_gamma1_positive"),
     Erratum(
         key="borovoy-sec4-at-most-twice", where="§4, after (4.2)",
@@ -235,7 +235,7 @@ ERRATA: list[Erratum] = [
               r"$\gamma_1 = 1$ changes 0 times for $\gamma_2 = 0.5l_4$ ($D > 0$, "
               r"$z_\mp < 0$) and for $\gamma_2 = l_3$ ($D < 0$), and once for "
               r"$\gamma_2 = -1$ ($C < 0$).",
-        effect="overstatement; §9 itself uses the correct count (no crossing for "
+        effect="overstatement, not a misprint; §9 itself uses the correct count (no crossing for "
                "0 < γ2 < l5γ1)",
         test=_T + "test_borovoy_section4_roots_cross_at_most_twice"),
     Erratum(

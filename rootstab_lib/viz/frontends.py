@@ -667,11 +667,15 @@ def busy(message: str) -> Iterator[None]:
     >>> total, shown.getvalue().strip()
     (45, '⏳ summing')
     """
+    from IPython import get_ipython
     from IPython.display import display
 
     if not isinstance(message, str) or not message:
         raise TypeError(f"message: must be a non-empty string, got {message!r}")
-    display({"text/plain": f"⏳ {message}"}, raw=True)
+    if get_ipython() is None:  # a plain Python process (IPython's display would print a dict)
+        print(f"⏳ {message}", flush=True)
+    else:
+        display({"text/plain": f"⏳ {message}"}, raw=True)
     yield
 
 
