@@ -50,7 +50,7 @@ CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-
 ALL_CHAPTERS = sorted(p.name for p in (ROOT / "notebooks").glob("0*.ipynb"))
 #: which chapters run: ``make test`` runs the tutorial chapter only (the whole interactive path:
 #: server, MyST, stored widgets, Run All, every control, latency) because Run All of all five
-#: chapters costs ~4 min of the 2-core budget of ``make test``; ``make labtest`` sets
+#: chapters costs ~3 min (2 cores) of the budget of ``make test``; ``make labtest`` sets
 #: ``ROOTSTAB_LAB_CHAPTERS=all``; a comma-separated list of notebook names selects others
 _SELECTED = os.environ.get("ROOTSTAB_LAB_CHAPTERS", "05_your_own_system.ipynb")
 CHAPTERS = ALL_CHAPTERS if _SELECTED == "all" else [c.strip() for c in _SELECTED.split(",") if c.strip()]
