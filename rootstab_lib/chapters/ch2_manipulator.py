@@ -20,6 +20,7 @@ from typing import Any
 
 import numpy as np
 
+from rootstab_lib.chapters._common import axes_or_none
 from rootstab_lib.models.manipulator import (
     LABEL_TEXT,
     ManipulatorParams,
@@ -346,15 +347,12 @@ def mechanism_schematic(params: ManipulatorParams, ax: Any = None) -> Any:
     """
     if not isinstance(params, ManipulatorParams):
         raise TypeError(f"params: expected ManipulatorParams, got {type(params).__name__}")
-    from matplotlib.axes import Axes
     from matplotlib.figure import Figure
     from matplotlib.patches import Circle, FancyArrowPatch, Rectangle
 
-    if ax is None:
+    if axes_or_none(ax) is None:
         fig = Figure(figsize=(9.5, 3.3))
         ax = fig.add_axes((0.0, 0.0, 1.0, 1.0))
-    elif not isinstance(ax, Axes):
-        raise TypeError(f"ax: expected a matplotlib Axes, got {type(ax).__name__}")
     fig = ax.figure
     M, m, J1 = float(params.M), float(params.m), float(params.J1)
     share_M = M / (M + m)
@@ -460,14 +458,11 @@ def mechanism_schematic(params: ManipulatorParams, ax: Any = None) -> Any:
 
 
 def _axes(ax: Any, figsize: tuple[float, float]) -> Any:
-    from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
-    if ax is None:
+    if axes_or_none(ax) is None:
         fig = Figure(figsize=figsize)
         return fig.add_subplot(1, 1, 1)
-    if not isinstance(ax, Axes):
-        raise TypeError(f"ax: expected a matplotlib Axes, got {type(ax).__name__}")
     return ax
 
 

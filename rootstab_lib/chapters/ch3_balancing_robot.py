@@ -27,6 +27,7 @@ from typing import Any
 
 import numpy as np
 
+from rootstab_lib.chapters._common import axes_or_none
 from rootstab_lib.models.balancing_robot import (
     RobotParams,
     design_poles,
@@ -559,11 +560,9 @@ def robot_schematic(params: RobotParams | None = None, alpha: float = 0.2, beta:
     >>> import matplotlib.pyplot as plt; plt.close(ax.figure)
     """
     import matplotlib.pyplot as plt
-    from matplotlib.axes import Axes
     from matplotlib.patches import Arc, Circle
 
-    if ax is not None and not isinstance(ax, Axes):
-        raise TypeError(f"ax: expected a matplotlib Axes, got {type(ax).__name__}")
+    axes_or_none(ax)
     p = RobotParams() if params is None else _params(params)
     d = robot_drawing(p, alpha, beta, phi)
     alpha, beta, phi = float(alpha), float(beta), float(phi)

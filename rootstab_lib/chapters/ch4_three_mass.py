@@ -29,6 +29,7 @@ from typing import Any
 
 import numpy as np
 
+from rootstab_lib.chapters._common import axes_or_none
 from rootstab_lib.models.three_mass import (
     MaxStabilityResult,
     NormalisedOptimum,
@@ -323,13 +324,10 @@ def chain_schematic(ax: Any = None) -> tuple[Any, Any]:
     >>> import matplotlib.pyplot as plt; plt.close(fig)
     """
     import matplotlib.pyplot as plt
-    from matplotlib.axes import Axes
     from matplotlib.patches import FancyBboxPatch, Rectangle
 
-    if ax is None:
+    if axes_or_none(ax) is None:
         fig, ax = plt.subplots(figsize=(7.2, 3.0))
-    elif not isinstance(ax, Axes):
-        raise TypeError(f"ax: expected a matplotlib Axes, got {type(ax).__name__}")
     else:
         fig = ax.figure
     parts: dict[str, str] = {}
@@ -531,15 +529,12 @@ def oval_figure(t: float, ax: Any = None) -> tuple[Any, Any, NormalisedOptimum]:
     >>> import matplotlib.pyplot as plt; plt.close(fig)
     """
     import matplotlib.pyplot as plt
-    from matplotlib.axes import Axes
 
     from rootstab_lib.viz import COLORS
 
     tv = check_t(t)
-    if ax is None:
+    if axes_or_none(ax) is None:
         fig, ax = plt.subplots(figsize=(5.5, 4.2))
-    elif not isinstance(ax, Axes):
-        raise TypeError(f"ax: expected a matplotlib Axes, got {type(ax).__name__}")
     else:
         fig = ax.figure
     fns = oval_functions()
