@@ -27,7 +27,6 @@ import http.server
 import json
 import os
 import re
-import shutil
 import subprocess
 import sys
 import threading
@@ -43,11 +42,6 @@ from bookbuild import ROOT, build
 # tests are scheduled last, so that both workers share the browser checks.
 pytestmark = pytest.mark.book
 
-CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
-CHROMIUM_ARGS = [
-    "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-    "--disable-background-networking", "--disable-component-update", "--disable-sync",
-]
 PAGE_BUDGET = 5 * 1024 * 1024  # bytes of HTML per page (issue 2, budgets)
 WEIGHT_BUDGET = 6 * 1024 * 1024  # bytes transferred per page on a cold cache (issue 15)
 #: bytes transferred before the ``load`` event (what it waits for): the deterministic side of
@@ -118,18 +112,6 @@ def server(built_book: Path):
     thread.start()
     yield f"http://127.0.0.1:{httpd.server_address[1]}"
     httpd.shutdown()
-
-
-@pytest.fixture(scope="module")
-def browser():
-    if not Path(CHROMIUM).exists():
-        pytest.fail(f"Debian chromium not found at {CHROMIUM} (.ci/run installs it with apt-get)")
-    from playwright.sync_api import sync_playwright
-
-    with sync_playwright() as pw:
-        b = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True)
-        yield b
-        b.close()
 
 
 _MATH_READY = """async () => {
