@@ -23,6 +23,7 @@ Examples
 
 from __future__ import annotations
 
+import functools
 import math
 from fractions import Fraction
 from typing import Any
@@ -321,6 +322,23 @@ def table_checker_frame(cls: str, phi: Any = None, psi: Any = None,
         phi = dphi if phi is None else phi
         psi = dpsi if psi is None else psi
     phi, psi = _parse_coeffs("phi", phi), _parse_coeffs("psi", psi)
+    key = (n, m, tuple(phi), tuple(psi))
+    try:
+        hash(key)
+    except TypeError:  # odd coefficients (lists...): checked, and refused, uncached
+        return _table_checker(n, m, phi, psi)
+    return _table_checker_cached(*key)
+
+
+@functools.lru_cache(maxsize=256)
+def _table_checker_cached(n: int, m: int, phi: tuple, psi: tuple) -> Frame:
+    """:func:`_table_checker`, cached: the live widget's dropdown and text boxes revisit
+    states (a bad entry, then the original), and a row's check costs ~40 ms."""
+    return _table_checker(n, m, list(phi), list(psi))
+
+
+def _table_checker(n: int, m: int, phi: list, psi: list) -> Frame:
+    """The body of :func:`table_checker_frame` for a parsed class and coefficients."""
     res = false_crossings(n, m, phi, psi)
     derived_checks = [(math.sqrt(x), *axis_distance(phi, psi, math.sqrt(x)))
                       for x in res.derived_x]

@@ -21,6 +21,7 @@ Examples
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from typing import Any
@@ -313,6 +314,26 @@ def _stable_interval(p: RobotParams, k: np.ndarray, name: str, span: float
     return out[0], out[1]
 
 
+@functools.lru_cache(maxsize=64)
+def _robustness_curves(p: RobotParams, name: str) -> tuple[np.ndarray, tuple]:
+    """What :func:`robustness_frame` draws that does not depend on the error: the errors (%)
+    of the curves, and for each §7 design its gains, its abscissa on those errors and its
+    stable interval (lo, hi) in per cent. Cached: the live widget's moves change only the
+    error, so they reuse the curves and the two Brent searches (~100 ms a move before)."""
+    ks = (gains_k4_zero(p, POLES_SET1_BAR)[2], voltage_gains(p, POLES_SET2))
+    # 21 points keep the static twin light; four more near 0, where set 2's window is narrow
+    errs = np.unique(np.r_[np.linspace(-2.0, 2.0, 21), -0.1, -0.05, 0.05, 0.1])
+    designs = []
+    for k in ks:
+        curve = parameter_error_abscissa(p, k, name, errs / 100)
+        lo, hi = _stable_interval(p, k, name, 0.02)
+        for arr in (k, curve):
+            arr.setflags(write=False)  # shared by every later call
+        designs.append((k, curve, (100 * lo, 100 * hi)))
+    errs.setflags(write=False)
+    return errs, tuple(designs)
+
+
 def robustness_frame(name: str = "c2", error_pct: float = 1.0,
                      params: RobotParams | None = None) -> Frame:
     r"""Widget: the error of one plant parameter → the closed-loop spectral abscissa of the
@@ -366,17 +387,14 @@ def robustness_frame(name: str = "c2", error_pct: float = 1.0,
     error_pct = real_scalar(error_pct, "error_pct")
     if not -50 <= error_pct <= 50:
         raise ValueError(f"error_pct: must be in [-50, 50] %, got {error_pct:g}")
-    ks = (gains_k4_zero(p, POLES_SET1_BAR)[2], voltage_gains(p, POLES_SET2))
-    # 21 points keep the static twin light; four more near 0, where set 2's window is narrow
-    errs = np.unique(np.r_[np.linspace(-2.0, 2.0, 21), -0.1, -0.05, 0.05, 0.1])
+    errs, designs = _robustness_curves(p, name)
     traces, ab, stab = [], [], []
-    for j, (k, col) in enumerate(zip(ks, ("#0072B2", "#D55E00"), strict=True)):
+    for j, ((k, curve, lo_hi), col) in enumerate(zip(designs, ("#0072B2", "#D55E00"),
+                                                      strict=True)):
         ax = {"xaxis": "x" if j == 0 else "x2", "yaxis": "y" if j == 0 else "y2"}
-        curve = parameter_error_abscissa(p, k, name, errs / 100)
         a = float(parameter_error_abscissa(p, k, name, error_pct / 100)[0])
-        lo, hi = _stable_interval(p, k, name, 0.02)
         ab.append(a)
-        stab.append((100 * lo, 100 * hi))
+        stab.append(lo_hi)
         traces.append(line(errs, curve, name=f"set {j + 1}", line={"color": col}, **ax))
         traces.append(markers([error_pct], [a], name=f"set {j + 1} at {error_pct:+.3g} %",
                               marker={"size": 10, "color": col}, showlegend=False, **ax))

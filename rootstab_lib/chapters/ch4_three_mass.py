@@ -418,6 +418,15 @@ def _paper_optimum() -> tuple[MaxStabilityResult, Any]:
     return r, step_response(r.plant, r.controller_num, r.controller_den, ts)
 
 
+@functools.lru_cache(maxsize=16)
+def _rounded_state(d: int) -> tuple[Any, Any]:
+    """The paper's optimal controller rounded to ``d`` digits and its step response: one of
+    16 states, cached (the 40-digit closed-loop roots cost ~35 ms, most of a move's time)."""
+    r, sr_opt = _paper_optimum()
+    rc = rounded_controller(r, d)
+    return rc, step_response(r.plant, rc.controller_num, rc.controller_den, sr_opt.t)
+
+
 def _log_distance(sr: Any) -> list[float]:
     """|y - y(inf)| for a log axis: 4 significant digits, floored at 1e-15, capped at 1e3."""
     dist = np.clip(np.abs(sr.y - sr.final_value), 1e-15, 1e3)
@@ -464,8 +473,7 @@ def digits_widget_frame(digits: int) -> Frame:
         digits = int(digits)
     d = integer(digits, "digits", minimum=1, maximum=16)
     r, sr_opt = _paper_optimum()
-    rc = rounded_controller(r, d)
-    sr = step_response(r.plant, rc.controller_num, rc.controller_den, sr_opt.t)
+    rc, sr = _rounded_state(d)
     ideal = r.poles
     traces = [
         markers(np.round(ideal.real, 6), np.round(ideal.imag, 6), name="ideal poles",

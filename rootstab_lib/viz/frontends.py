@@ -521,12 +521,17 @@ export default {
       model.set('drawn', true);
       model.save_changes();
     };
+    // performance marks (the JupyterLab test reads them to split a move's latency into the
+    // round trip to the kernel and the redraw)
+    const mark = (name) => { try { performance.mark(name); } catch (e) { /* no marks */ } };
     const draw = () => {
+      mark('rootstab-figure-received');
       queue = queue.then(() => {
         const text = model.get('figure_json');  // the newest state: a burst of moves draws once
         if (!window.Plotly || !text) return;
         const f = reuse(JSON.parse(text));
         return window.Plotly.react(div, f.data, f.layout || {}, CONFIG).then(() => {
+          mark('rootstab-figure-drawn');
           if (!drawn) { drawn = true; hideInitial(); }
         });
       }).catch((e) => {
