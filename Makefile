@@ -78,9 +78,10 @@ test: check-test-tools venv vendor
 	$(BIN)/ruff check rootstab_lib tests benchmarks
 	$(BIN)/python -m pytest -p no:cacheprovider -n 2 --dist loadgroup
 
-# The interactive path for every chapter (tests/test_jupyterlab.py; `make test` runs chapter 5 only)
+# Only the JupyterLab runs (tests/test_jupyterlab.py; part of `make test`): every chapter, or the
+# ones named in ROOTSTAB_LAB_CHAPTERS (comma-separated notebook names)
 labtest: check-test-tools venv vendor
-	ROOTSTAB_LAB_CHAPTERS=all $(BIN)/python -m pytest -p no:cacheprovider -n 2 tests/test_jupyterlab.py
+	$(BIN)/python -m pytest -p no:cacheprovider -n 2 tests/test_jupyterlab.py
 
 lint: venv
 	$(BIN)/ruff check rootstab_lib tests benchmarks

@@ -78,14 +78,12 @@ def book_build(tmp_path_factory: pytest.TempPathFactory, request: pytest.Fixture
 # ----------------------------------------------------------------------------- scheduling
 # `make test` runs on 2 workers (`-n 2 --dist loadgroup`), which take tests from the front of
 # one queue. The queue is ordered so that the two workers stay busy until the end: first the
-# test that starts the book build (one worker builds for ~2-3 min), then the perturbed-numerics
-# nbval runs and the JupyterLab runs (the other worker runs them meanwhile), then the short
-# tests, and last the tests
-# that read the built book (browser checks), which both workers then share.
+# test that starts the book build (one worker builds for ~2-3 min), then the JupyterLab runs
+# (tests/test_jupyterlab.py, one per chapter, 0.3-1 min each, the perturbed-numerics pass: they
+# need no book, so the other worker runs them meanwhile), then the short tests, and last the
+# tests that read the built book (browser checks), which both workers then share.
 _BUILD_STARTER = "test_book_lists_every_page_of_the_toc"
-# the JupyterLab runs (tests/test_jupyterlab.py, one per chapter, ~1 min each) are long and
-# need no book: they start early too, next to the perturbed runs, so the short tests fill the end
-_EARLY = ("test_notebook_nbval_perturbed_numerics", "test_chapter_runs_in_jupyterlab")
+_EARLY = ("test_chapter_runs_in_jupyterlab", "test_an_error_inside_a_widget_callback")
 _LONGEST_OF_THE_BOOK = ("test_a_fresh_venv", "test_static_widget_twin")  # then the many short
 
 

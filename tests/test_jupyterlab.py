@@ -13,7 +13,12 @@ in headless Debian Chromium (Playwright with ``executable_path``) and the test a
   ``{ref}``, ``{term}``, no ``(chN-eq-…)`` label line, no fence like "```{" or ":::{"; and the
   code the book folds (``hide-input``) is folded in JupyterLab too (``tools/fix_myst_for_lab.py``
   sets ``jupyter.source_hidden``);
-* Run All finishes with 0 error outputs;
+* Run All finishes with 0 error outputs and no error or stderr shown inside a widget (the
+  guard test below proves that a raising ``interact`` callback is caught);
+* **this is the perturbed-numerics pass of the notebooks** (tests/test_notebooks.py): the kernels
+  run with round-off perturbed (``tests/perturbed_numerics.py``; the guard test checks that the
+  kernel has it), and the notebook JupyterLab holds after Run All is compared with the stored
+  one by nbval's comparison (``tests/nbcompare.py``), so a cell that prints round-off fails here;
 * every live control (slider, dropdown, text box) changes its figure: each is moved once, and
   the time from the move to the redrawn figure is recorded in
   ``benchmarks/results/jupyterlab_latency.json`` (a benchmark figure, never asserted), with the
@@ -40,20 +45,29 @@ import time
 import urllib.request
 from pathlib import Path
 
+import nbcompare
 import pytest
+from perturbed_numerics import perturbed_env
 
 ROOT = Path(__file__).resolve().parents[1]
 ALL_CHAPTERS = sorted(p.name for p in (ROOT / "notebooks").glob("0*.ipynb"))
-#: which chapters run: ``make test`` runs the tutorial chapter only (the whole interactive path:
-#: server, MyST, stored widgets, Run All, every control, latency) because Run All of all five
-#: chapters costs ~3 min (2 cores) of the budget of ``make test``; ``make labtest`` sets
-#: ``ROOTSTAB_LAB_CHAPTERS=all``; a comma-separated list of notebook names selects others
-_SELECTED = os.environ.get("ROOTSTAB_LAB_CHAPTERS", "05_your_own_system.ipynb")
+#: which chapters run: all of them (``make test``); a comma-separated list of notebook names in
+#: ``ROOTSTAB_LAB_CHAPTERS`` selects some (``all`` is the default)
+_SELECTED = os.environ.get("ROOTSTAB_LAB_CHAPTERS", "all")
+#: the kernels' numerics: ``perturbed`` (default; this run is the perturbed-numerics pass of
+#: tests/test_notebooks.py) or ``native`` (benchmarks/bench_jupyterlab_latency.py measures
+#: latency with the numerics a student has)
+NUMERICS = os.environ.get("ROOTSTAB_LAB_NUMERICS", "perturbed")
+if NUMERICS not in ("perturbed", "native"):
+    raise ValueError(f"ROOTSTAB_LAB_NUMERICS must be 'perturbed' or 'native', got {NUMERICS!r}")
 CHAPTERS = ALL_CHAPTERS if _SELECTED == "all" else [c.strip() for c in _SELECTED.split(",") if c.strip()]
 _UNKNOWN = sorted(set(CHAPTERS) - set(ALL_CHAPTERS))
 if _UNKNOWN:
     raise ValueError(f"ROOTSTAB_LAB_CHAPTERS names no chapter: {_UNKNOWN} (known: {ALL_CHAPTERS})")
-BENCH = ROOT / "benchmarks" / "results" / "jupyterlab_latency.json"
+SANITIZE = ROOT / "tests" / "nbval_sanitize.cfg"
+#: where the latency figures go (benchmarks/bench_jupyterlab_latency.py names another file)
+BENCH = Path(os.environ.get("ROOTSTAB_LAB_RESULTS",
+                            ROOT / "benchmarks" / "results" / "jupyterlab_latency.json"))
 #: the text of the note under every live widget (rootstab_lib.viz.frontends.HTML_NOTE_LIVE)
 LIVE_NOTE_START = "Live widget (needs a running Jupyter kernel"
 RUN_ALL_TIMEOUT_MS = 300_000
@@ -107,7 +121,7 @@ def lab(tmp_path_factory: pytest.TempPathFactory):
         (tmp / name).mkdir()
     # the kernel imports this checkout's library (ROOTSTAB_LAB_LIBRARY: another one, to
     # measure a change against it)
-    env = dict(os.environ, PYTHONPATH=os.environ.get("ROOTSTAB_LAB_LIBRARY", str(ROOT)), JUPYTER_CONFIG_DIR=str(tmp / "config"),
+    env = dict(perturbed_env() if NUMERICS == "perturbed" else os.environ, PYTHONPATH=os.environ.get("ROOTSTAB_LAB_LIBRARY", str(ROOT)), JUPYTER_CONFIG_DIR=str(tmp / "config"),
                JUPYTER_DATA_DIR=str(tmp / "data"), JUPYTER_RUNTIME_DIR=str(tmp / "runtime"),
                JUPYTERLAB_SETTINGS_DIR=str(settings),
                JUPYTERLAB_WORKSPACES_DIR=str(tmp / "workspaces"), JUPYTER_PLATFORM_DIRS="1")
@@ -135,7 +149,7 @@ def lab(tmp_path_factory: pytest.TempPathFactory):
                 time.sleep(0.1)
         if proc.poll() is not None:
             pytest.fail(f"jupyter lab exited:\n{(tmp / 'lab.log').read_text()[-4000:]}")
-        yield base, token
+        yield base, token, tmp
     finally:
         proc.terminate()
         try:
@@ -248,22 +262,31 @@ _MOVE = f"""async ([i, j]) => {{
     .filter(b => [...b.children].some(c => c.innerText &&
                                     c.innerText.startsWith({json.dumps(LIVE_NOTE_START)})));
   const box = boxes[i];
+  // the reader has the widget in view before moving it: scroll, and let the page lay out and
+  // draw what came into view before the clock starts (the first move of each widget measured
+  // the scroll's layout too: 200-300 ms against 100-150 ms for the next moves)
   box.scrollIntoView({{block: 'center'}});
+  const ctl = [...box.children].filter(c => c.matches('.widget-slider, .widget-dropdown, .widget-text'))[j];
+  // and has put the focus on the control (clicked it: JupyterLab makes its cell the active one)
+  const focusable = ctl.querySelector('.noUi-handle, select, input');
+  focusable.focus();
+  await new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)));
+  await new Promise(r => requestIdleCallback(r, {{timeout: 2000}}));
   const plot = () => [...box.querySelectorAll('.js-plotly-plot')].filter(g => g.offsetParent !== null).pop();
   const sig = g => g ? JSON.stringify([g.data, g.layout && g.layout.title]) : '';
   for (let k = 0; k < 400 && !(plot() && plot()._fullLayout); k++)
     await new Promise(r => setTimeout(r, 50));
   const g0 = plot(), s0 = sig(g0);
   if (!g0) return {{error: 'no figure'}};
-  let draws = 0; g0.on && g0.on('plotly_afterplot', () => draws++);
-  const ctl = [...box.children].filter(c => c.matches('.widget-slider, .widget-dropdown, .widget-text'))[j];
+  let draws = 0, seen = 0; g0.on && g0.on('plotly_afterplot', () => draws++);
+  performance.clearMarks('rootstab-figure-received');
+  performance.clearMarks('rootstab-figure-drawn');
   let what;
   const t0 = performance.now();
   if (ctl.classList.contains('widget-slider')) {{
     const h = ctl.querySelector('.noUi-handle');
     const atMax = h.getAttribute('aria-valuenow') === h.getAttribute('aria-valuemax');
     what = atMax ? 'ArrowLeft' : 'ArrowRight';
-    h.focus();
     h.dispatchEvent(new KeyboardEvent('keydown', {{key: what, bubbles: true}}));
   }} else if (ctl.classList.contains('widget-dropdown')) {{
     const s = ctl.querySelector('select');
@@ -289,14 +312,34 @@ _MOVE = f"""async ([i, j]) => {{
     await new Promise(r => requestAnimationFrame(r));
     const g = plot();
     const t = performance.now() - t0;
-    if (g && g._fullLayout && (g !== g0 || draws > 0) && sig(g) !== s0) {{
-      await new Promise(r => requestAnimationFrame(r));
-      return {{ms: performance.now() - t0, what}};
+    // the figure's data are compared only after a draw (a new plot, or a plotly_afterplot
+    // event): stringifying them on every animation frame slowed the page it measures
+    if (g && g._fullLayout && (g !== g0 || draws > seen)) {{
+      seen = draws;
+      if (sig(g) !== s0) {{
+        await new Promise(r => requestAnimationFrame(r));
+        const ms = performance.now() - t0;
+        const at = (name) => {{
+          const e = performance.getEntriesByName(name).filter(m => m.startTime >= t0);
+          return e.length ? e[e.length - 1].startTime - t0 : null;
+        }};
+        return {{ms, what, received: at('rootstab-figure-received'), drawn: at('rootstab-figure-drawn')}};
+      }}
     }}
     if (t > 30000) return {{error: 'figure unchanged after 30 s', what}};
   }}
 }}"""
 
+
+# Errors shown inside widgets: `interact` catches a callback's exception and shows its
+# traceback in its Output widget (JupyterLab renders it as stderr), so the cell itself succeeds
+# (nbval fails on it; the cell's outputs do not hold it; in JupyterLab an Output widget's
+# outputs live in the page, not in the kernel). Any error or stderr output inside a widget is
+# reported: a widget shows a message, never a traceback or a warning.
+_WIDGET_ERRORS = """() => [...jupyterapp.shell.currentWidget.node.querySelectorAll(
+  '.widget-output [data-mime-type="application/vnd.jupyter.error"],' +
+  '.widget-output [data-mime-type="application/vnd.jupyter.stderr"]')]
+  .map(e => e.innerText.trim().slice(-300))"""
 
 # live widgets whose in-place plot view took over from the Output (the Output copy is hidden)
 _PLOT_VIEWS = """() => [...jupyterapp.shell.currentWidget.node.querySelectorAll(
@@ -318,7 +361,7 @@ def _record(chapter: str, result: dict) -> None:
 
 @pytest.mark.parametrize("chapter", CHAPTERS)
 def test_chapter_runs_in_jupyterlab_like_the_book(lab, browser, chapter: str) -> None:
-    base, token = lab
+    base, token, lab_tmp = lab
     page = browser.new_page(viewport={"width": 1366, "height": 900})
     errors: list[str] = []
     page.on("pageerror", lambda e: errors.append(str(e)))
@@ -356,6 +399,18 @@ def test_chapter_runs_in_jupyterlab_like_the_book(lab, browser, chapter: str) ->
                                        timeout=RUN_ALL_TIMEOUT_MS).json_value()
         run_all = time.monotonic() - t_run
         assert not state["errors"], f"error outputs: {state['errors']}"
+        assert not page.evaluate(_WIDGET_ERRORS), \
+            f"an error inside a widget callback: {page.evaluate(_WIDGET_ERRORS)}"
+        executed = Path(lab_tmp) / f"executed-{chapter}"
+        model = page.evaluate(f"() => {_NB}.context.model.toJSON()")
+        for cell in model["cells"]:  # JupyterLab's model says null where nbformat omits a key
+            if cell.get("attachments", {}) is None:
+                del cell["attachments"]
+        executed.write_text(json.dumps(model))
+        compared = nbcompare.compare(ROOT / "notebooks" / chapter, executed, SANITIZE)
+        if compared:
+            problems.append("outputs differ from the stored ones:\n"
+                            + "\n\n".join(map(str, compared))[-6000:])
         after = page.evaluate(_MYST)
         if after["raw"] or after["unrendered"]:
             problems.append(f"raw MyST after Run All: {after}")
@@ -383,7 +438,11 @@ def test_chapter_runs_in_jupyterlab_like_the_book(lab, browser, chapter: str) ->
                     r = page.evaluate(_MOVE, [i, j])
                     assert "error" not in r, f"live widget {i}, control {j} ({kind}): {r}"
                     moves.append({"widget": i, "control": kind, "to": r["what"],
-                                  "ms": round(r["ms"], 1)})
+                                  "ms": round(r["ms"], 1),
+                                  # when the new figure reached the page, and was drawn (the
+                                  # plot view's marks; None for the Output fallback)
+                                  "received_ms": r["received"] and round(r["received"], 1),
+                                  "drawn_ms": r["drawn"] and round(r["drawn"], 1)})
         assert live["boxes"] > 0 and moves, "no live widget found"
         # anywidget gives a model 2 s to load its view code: on a loaded machine, during Run All,
         # a live plot view may miss that and the widget keeps its Output figure (slower
@@ -404,6 +463,55 @@ def test_chapter_runs_in_jupyterlab_like_the_book(lab, browser, chapter: str) ->
         assert not problems, "\n".join(problems)
     finally:
         try:  # the kernel is not needed any more: free its CPU and memory for the next one
+            page.evaluate(f"() => {_NB}.sessionContext.shutdown()")
+        finally:
+            page.close()
+
+
+def test_an_error_inside_a_widget_callback_fails_the_jupyterlab_run(lab, browser) -> None:
+    """The guard of the check above: a notebook whose ``interact`` callback raises (the cell
+    succeeds, the traceback sits in the widget) is caught by ``_WIDGET_ERRORS``."""
+    import nbformat
+
+    base, token, lab_tmp = lab
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(
+        "import ipywidgets as W\n"
+        "def f(x):\n"
+        "    raise RuntimeError('boom in callback')\n"
+        "W.interact(f, x=(0, 10));"),
+        # and which numerics the kernel has (the perturbed pass must really be perturbed)
+        nbformat.v4.new_code_cell(
+            "import json, os\n"
+            "from numpy._core import _multiarray_umath as m\n"
+            "print(json.dumps({'on': [f for f, v in m.__cpu_features__.items() if v],\n"
+            "                  'core': os.environ.get('OPENBLAS_CORETYPE')}))")]
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
+                                 "language": "python"}
+    name = "guard_raising_widget.ipynb"
+    nbformat.write(nb, Path(lab_tmp) / "notebooks" / name)
+    page = browser.new_page(viewport={"width": 1366, "height": 900})
+    page.set_default_timeout(120_000)
+    try:
+        page.goto(f"{base}/lab/tree/{name}?reset&token={token}", wait_until="load")
+        page.wait_for_function(_KERNEL_READY, polling=200)
+        page.evaluate("() => { jupyterapp.commands.execute('notebook:run-all-cells'); }")
+        state = page.wait_for_function(_RUN_ALL_DONE, polling=200,
+                                       timeout=RUN_ALL_TIMEOUT_MS).json_value()
+        assert not state["errors"], state  # the cell itself succeeds
+        found = page.wait_for_function(f"() => {{ const e = ({_WIDGET_ERRORS})();"
+                                       " return e.length ? e : false; }", polling=200,
+                                       timeout=30_000).json_value()
+        assert any("boom in callback" in e for e in found), found
+        if NUMERICS == "perturbed":
+            probe = json.loads(page.evaluate(
+                f"() => {_NB}.content.widgets[1].model.outputs.get(0).toJSON().text"))
+            expected = perturbed_env()
+            assert probe["core"] == expected.get("OPENBLAS_CORETYPE"), probe
+            assert not set(expected.get("NPY_DISABLE_CPU_FEATURES", "").split()) \
+                & set(probe["on"]), probe
+    finally:
+        try:
             page.evaluate(f"() => {_NB}.sessionContext.shutdown()")
         finally:
             page.close()

@@ -1,16 +1,20 @@
 """Every notebook: its stored outputs reproduce, here and under perturbed numerics.
 
-Two passes, each a test per notebook:
+Two passes, each executing every notebook once:
 
-1. **The normal pass executes nothing of its own.** The session's test book build
-   (``book_build`` in conftest.py, ``execute_notebooks: force``) executes every notebook once;
-   its executed copy is compared with the stored notebook by nbval's comparison code
-   (``tests/nbcompare.py``: same sanitizers, skipped MIME types, ``nbval-ignore-output`` tags),
-   and an error inside an ipywidgets callback (filed by nbclient in the widget state) fails it.
-2. **The perturbed pass** runs nbval itself on each notebook with round-off perturbed
+1. **The book build's execution.** The session's test book build (``book_build`` in
+   conftest.py, ``execute_notebooks: force``) executes every notebook once; its executed copy is
+   compared here with the stored notebook by nbval's comparison code (``tests/nbcompare.py``:
+   same sanitizers, skipped MIME types, ``nbval-ignore-output`` tags), and an error inside an
+   ipywidgets callback (filed by nbclient in the widget state) fails it.
+2. **The JupyterLab run, under perturbed numerics** (``tests/test_jupyterlab.py``): each
+   chapter is run in JupyterLab, as a student runs it, by a kernel whose round-off is perturbed
    (``tests/perturbed_numerics.py``: the oldest OpenBLAS kernels and numpy's SIMD features
-   beyond its baseline disabled), so that a cell printing floating-point noise fails here as it
-   would on another CPU. nbval also fails on an exception inside an ``interact`` callback.
+   beyond its baseline disabled), and the notebook it holds after Run All is compared with the
+   stored one by the same comparison, so that a cell printing floating-point noise fails there
+   as it would on another CPU. An error shown inside a widget (``interact`` shows a callback's
+   traceback in its Output widget) fails it too. (Before, this pass was a separate nbval run of
+   each notebook, a third execution.)
 
 Cells whose output is by nature machine-specific (figures, widgets, random-start optimiser
 runs) are tagged ``nbval-ignore-output``; their assertions live in compared cells next to them.
@@ -33,17 +37,8 @@ SANITIZE = ROOT / "tests" / "nbval_sanitize.cfg"
 IDS = [p.stem for p in NOTEBOOKS]
 
 # The comparison reads the session's book build (conftest.py, shared by the xdist workers). The
-# perturbed pass needs no book: its nbval runs are scheduled early (conftest.py), so that one
-# worker runs them while the other builds the book.
-
-
-def _nbval(path: Path, env: dict[str, str] | None = None) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        [sys.executable, "-m", "pytest", "-p", "no:cacheprovider", "-p", "no:randomly", "-q",
-         "--nbval", str(path), "--nbval-sanitize-with", str(SANITIZE),
-         "--nbval-cell-timeout", "600", "--override-ini", "addopts=", "--rootdir", str(ROOT)],
-        capture_output=True, text=True, cwd=ROOT, timeout=1200, env=env,
-    )
+# JupyterLab runs need no book: they are scheduled early (conftest.py), so that one worker runs
+# them while the other builds the book.
 
 
 @pytest.mark.parametrize("notebook", NOTEBOOKS, ids=IDS)
@@ -52,12 +47,6 @@ def test_notebook_outputs_match_stored(notebook: Path, book_build: Path) -> None
     assert executed.is_file(), f"the book build wrote no executed copy of {notebook.name}"
     problems = nbcompare.compare(notebook, executed, SANITIZE)
     assert not problems, "\n\n".join(map(str, problems))[-8000:]
-
-
-@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=IDS)
-def test_notebook_nbval_perturbed_numerics(notebook: Path) -> None:
-    res = _nbval(notebook, env=perturbed_env())
-    assert res.returncode == 0, res.stdout[-6000:] + res.stderr[-3000:]
 
 
 def test_perturbed_numerics_take_effect() -> None:
@@ -168,16 +157,3 @@ def test_comparison_fails_when_an_output_changes(tmp_path: Path) -> None:
     cell.metadata["tags"] = ["nbval-ignore-output"]
     nbformat.write(nb, stored)
     assert nbcompare.compare(stored, executed, SANITIZE) == []
-
-
-def test_nbval_fails_on_an_exception_inside_a_widget_callback(tmp_path: Path) -> None:
-    """The guard of pass 2: a notebook whose interact callback raises must fail under nbval."""
-    import nbformat
-    from nbclient import NotebookClient
-
-    nb = _raising_widget_notebook()
-    NotebookClient(nb, timeout=120, kernel_name="python3").execute()
-    path = tmp_path / "raises.ipynb"
-    nbformat.write(nb, path)
-    res = _nbval(path)
-    assert res.returncode != 0, "nbval passed a notebook whose widget callback raises"
