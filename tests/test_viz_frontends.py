@@ -239,6 +239,31 @@ def test_live_box_has_a_plot_view_and_keeps_the_output_for_kernel_less_clients()
     assert '"a=1"' in plot.figure_json and "a=0.5" in str(out.outputs[0]["data"]["text/html"])
 
 
+def test_live_restarts_a_plot_view_that_never_drew_when_a_control_moves() -> None:
+    """A busy page may fail to start the plot view (anywidget's 2-s limit): the first moves
+    start a fresh one (at most twice), the Output keeps showing every state meanwhile, and the
+    fresh view takes over once it has drawn."""
+    from rootstab_lib.viz.frontends import _PLOT_VIEW_RESTARTS
+
+    box = live(_compute, {"a": (-1.0, 1.0, 0.5, 0.5)})
+    first = box.children[-2]
+    box.children[0].value = 1.0  # the first view never said "drawn"
+    second = box.children[-2]
+    assert second is not first and second.pending is not None
+    assert "a=1" in str(box.children[-1].outputs[0]["data"]["text/html"])
+    views = {id(first), id(second)}
+    for v in (0.0, -0.5, -1.0, 0.5):
+        box.children[0].value = v
+        views.add(id(box.children[-2]))
+    assert len(views) == 1 + _PLOT_VIEW_RESTARTS  # bounded: no view churn without a browser
+    assert "a=0.5" in str(box.children[-1].outputs[0]["data"]["text/html"])
+    last = box.children[-2]
+    last._on_msg(last, {"type": "figure?"}, [])  # the fresh view renders and asks
+    last.drawn = True
+    box.children[0].value = -1.0
+    assert box.children[-2] is last and '"a=-1"' in last.figure_json
+
+
 def test_busy_shows_its_message_before_the_block_runs() -> None:
     import contextlib
     import io

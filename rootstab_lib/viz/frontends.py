@@ -373,33 +373,49 @@ def live(
     # a new plot built from scratch for every move of a control.
     out = W.Output()
     out.add_class("rootstab-live-initial")
+    note = W.HTML(f"<small>{html.escape(HTML_NOTE_LIVE)}</small>")
     plot = _live_plot_class()()
+    box = W.VBox([*ctrl.values(), note, plot, out])
+    box.add_class("rootstab-live")
+    view = {"plot": plot, "restarts": 0}
 
-    def update(**params: Any) -> None:
+    def update(moved: bool, **params: Any) -> None:
         # Replace the Output widget's outputs directly rather than `with out: clear_output(
         # wait=True); display(...)`: under a headless client (nbclient, nbval, jupyter-book)
         # that capture path intermittently left the client waiting forever for the cell to
         # finish (measured: 3 hangs in 4 runs of chapter 2's third widget, 0 in 4 this way).
         frame = safe_compute(compute, **fixed, **params)
-        if plot.drawn:  # a browser shows the plot view: update it only
-            plot.figure_json = _figure_json(frame, layout)
+        p = view["plot"]
+        if p.drawn:  # a browser shows the plot view: update it only
+            p.figure_json = _figure_json(frame, layout)
             return
-        plot.pending = (frame, layout)
+        if moved and view["restarts"] < _PLOT_VIEW_RESTARTS:
+            # A control moved (so a browser shows the widget) but the plot view never drew:
+            # in a page busy with Run All, anywidget gives up on a model whose view code has
+            # not started within 2 s ("[anywidget] Failed to initialize model", seen for one
+            # widget of chapter 1 in two of three loaded runs), and every move would then
+            # redraw the Output's figure from scratch (0.4-1 s instead of ~0.15 s). A fresh
+            # plot view starts in the now idle page and takes over once it has drawn.
+            view["restarts"] += 1
+            p = view["plot"] = _live_plot_class()()
+            box.children = (*ctrl.values(), note, p, out)
+        p.pending = (frame, layout)
         out.outputs = ()
         out.append_display_data(show(figure(frame, layout)))
 
     # each control calls update directly (not through ipywidgets.interactive_output, whose
     # per-move capture, clear_output and matplotlib flush add to every move's latency)
-    def moved(_change: Any) -> None:
-        update(**{k: c.value for k, c in ctrl.items()})
+    def on_move(_change: Any) -> None:
+        update(True, **{k: c.value for k, c in ctrl.items()})
 
     for c in ctrl.values():
-        c.observe(moved, names="value")
-    moved(None)
-    note = W.HTML(f"<small>{html.escape(HTML_NOTE_LIVE)}</small>")
-    box = W.VBox([*ctrl.values(), note, plot, out])
-    box.add_class("rootstab-live")
+        c.observe(on_move, names="value")
+    update(False, **{k: c.value for k, c in ctrl.items()})
     return box
+
+
+#: how often :func:`live` starts a fresh plot view for a widget whose view never drew
+_PLOT_VIEW_RESTARTS = 2
 
 
 def _merge(dst: dict[str, Any], src: Mapping[str, Any], *, free: bool = False,
