@@ -260,6 +260,42 @@ def tolerance(x: Any, name: str, *, upper: float = 1.0) -> float:
     return v
 
 
+def callback(x: Any, name: str) -> Any:
+    """``x`` itself if it is ``None`` or callable (a progress callback), else ``TypeError``.
+
+    Parameters
+    ----------
+    x : object
+        The value to check: ``None`` or a callable such as the bar of
+        :func:`rootstab_lib.viz.progress`.
+    name : str
+        Argument name used in the error message.
+
+    Returns
+    -------
+    callable or None
+        ``x``.
+
+    Raises
+    ------
+    TypeError
+        ``x`` is neither ``None`` nor callable.
+
+    Examples
+    --------
+    >>> callback(None, "progress") is None
+    True
+    >>> callback(3, "progress")
+    Traceback (most recent call last):
+    ...
+    TypeError: progress: must be a callable progress(done, total) or None (got int)
+    """
+    if x is not None and not callable(x):
+        raise TypeError(f"{name}: must be a callable progress(done, total) or None "
+                        f"(got {type(x).__name__})")
+    return x
+
+
 def instance(x: Any, cls: type | tuple[type, ...], name: str) -> Any:
     """``x`` itself if it is an instance of ``cls``, else ``TypeError`` naming ``name``.
 

@@ -121,7 +121,10 @@ def test_bendrikov_eq9_ci_misprint() -> None:
 
 def test_bendrikov_table1() -> None:
     """Table 1 regenerated: every printed f (and h for [n; 0]), the f(n) and h columns; g = m."""
-    cells = C.check_table1()
+    steps: list[tuple[int, int]] = []
+    cells = C.check_table1(progress=lambda done, total: steps.append((done, total)))
+    assert steps == [(i, 103) for i in range(1, 104)]   # one step per class of the table
+    assert C.check_table1() == cells                       # the callback changes nothing
     assert len(cells) == 103 + 2 * 13
     bad = [c for c in cells if not c.ok]
     assert bad == []

@@ -67,6 +67,35 @@ def test_jomega_parts_against_library_ratios() -> None:
             assert sp.cancel(r2 - v_phi / v_psi) == 0
 
 
+def _jomega_parts_old_route(n: int, m: int) -> tuple[sp.Expr, ...]:
+    """The former route of ``jomega_parts``: re/im of Φ(jω), ``cancel(Im/ω)``, ``ω² → x``."""
+    a, b = M.coefficient_symbols(n, m)
+    w = sp.Symbol("omega", real=True)
+    ar = [sp.Symbol(s.name, real=True) for s in a]
+    br = [sp.Symbol(s.name, real=True) for s in b]
+    back = {**dict(zip(ar, a, strict=True)), **dict(zip(br, b, strict=True))}
+    out = []
+    for c in (ar, br):
+        val = sp.expand(sum(ci * (sp.I * w) ** (len(c) - 1 - k) for k, ci in enumerate(c)))
+        u = sp.expand(sp.re(val)).subs(w ** 2, M.X)
+        v = sp.expand(sp.cancel(sp.im(val) / w)).subs(w ** 2, M.X)
+        out += [sp.expand(u.subs(back)), sp.expand(v.subs(back))]
+    return tuple(out)
+
+
+def test_jomega_parts_and_eliminant_degree_equal_the_former_expand_route() -> None:
+    """The fast routes (coefficients of the even/odd powers of ω; Poly arithmetic for the
+    eliminant U_Φ V_Ψ − U_Ψ V_Φ of eq. (8)) give the same expressions and degrees as the former
+    re/im + cancel + subs and expand routes, on every class with n ≤ 6 (and two of Table 1's
+    largest, [12; 0] and [9; 7])."""
+    classes = [(n, m) for n in range(1, 7) for m in range(n + 1)] + [(12, 0), (9, 7)]
+    for n, m in classes:
+        old = _jomega_parts_old_route(n, m)
+        assert M.jomega_parts(n, m) == old, (n, m)
+        t = sp.expand(old[0] * old[3] - old[2] * old[1])
+        assert M.eliminant_degree(n, m) == (sp.Poly(t, M.X).degree() if t != 0 else -1), (n, m)
+
+
 def test_check_row_detects_a_corrupted_entry(monkeypatch: pytest.MonkeyPatch) -> None:
     """Mutation test: flip one sign in a correct row of Table 3 / Table 2 and the check flags
     exactly that entry (so the 'all right' verdicts of Tables 1–3 are not vacuous)."""

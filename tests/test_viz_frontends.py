@@ -252,6 +252,47 @@ def test_busy_shows_its_message_before_the_block_runs() -> None:
             pass
 
 
+def test_progress_bar_grows_block_by_block_and_ends_in_a_deterministic_line() -> None:
+    import contextlib
+    import io
+
+    with contextlib.redirect_stdout(io.StringIO()) as shown:
+        with W.progress("checking", width=4) as bar:
+            assert shown.getvalue() == "⏳ checking\n["      # shown before the first step
+            seen = []
+            for i in range(10):
+                bar(i + 1, 10)
+                seen.append(shown.getvalue().count("█"))
+    assert seen == [0, 0, 1, 1, 2, 2, 2, 3, 3, 4]          # 4 × done // total blocks
+    assert shown.getvalue() == "⏳ checking\n[████] 10/10\n"
+
+
+def test_progress_bar_closes_on_an_error_and_rejects_bad_steps() -> None:
+    import contextlib
+    import io
+
+    with contextlib.redirect_stdout(io.StringIO()) as shown:
+        with pytest.raises(ZeroDivisionError), W.progress("dividing", width=2) as bar:
+            bar(1, 2)
+            1 / 0  # noqa: B018
+        assert shown.getvalue() == "⏳ dividing\n[█] 1/2\n"
+        with W.progress("nothing"):
+            pass
+        assert shown.getvalue().endswith("⏳ nothing\n[] done\n")
+        with W.progress("bad steps") as bar:
+            bar(2, 4)
+            for (done, total), name in [((1, 4), "done"), ((5, 4), "done"), ((3, 5), "total"),
+                                        ((3, 0), "total"), ((1.5, 4), "done"), ((3, "4"), "total")]:
+                with pytest.raises((ValueError, TypeError), match=name):
+                    bar(done, total)
+    for kwargs, name in [({"message": ""}, "message"), ({"message": None}, "message"),
+                         ({"message": "x", "width": 0}, "width"),
+                         ({"message": "x", "width": 201}, "width"),
+                         ({"message": "x", "width": 2.0}, "width")]:
+        with pytest.raises((ValueError, TypeError), match=name), W.progress(**kwargs):
+            pass
+
+
 def test_live_gives_an_integer_parameter_an_integer_slider() -> None:
     """A (min, max, step, value) tuple of ints is an IntSlider: a FloatSlider's keyboard steps
     accumulate round-off (JupyterLab sent 6.000000000000001 for 4 → 5 → 6 with step 1), which an

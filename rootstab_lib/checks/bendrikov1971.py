@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import functools
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -346,7 +346,8 @@ class Table1Cell:
 
 
 @functools.cache
-def check_table1() -> tuple[Table1Cell, ...]:
+def check_table1(progress: Callable[[int, int], object] | None = None,
+                 ) -> tuple[Table1Cell, ...]:
     """Table 1 cell by cell: the printed f (or h for [n; 0]) against the computed degree.
 
     Each cell is a :class:`Table1Cell`; ``derived`` is
@@ -356,20 +357,48 @@ def check_table1() -> tuple[Table1Cell, ...]:
     the whole row) and the "h" column (h = degree of T for [n − m; 0] = the number of
     asymptote pairs that can cross the axis, :func:`asymptote_pairs_h`).
 
+    The symbolic eliminants (the degree of T, eq. (8) of Bendrikov & Fonseca Araujo 1971, of
+    each of the 103 classes the table needs) are the slow part: they are computed first, one
+    class per step, reporting to ``progress``.
+
+    Parameters
+    ----------
+    progress : callable, optional
+        Called as ``progress(done, total)`` after each class's eliminant (``total`` = the
+        number of classes), e.g. the bar of :func:`rootstab_lib.viz.progress`.
+
     Returns
     -------
     tuple of Table1Cell
+
+    Raises
+    ------
+    TypeError
+        If ``progress`` is neither callable nor None.
 
     Examples
     --------
     >>> cells = check_table1()
     >>> len(cells), all(c.ok for c in cells)
     (129, True)
+    >>> steps = []
+    >>> _ = check_table1(progress=lambda done, total: steps.append((done, total)))
+    >>> steps[0], steps[-1]
+    ((1, 103), (103, 103))
     """
     from rootstab_lib.rootlocus import critical_frequency_degree
+    from rootstab_lib.validation import callback
 
+    progress = callback(progress, "progress")
     TABLE1 = P.TABLE1  # noqa: N806
     eliminant_degree, asymptote_pairs_h = M.eliminant_degree, M.asymptote_pairs_h
+
+    # every class of the table's rows (the f column needs all eight; [k; 0] is the h column)
+    needed = sorted((m + k, m) for k in TABLE1 for m in range(8) if m + k >= 1)
+    for i, (n, m) in enumerate(needed):
+        eliminant_degree(n, m)   # cached: the loop below reads them
+        if progress is not None:
+            progress(i + 1, len(needed))
 
     cells = []
     for k, (row, f_of_n, h) in TABLE1.items():

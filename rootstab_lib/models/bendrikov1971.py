@@ -413,9 +413,12 @@ def printed_h(n: int, m: int) -> int:
 def jomega_parts(n: int, m: int) -> tuple[sp.Expr, sp.Expr, sp.Expr, sp.Expr]:
     r"""``(U_Φ, V_Φ, U_Ψ, V_Ψ)`` in ``x`` for class [n; m], from :math:`\Phi(j\omega)` by sympy.
 
-    :math:`\Phi(j\omega)` is expanded with a real symbol ω and split with ``re``/``im``;
-    ``V = Im/ω``; then ω² → x.  (The derivation of eq. (6) of Bendrikov & Fonseca Araujo
-    1971, done by the computer.)
+    :math:`\Phi(j\omega)` is expanded with a real symbol ω and split by sympy into its real
+    and imaginary parts (``as_real_imag``); the real part is even in ω and the imaginary part
+    odd, so ``U`` takes the coefficient of :math:`\omega^{2i}` and ``V = Im/ω`` the
+    coefficient of :math:`\omega^{2i+1}` as the coefficient of :math:`x^i` (ω² → x; a part
+    that is not even or odd in ω is an error).  (The derivation of eq. (6) of Bendrikov &
+    Fonseca Araujo 1971, done by the computer.)
 
     Parameters
     ----------
@@ -450,10 +453,12 @@ def jomega_parts(n: int, m: int) -> tuple[sp.Expr, sp.Expr, sp.Expr, sp.Expr]:
     out = []
     for c in (ar, br):
         val = sp.expand(sum(ci * (sp.I * w) ** (len(c) - 1 - k) for k, ci in enumerate(c)))
-        re_, im_ = sp.re(val), sp.im(val)
-        u = sp.expand(re_).subs(w ** 2, X)
-        v = sp.expand(sp.cancel(im_ / w)).subs(w ** 2, X)
-        out += [sp.expand(u.subs(back)), sp.expand(v.subs(back))]
+        for part, odd in zip(val.as_real_imag(), (0, 1), strict=True):
+            poly = sp.Poly(part, w)   # Re: even in ω → U(x); Im: odd in ω → ω V(x)
+            if not poly.is_zero and any((e - odd) % 2 for (e,) in poly.monoms()):
+                raise AssertionError(f"part {odd} of Φ(jω) is not {'odd' if odd else 'even'}")
+            x_poly = sum(co * X ** ((e - odd) // 2) for (e,), co in poly.terms())
+            out.append(sp.expand(sp.sympify(x_poly).xreplace(back)))
     return out[0], out[1], out[2], out[3]
 
 
@@ -533,9 +538,11 @@ def eliminant_degree(n: int, m: int) -> int:
     >>> eliminant_degree(12, 0), eliminant_degree(4, 4)
     (5, 3)
     """
-    u_phi, v_phi, u_psi, v_psi = jomega_parts(n, m)
-    t = sp.expand(u_phi * v_psi - u_psi * v_phi)
-    return int(sp.Poly(t, X).degree()) if t != 0 else -1
+    a, b = coefficient_symbols(n, m)
+    # exact polynomial arithmetic in x, a_i, b_i (sympy's Poly: much faster than expand)
+    u_phi, v_phi, u_psi, v_psi = (sp.Poly(e, X, *a, *b) for e in jomega_parts(n, m))
+    t = u_phi * v_psi - u_psi * v_phi
+    return -1 if t.is_zero else int(t.degree(X))
 
 
 def asymptote_pairs_h(n: int, m: int) -> int:

@@ -49,6 +49,7 @@ if TYPE_CHECKING:  # for type checkers and linters; at run time names load on fi
         busy,
         figure,
         live,
+        progress,
         safe_compute,
         show,
         static_slider,
@@ -62,7 +63,7 @@ _WHERE: dict[str, str] = {
     **dict.fromkeys(("FIGURE_DIGITS", "Frame", "line", "markers", "locus_traces",
                      "root_locus_frame"), "frame"),
     **dict.fromkeys(("HTML_NOTE_LIVE", "PARAMETER_ERRORS", "animation_html", "busy", "figure",
-                     "live", "safe_compute", "show", "static_slider"), "frontends"),
+                     "live", "progress", "safe_compute", "show", "static_slider"), "frontends"),
 }
 
 __all__ = [
@@ -79,6 +80,7 @@ __all__ = [
     "live",
     "locus_traces",
     "markers",
+    "progress",
     "root_locus_figure",
     "root_locus_frame",
     "root_locus_gains",

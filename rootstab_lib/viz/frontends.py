@@ -73,6 +73,7 @@ __all__ = [
     "busy",
     "figure",
     "live",
+    "progress",
     "safe_compute",
     "show",
     "static_slider",
@@ -677,6 +678,101 @@ def busy(message: str) -> Iterator[None]:
     else:
         display({"text/plain": f"⏳ {message}"}, raw=True)
     yield
+
+
+class _Bar:
+    """The text bar of :func:`progress`: a callable ``bar(done, total)`` that prints blocks."""
+
+    def __init__(self, width: int, write: Callable[[str], None]) -> None:
+        self.width, self.write = width, write
+        self.done, self.total, self.blocks = 0, None, 0
+
+    def __call__(self, done: int, total: int) -> None:
+        from rootstab_lib.validation import integer
+
+        total = integer(total, "total", minimum=1)
+        done = integer(done, "done", minimum=0)
+        if self.total is not None and total != self.total:
+            raise ValueError(f"total: changed from {self.total} to {total} during one bar")
+        if not self.done <= done <= total:
+            raise ValueError(f"done: must be in [{self.done}, {total}] (got {done})")
+        self.done, self.total = done, total
+        blocks = self.width * done // total
+        if blocks > self.blocks:
+            self.write("█" * (blocks - self.blocks))
+            self.blocks = blocks
+
+    def close(self) -> None:
+        self.write("] " + (f"{self.done}/{self.total}" if self.total else "done") + "\n")
+
+
+@contextlib.contextmanager
+def progress(message: str, *, width: int = 30) -> Iterator[Callable[[int, int], None]]:
+    """A text progress bar that grows while a long cell computes (deterministic output).
+
+    ``with progress("Checking Table 1 …") as bar:`` prints "⏳ Checking Table 1 …" and the
+    bar's opening ``[`` at once; the block passes ``bar`` as the ``progress`` callback of a
+    library loop (e.g. :func:`rootstab_lib.checks.bendrikov1971.check_table1`), which calls
+    ``bar(done, total)`` after each step; each call prints the blocks ``█`` gained since the
+    last one (flushed, so the reader sees the bar grow); the end of the block prints
+    ``] done/total``. The output is a plain text stream that depends only on the number of
+    steps (no times, no rates, no ``\\r``, no cleared or updated display), so a fresh
+    execution's output equals the stored one once the stream's pieces are joined (as nbval
+    and the book's ``nb_merge_streams`` join them)::
+
+        ⏳ Checking Table 1 …
+        [██████████████████████████████] 103/103
+
+    Parameters
+    ----------
+    message : str
+        What is being computed, plain text.
+    width : int
+        Number of blocks of the full bar (1 to 200).
+
+    Yields
+    ------
+    callable
+        ``bar(done, total)``: ``done`` steps of ``total`` finished (``0 <= done <= total``,
+        ``done`` never decreasing, ``total`` fixed for the bar; else ``ValueError`` naming
+        the argument).
+
+    Raises
+    ------
+    TypeError
+        If ``message`` is not a non-empty string or ``width`` not an integer.
+    ValueError
+        If ``width`` is outside 1 to 200.
+
+    Examples
+    --------
+    >>> import contextlib, io
+    >>> with contextlib.redirect_stdout(io.StringIO()) as shown:
+    ...     with progress("summing", width=4) as bar:
+    ...         for i in range(8):
+    ...             bar(i + 1, 8)
+    >>> print(shown.getvalue(), end="")
+    ⏳ summing
+    [████] 8/8
+    """
+    import sys
+
+    from rootstab_lib.validation import integer
+
+    if not isinstance(message, str) or not message:
+        raise TypeError(f"message: must be a non-empty string, got {message!r}")
+    width = integer(width, "width", minimum=1, maximum=200)
+
+    def write(text: str) -> None:
+        sys.stdout.write(text)
+        sys.stdout.flush()
+
+    write(f"⏳ {message}\n[")
+    bar = _Bar(width, write)
+    try:
+        yield bar
+    finally:
+        bar.close()
 
 
 # --------------------------------------------------------------------------------------------
