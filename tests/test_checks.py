@@ -137,8 +137,37 @@ def test_derivation_residuals_zero():
     assert all(v == 0 for v in r.values()), {k: v for k, v in r.items() if v != 0}
 
 
+def test_check_paper_reports_borovoys_formula_checks_step_by_step():
+    from rootstab_lib.checks import borovoy1990 as cb
+
+    fresh = not cb._OUTCOMES           # checked in this call, or kept from an earlier one
+    steps: list[tuple[int, int]] = []
+    res = check_paper("borovoy1990", progress=lambda done, total: steps.append((done, total)))
+    n = len(records("borovoy1990"))
+    assert n == len(load_paper("borovoy1990").FORMULAS)   # formulas only: one step each
+    assert steps == ([(i, n) for i in range(1, n + 1)] if fresh else [(n, n)])
+    assert res == check_paper("borovoy1990")               # the callback changes nothing
+
+
+def test_check_paper_reports_after_each_record_when_the_module_does_not(monkeypatch):
+    monkeypatch.setattr(checks, "check", lambda key: key)  # only the reporting is under test
+    steps: list[tuple[int, int]] = []
+    out = check_paper("koryukin2014", progress=lambda done, total: steps.append((done, total)))
+    n = len(records("koryukin2014"))
+    assert out == list(records("koryukin2014")) and steps == [(i, n) for i in range(1, n + 1)]
+    with pytest.raises(TypeError, match="progress"):
+        check_paper("koryukin2014", progress=3)
+
+
 def test_design_residuals_zero():
-    r = gc.design_residuals()
+    fresh = not gc._DESIGN             # derived in this call, or kept from an earlier one
+    steps: list[tuple[int, int]] = []
+    r = gc.design_residuals(progress=lambda done, total: steps.append((done, total)))
+    n = len(load_paper("golubev2003")._DESIGN_STEPS)
+    assert list(r) == list(load_paper("golubev2003")._DESIGN_STEPS)   # the progress total
+    # one call per design step while they are derived; once, full, when they are kept
+    assert steps == ([(i, n) for i in range(1, n + 1)] if fresh else [(n, n)])
+    assert gc.design_residuals() is r
     assert len(r) >= 50
     assert all(v == 0 for v in r.values()), [k for k, v in r.items() if v != 0]
 

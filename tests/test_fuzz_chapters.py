@@ -19,6 +19,7 @@ from rootstab_lib import checks, papers
 from rootstab_lib.chapters import ch2_manipulator as c2
 from rootstab_lib.chapters import ch3_balancing_robot as c3
 from rootstab_lib.chapters import ch4_three_mass as c4
+from rootstab_lib.checks import bendrikov1971 as ck_bendrikov
 from rootstab_lib.checks import borovoy1990 as ck_borovoy
 from rootstab_lib.checks import golubev2003 as ck_golubev
 from rootstab_lib.checks import koryukin2014 as ck_koryukin
@@ -34,6 +35,7 @@ BAD_OPT_POS = [0.0, -1.0, math.nan, math.inf, "abc", object()]   # None valid
 BAD_T = BAD_NUM + [-1.0, 0.5]
 BAD_PAPER = ["nope", None, 1, object()]
 BAD_KEY = [None, 1, "nope", "borovoy1990/nope", object()]
+BAD_CALLBACK = [1, "x", object(), 1.5]            # None: no progress (valid)
 
 RP = RobotParams()
 MP1 = ManipulatorParams(M=1, m=1, J=1, rho=1, theta=0, c1=1, c2=1, tau=1, k=1)
@@ -96,7 +98,11 @@ CASES = [
     (checks.records, [], {}, {"paper": (["nope", 1, object()], "paper")}),
     (checks.record, ["borovoy1990/1.8"], {}, {0: (BAD_KEY, "key")}),
     (checks.check, ["borovoy1990/1.8"], {}, {0: (BAD_KEY, "key")}),
-    (checks.check_paper, ["borovoy1990"], {}, {0: (BAD_PAPER, "paper")}),
+    (checks.check_paper, ["borovoy1990"], {},
+     {0: (BAD_PAPER, "paper"), "progress": (BAD_CALLBACK, "progress")}),
+    (ck_borovoy.formula_outcomes, [], {}, {"progress": (BAD_CALLBACK, "progress")}),
+    (ck_golubev.design_residuals, [], {}, {"progress": (BAD_CALLBACK, "progress")}),
+    (ck_bendrikov.check_table1, [], {}, {"progress": (BAD_CALLBACK, "progress")}),
     (checks.results_table, [[]], {},
      {0: ([None, "abc", [1, 2], [object()], 1.0], "results"),
       "printed": ([None, "x", 1.5], "printed")}),

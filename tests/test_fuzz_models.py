@@ -34,6 +34,7 @@ BAD_FIELD_POS = [0.0, -1.0, math.nan, math.inf, None, "x", True, 1j, 1e300, 1e-3
 BAD_FIELD_NONNEG = [-1.0, math.nan, math.inf, None, "x", True, 1e300, 1e-300]
 BAD_FIELD_REAL = [math.nan, math.inf, None, "x", True, 1e300, 1e-300]
 BAD_TOL = [0.0, -1.0, math.nan, math.inf, 1.0, None, "x"]
+BAD_CALLBACK = [1, "x", object(), 1.5]            # None: no progress (valid)
 BAD_COUNT = [1, 1.5, None, "x", 10**9]
 BAD_GAINS = [[1.0] * 4, [math.nan] * 5, "abc", object()]   # gains=None: no control (valid)
 ROBOT_POSITIVE = ("l", "m0", "J_m", "R", "M", "J", "a", "m", "J_u", "J_0", "u0", "g")
@@ -180,6 +181,9 @@ BAD_ONLY = [
     (br.max_recoverable_tilts, [RP, K5], {},
      {0: (BAD_OBJ, "params"), 1: (BAD_GAINS, "gains"), "hi": (BAD_POS + [1e-7], "hi"),
       "t_final": (BAD_POS + [1e300], "t_final"), "rel_tol": (BAD_TOL, "rel_tol"),
+      "points": ([0] + BAD_COUNT[1:], "points"), "progress": (BAD_CALLBACK, "progress")}),
+    (br.k_section_rounds, [], {},
+     {"hi": (BAD_POS + [1e-7], "hi"), "rel_tol": (BAD_TOL, "rel_tol"),
       "points": ([0] + BAD_COUNT[1:], "points")}),
     (br.parameter_error_abscissa, [RP, K5, "c2", [0.0, 0.01]], {},
      {0: (BAD_OBJ, "params"), 1: (BAD_GAINS, "gains"), 2: (["u0", "x", None, 1.0], "name"),
@@ -195,7 +199,7 @@ BAD_ONLY = [
      {0: (BAD_OBJ, "params"),
       1: ([[1.0, math.nan], [0.0], [1.0, -1.0], "abc", None, 1.0, [[1.0]], []], "scales"),
       2: (BAD_NUM + [-1.0], "spacing"), "t_final": (BAD_POS, "t_final"),
-      "rel_tol": (BAD_TOL, "rel_tol")}),
+      "rel_tol": (BAD_TOL, "rel_tol"), "progress": (BAD_CALLBACK, "progress")}),
     (br.recovers, [RP, K5, 0.002], {},
      {0: (BAD_OBJ, "params"), 1: (BAD_GAINS, "gains"), 2: (BAD_NUM, "alpha0"),
       "t_final": (BAD_POS, "t_final"), "tol": (BAD_POS, "tol")}),

@@ -179,11 +179,30 @@ def test_recovers_batch_agrees_with_recovers_run_by_run():
 
 def test_max_recoverable_tilts_brackets_the_scalar_search():
     k = br.voltage_gains(P, SET2)
-    a = br.max_recoverable_tilts(P, np.vstack([k, k]), rel_tol=1e-2)
+    steps: list[tuple[int, int]] = []
+    a = br.max_recoverable_tilts(P, np.vstack([k, k]), rel_tol=1e-2,
+                                 progress=lambda done, total: steps.append((done, total)))
+    total = br.k_section_rounds(0.05, 1e-2, 11)
+    # one call per round (a batched integration), never past the bound, ending full
+    assert 2 <= len(steps) <= total and steps[-1] == (total, total)
+    assert [d for d, _ in steps[:-1]] == list(range(1, len(steps))) and {t for _, t in steps} == {total}
     assert a[0] == a[1]
     assert br.recovers(P, k, a[0]) and not br.recovers(P, k, 1.02 * a[0])
     ref = br.max_recoverable_tilt(P, k, hi=0.05, rel_tol=1e-2)
     assert abs(a[0] - ref) <= 1e-2 * ref
+
+
+def test_k_section_rounds_bounds_the_rounds_of_the_search():
+    """The bound of the progress total: round counts by hand for the notebook's settings, and
+    a k-section with few points (more rounds) stays within it on a cheap one-row search."""
+    assert br.k_section_rounds(0.05, 1e-2, 11) == 2 + 2     # 12² > ln(5e4)/ln 2; 12² > 100
+    assert br.k_section_rounds(0.05, 1e-3, 11) == 2 + 3     # 12³ > 1000
+    assert br.k_section_rounds(0.05, 1e-2, 1) == 4 + 7      # 2⁴ ≥ 15.6; 2⁷ ≥ 100
+    steps: list[int] = []
+    k = br.voltage_gains(P, SET2)
+    br.max_recoverable_tilts(P, k, rel_tol=1e-2, points=1, t_final=5.0,
+                             progress=lambda done, total: steps.append(done))
+    assert len(steps) <= br.k_section_rounds(0.05, 1e-2, 1) and steps[-1] == 11
 
 
 @pytest.mark.parametrize("args, kw, name", [

@@ -39,7 +39,7 @@ import functools
 import importlib
 import math
 import re
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -142,6 +142,24 @@ class CheckResult:
     def ok(self) -> bool:
         """Whether the computed verdict is the one the record expects."""
         return self.verdict == self.expected
+
+
+class _Steps(dict):
+    """A dict of check results that reports ``progress(len(self), total)`` on each new key.
+
+    The long sympy checks (``design_residuals``, Borovoy's formula checks) fill one of these
+    key by key, so that a progress bar (:func:`rootstab_lib.viz.progress`) grows with them.
+    """
+
+    def __init__(self, progress: Callable[[int, int], object] | None, total: int) -> None:
+        super().__init__()
+        self.progress, self.total = progress, total
+
+    def __setitem__(self, key: Any, value: Any) -> None:
+        new = key not in self
+        super().__setitem__(key, value)
+        if new and self.progress is not None:
+            self.progress(min(len(self), self.total), self.total)
 
 
 def _paper_records(paper: str) -> dict[str, Record]:
@@ -293,13 +311,20 @@ def check(key: str) -> CheckResult:
                        rec.erratum)
 
 
-def check_paper(paper: str) -> list[CheckResult]:
+def check_paper(paper: str, *, progress: Callable[[int, int], object] | None = None,
+                ) -> list[CheckResult]:
     """Re-check every record of one paper (in record order).
 
     Parameters
     ----------
     paper : str
         One of :data:`rootstab_lib.papers.PAPERS`.
+    progress : callable, optional
+        Called as ``progress(done, total)``, ``total`` = the number of records: while the
+        paper's formula checks run, if its check module reports them (Borovoy 1990's
+        :func:`~rootstab_lib.checks.borovoy1990.formula_outcomes`, one step per record),
+        else after each record; it ends with ``done = total``.  E.g. the bar of
+        :func:`rootstab_lib.viz.progress`.
 
     Returns
     -------
@@ -308,15 +333,44 @@ def check_paper(paper: str) -> list[CheckResult]:
     Raises
     ------
     TypeError, ValueError
-        If ``paper`` is not a string naming a paper.
+        If ``paper`` is not a string naming a paper, or ``progress`` is neither callable
+        nor None.
 
     Examples
     --------
     >>> res = check_paper("golubev2003")
     >>> all(r.ok for r in res)
     True
+    >>> steps = []
+    >>> _ = check_paper("borovoy1990", progress=lambda done, total: steps.append(done))
+    >>> steps[-1] == len(records("borovoy1990"))
+    True
     """
-    return [check(k) for k in records(_check_paper_name(paper))]
+    import inspect
+
+    from rootstab_lib.validation import callback
+
+    name = _check_paper_name(paper)
+    progress = callback(progress, "progress")
+    keys = records(name)
+    if progress is None:
+        return [check(k) for k in keys]
+    shown = 0
+
+    def report(done: int) -> None:
+        nonlocal shown
+        if done > shown:
+            shown = done
+            progress(done, len(keys))
+
+    outcomes = _module(name).formula_outcomes
+    if "progress" in inspect.signature(outcomes).parameters:   # the slow part, step by step
+        outcomes(progress=lambda done, _total: report(min(done, len(keys))))
+    out = []
+    for i, k in enumerate(keys):
+        out.append(check(k))
+        report(i + 1)
+    return out
 
 
 def _fmt(v: Any) -> str:

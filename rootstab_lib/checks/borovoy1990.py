@@ -19,12 +19,13 @@ Examples
 
 from __future__ import annotations
 
-from functools import cache, lru_cache
+from collections.abc import Callable
+from functools import lru_cache
 from typing import Any
 
 import sympy as sp
 
-from rootstab_lib.checks import Outcome, parse
+from rootstab_lib.checks import Outcome, _Steps, parse
 from rootstab_lib.papers.borovoy1990 import FORMULAS
 
 __all__ = ["symbols", "formula_outcomes", "printed_values"]
@@ -132,7 +133,8 @@ def _paper_symbols(S: dict[str, Any]) -> dict[str, Any]:
             **{k: S[k] for k in ("a1", "a2", "a3", "b1", "b2", "b3")}}
 
 
-def _check_all() -> dict[str, tuple[str, str]]:  # noqa: C901  (one check per formula)
+def _check_all(progress: Callable[[int, int], object] | None = None,  # noqa: C901
+               ) -> dict[str, tuple[str, str]]:  # (one check per formula)
     from rootstab_lib.models.manipulator import derive_characteristic_equation
 
     S = symbols()
@@ -141,7 +143,7 @@ def _check_all() -> dict[str, tuple[str, str]]:  # noqa: C901  (one check per fo
     a1, a2, a3, b1, b2, b3 = (S[k] for k in ("a1", "a2", "a3", "b1", "b2", "b3"))
     A, B, C, D, D1, E = S["A"], S["B"], S["C"], S["D"], S["D1"], S["E"]
     lam, Phi, Psi = S["lam"], S["Phi"], S["Psi"]
-    out: dict[str, tuple[str, str]] = {}
+    out: dict[str, tuple[str, str]] = _Steps(progress, len(FORMULAS))
     V, M = "verified", "misprint"
 
     # §1 ----------------------------------------------------------------------------------
@@ -397,13 +399,25 @@ def _check_all() -> dict[str, tuple[str, str]]:  # noqa: C901  (one check per fo
     return out
 
 
-@cache
-def formula_outcomes() -> dict[str, Outcome]:
+#: The result of :func:`formula_outcomes` once computed (the checks run once).
+_OUTCOMES: dict[str, Outcome] = {}
+
+
+def formula_outcomes(progress: Callable[[int, int], object] | None = None,
+                     ) -> dict[str, Outcome]:
     """Re-do the check of every record of :data:`~rootstab_lib.papers.borovoy1990.FORMULAS`.
 
-    Sympy, exact; a few seconds, cached.  Each check derives the quantity the formula states (from
-    the characteristic equation (1.7)–(1.8) of
-    :func:`rootstab_lib.models.manipulator.derive_characteristic_equation`) and compares.
+    Sympy, exact; a few seconds, kept once computed.  Each check derives the quantity the
+    formula states (from the characteristic equation (1.7)–(1.8) of
+    :func:`rootstab_lib.models.manipulator.derive_characteristic_equation`) and compares;
+    ``progress`` follows them, one step per record, §1 to §9.
+
+    Parameters
+    ----------
+    progress : callable, optional
+        Called as ``progress(done, total)`` after each record's check (``total`` = the number
+        of records); when the checks are already done, once with ``done = total``.  E.g. the
+        bar of :func:`rootstab_lib.viz.progress`.
 
     Returns
     -------
@@ -412,6 +426,8 @@ def formula_outcomes() -> dict[str, Outcome]:
 
     Raises
     ------
+    TypeError
+        If ``progress`` is neither callable nor None.
     RuntimeError
         If a record of ``FORMULAS`` has no check.
 
@@ -419,12 +435,24 @@ def formula_outcomes() -> dict[str, Outcome]:
     --------
     >>> formula_outcomes()["7-L2"].verdict
     'misprint'
+    >>> steps = []
+    >>> _ = formula_outcomes(progress=lambda done, total: steps.append((done, total)))
+    >>> steps == [(len(FORMULAS), len(FORMULAS))]     # checked already: the bar full at once
+    True
     """
-    res = _check_all()
+    from rootstab_lib.validation import callback
+
+    progress = callback(progress, "progress")
+    if _OUTCOMES:
+        if progress is not None:
+            progress(len(FORMULAS), len(FORMULAS))
+        return _OUTCOMES
+    res = _check_all(progress)
     missing = set(FORMULAS) - set(res)
     if missing:
         raise RuntimeError(f"no check for {sorted(missing)}")
-    return {k: Outcome(res[k][0], note=res[k][1]) for k in FORMULAS}
+    _OUTCOMES.update({k: Outcome(res[k][0], note=res[k][1]) for k in FORMULAS})
+    return _OUTCOMES
 
 
 def printed_values() -> dict[str, float]:

@@ -23,13 +23,14 @@ True
 from __future__ import annotations
 
 import functools
+from collections.abc import Callable
 from dataclasses import dataclass
 from itertools import combinations
 from typing import Any
 
 import sympy as sp
 
-from rootstab_lib.checks import Outcome, parse
+from rootstab_lib.checks import Outcome, _Steps, parse
 from rootstab_lib.models import balancing_robot as br
 from rootstab_lib.papers import PrintedFormula
 from rootstab_lib.papers import golubev2003 as gp
@@ -194,8 +195,12 @@ def _residual(expr: sp.Expr) -> sp.Expr:
     return sp.simplify(expr)
 
 
-@functools.cache
-def design_residuals() -> dict[str, sp.Expr]:
+#: The result of :func:`design_residuals` once computed (the steps are derived once).
+_DESIGN: dict[str, sp.Expr] = {}
+
+
+def design_residuals(progress: Callable[[int, int], object] | None = None,
+                     ) -> dict[str, sp.Expr]:
     r"""Each design step of the paper re-derived with sympy: name → (derived − printed).
 
     Every value is exactly 0 where the paper (with the OCR damage repaired) is right.  The steps
@@ -205,18 +210,51 @@ def design_residuals() -> dict[str, sp.Expr]:
     entries.  The printed *wrong* formulas are separate records of
     :data:`rootstab_lib.papers.golubev2003.FORMULAS` (their residuals are not 0).
 
+    The steps are derived once (a few seconds) and kept; ``progress`` follows them, one step
+    per design step: (2.1)–(2.5), (3.1)–(3.10), (4.2)–(4.8), (5.1)–(5.4), (6.3)–(6.4),
+    (1.6)–(1.10) and f(γ).
+
+    Parameters
+    ----------
+    progress : callable, optional
+        Called as ``progress(done, total)`` after each step (``total`` = the number of design
+        steps); when the steps are already derived, once with ``done = total``.  E.g. the bar
+        of :func:`rootstab_lib.viz.progress`.
+
     Returns
     -------
     dict
         Step name (the keys of the design steps of
         :data:`~rootstab_lib.papers.golubev2003.FORMULAS`) → residual (sympy).
 
+    Raises
+    ------
+    TypeError
+        If ``progress`` is neither callable nor None.
+
     Examples
     --------
     >>> r = design_residuals()
     >>> len(r) > 30 and all(v == 0 for v in r.values())
     True
+    >>> steps = []
+    >>> _ = design_residuals(progress=lambda done, total: steps.append((done, total)))
+    >>> steps == [(len(r), len(r))]     # derived already: one call, the bar full
+    True
     """
+    from rootstab_lib.validation import callback
+
+    progress = callback(progress, "progress")
+    if not _DESIGN:
+        _DESIGN.update(_derive_design_residuals(progress))
+    elif progress is not None:
+        progress(len(_DESIGN), len(_DESIGN))
+    return _DESIGN
+
+
+def _derive_design_residuals(progress: Callable[[int, int], object] | None,
+                             ) -> dict[str, sp.Expr]:
+    """The steps of :func:`design_residuals`, derived, reporting each to ``progress``."""
     D = br.derivation()
     s = D.sym
     al, be, ph = D.q
@@ -224,7 +262,7 @@ def design_residuals() -> dict[str, sp.Expr]:
     add, bdd, pdd = D.qdd
     R, g, Jm, Ju, gam = s["R"], s["g"], s["J_m"], s["J_u"], s["gamma"]
     ab_ = printed_derivation().abbrev
-    out: dict[str, sp.Expr] = {}
+    out: dict[str, sp.Expr] = _Steps(progress, len(gp._DESIGN_STEPS))
     zero = {al: 0, be: 0, ad: 0, bd: 0, pd: 0}
     # (2.2): the kinetic matrix at 0
     a_aa, a_ab, a_bb = 4 * ab_["b"] + ab_["d"], 2 * (ab_["b"] + ab_["c"]) + ab_["e"], \
@@ -416,7 +454,7 @@ def design_residuals() -> dict[str, sp.Expr]:
     for name, root in (("gamma1", -jj - rt), ("gamma2", -jj + rt)):
         out[f"f(gamma): f({name}) = 1/(2 {name})"] = _residual(
             f.subs(gg, root) - 1 / (2 * root))
-    return out
+    return dict(out)
 
 
 def printed_values() -> dict[str, float]:

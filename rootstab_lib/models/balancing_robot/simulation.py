@@ -38,6 +38,7 @@ from rootstab_lib.models.balancing_robot.mechanics import (
 from rootstab_lib.models.balancing_robot.motor import voltage_gains
 from rootstab_lib.models.balancing_robot.params import RobotParams, _gains
 from rootstab_lib.validation import (
+    callback,
     instance,
     integer,
     nonnegative,
@@ -48,7 +49,8 @@ from rootstab_lib.validation import (
 )
 
 __all__ = ["EnergyBalance", "SimResult", "design_poles", "energy_balance", "max_recoverable_tilt",
-           "max_recoverable_tilts", "recoverable_tilt_scan", "recovers", "recovers_batch",
+           "max_recoverable_tilts", "k_section_rounds", "recoverable_tilt_scan", "recovers",
+           "recovers_batch",
            "simulate"]
 
 
@@ -591,7 +593,8 @@ def recovers_batch(params: RobotParams, gains: Any, alpha0: Any, t_final: float 
 
 def max_recoverable_tilts(params: RobotParams, gains: Any, hi: float = 0.05,
                           t_final: float = 20.0, rel_tol: float = 1e-2,
-                          points: int = 11) -> np.ndarray:
+                          points: int = 11,
+                          progress: Callable[[int, int], object] | None = None) -> np.ndarray:
     r""":func:`max_recoverable_tilt` for each row of ``gains``, all searched at once.
 
     A k-section instead of a bisection: each round tries ``points`` tilts inside every open
@@ -617,6 +620,12 @@ def max_recoverable_tilts(params: RobotParams, gains: Any, hi: float = 0.05,
         Stop when a bracket is below ``rel_tol`` times its upper end; ``0 < rel_tol < 1``.
     points : int, optional
         Tilts tried per bracket and round, ``1 <= points <= 64``.
+    progress : callable, optional
+        Called as ``progress(done, total)`` after each round (one batched integration of the
+        saturated equations (1.5), (4.3)); ``total`` is the bound on the rounds that
+        ``hi``, ``rel_tol`` and ``points`` imply (:func:`k_section_rounds`), and a search
+        that converges sooner ends with ``progress(total, total)``.  E.g. the bar of
+        :func:`rootstab_lib.viz.progress`.
 
     Returns
     -------
@@ -627,7 +636,7 @@ def max_recoverable_tilts(params: RobotParams, gains: Any, hi: float = 0.05,
     ------
     TypeError, ValueError
         As :func:`recovers_batch`; ``hi`` not above 1e-6; ``rel_tol`` not in (0, 1);
-        ``points`` not an integer in [1, 64].
+        ``points`` not an integer in [1, 64]; ``progress`` neither callable nor None.
 
     Examples
     --------
@@ -644,6 +653,9 @@ def max_recoverable_tilts(params: RobotParams, gains: Any, hi: float = 0.05,
     t_final = positive(t_final, "t_final")
     rel_tol = tolerance(rel_tol, "rel_tol")
     points = integer(points, "points", minimum=1, maximum=64)
+    progress = callback(progress, "progress")
+    total = k_section_rounds(hi, rel_tol, points)
+    done = 0
     n = K.shape[0]
     frac = np.arange(1, points + 1) / (points + 1)
     # round 0: 1e-6, ``points`` tilts evenly spaced in log(alpha0), and hi
@@ -666,11 +678,60 @@ def max_recoverable_tilts(params: RobotParams, gains: Any, hi: float = 0.05,
             if lo[r] == 0.0 or up[r] - lo[r] <= rel_tol * up[r]:
                 open_[r] = False       # 1e-6 fails, hi recovers (lo = up = hi) or converged
         rows = np.flatnonzero(open_)
+        done = min(done + 1, total)
+        if progress is not None:
+            progress(total if not rows.size else done, total)
         base = lo[rows]
         wide = (up[rows] / base > 2.0)[:, None]
         tries = np.where(wide, base[:, None] * (up[rows] / base)[:, None] ** frac,
                          base[:, None] + (up[rows] - base)[:, None] * frac)
     return lo
+
+
+def k_section_rounds(hi: float = 0.05, rel_tol: float = 1e-2, points: int = 11) -> int:
+    r"""An upper bound on the rounds of :func:`max_recoverable_tilts` (its progress total).
+
+    Round 0 tries ``points`` tilts in :math:`[10^{-6}, hi]` evenly spaced in
+    :math:`\log\alpha_0`, and every round divides the log-length of a bracket by ``points + 1``
+    until its ratio is at most 2: :math:`R = \lceil \log(\ln(hi/10^{-6})/\ln 2) /
+    \log(points + 1)\rceil` rounds. From then on each round divides the bracket's length by
+    ``points + 1`` while its lower end does not decrease, so :math:`(up - lo)/lo`, at most 1,
+    shrinks by that factor per round until it is below ``rel_tol`` (which stops the search):
+    :math:`\lceil \log(1/rel\_tol) / \log(points + 1)\rceil` more rounds.
+
+    Parameters
+    ----------
+    hi : float, optional
+        Upper end of the search (rad), ``> 1e-6``.
+    rel_tol : float, optional
+        Relative bracket width at which a search stops, ``0 < rel_tol < 1``.
+    points : int, optional
+        Tilts per bracket and round, ``1 <= points <= 64``.
+
+    Returns
+    -------
+    int
+        The bound (at least 1).
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`max_recoverable_tilts`.
+
+    Examples
+    --------
+    >>> k_section_rounds(), k_section_rounds(rel_tol=1e-3)
+    (4, 5)
+    """
+    hi = positive(hi, "hi")
+    if hi <= 1e-6:
+        raise ValueError(f"hi: must be > 1e-6 rad, got {hi:g}")
+    rel_tol = tolerance(rel_tol, "rel_tol")
+    points = integer(points, "points", minimum=1, maximum=64)
+    log_rounds = max(1, math.ceil(math.log(max(math.log(hi / 1e-6) / math.log(2), 1.0))
+                                  / math.log(points + 1)))
+    lin_rounds = math.ceil(math.log(1 / rel_tol) / math.log(points + 1))
+    return log_rounds + lin_rounds
 
 
 def design_poles(scale: float, spacing: float) -> np.ndarray:
@@ -706,7 +767,8 @@ def design_poles(scale: float, spacing: float) -> np.ndarray:
 
 
 def recoverable_tilt_scan(params: RobotParams, scales: Sequence[float], spacing: float,
-                          t_final: float = 20.0, rel_tol: float = 1e-2) -> np.ndarray:
+                          t_final: float = 20.0, rel_tol: float = 1e-2,
+                          progress: Callable[[int, int], object] | None = None) -> np.ndarray:
     r"""Largest recoverable tilt (rad) for the poles :math:`-s(1 + \delta i)`, i = 0…4, per
     scale ``s`` in ``scales`` (``spacing`` = δ), by :func:`max_recoverable_tilt`.
 
@@ -723,6 +785,8 @@ def recoverable_tilt_scan(params: RobotParams, scales: Sequence[float], spacing:
         :math:`\delta \ge 0` of :func:`design_poles`.
     t_final, rel_tol : float, optional
         As :func:`max_recoverable_tilt` (searched on ``hi = 0.05`` rad).
+    progress : callable, optional
+        As :func:`max_recoverable_tilts`: ``progress(done, total)`` after each round.
 
     Returns
     -------
@@ -751,6 +815,8 @@ def recoverable_tilt_scan(params: RobotParams, scales: Sequence[float], spacing:
     spacing = nonnegative(spacing, "spacing")
     t_final = positive(t_final, "t_final")
     rel_tol = tolerance(rel_tol, "rel_tol")
+    progress = callback(progress, "progress")
     K = np.array([voltage_gains(p, design_poles(sc, spacing)) for sc in scales])
-    return max_recoverable_tilts(p, K, hi=0.05, t_final=t_final, rel_tol=rel_tol)
+    return max_recoverable_tilts(p, K, hi=0.05, t_final=t_final, rel_tol=rel_tol,
+                                 progress=progress)
 
