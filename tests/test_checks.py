@@ -159,6 +159,17 @@ def test_check_paper_reports_after_each_record_when_the_module_does_not(monkeypa
         check_paper("koryukin2014", progress=3)
 
 
+def test_residual_zero_tests_agree_with_simplify():
+    """``_residual``'s exact zero tests (rational-function field, expand/cancel, sin = tan cos)
+    decide what ``sp.simplify`` decides: 0 for identities, simplify's result otherwise."""
+    x, y = sp.symbols("x y", positive=True)
+    assert gc._residual((x**2 - y**2) / (x - y) - (x + y)) == 0          # the field
+    assert gc._residual(sp.sin(x) ** 2 + sp.cos(x) ** 2 - 1) == 0        # not rational
+    assert gc._residual(sp.sqrt(x) ** 2 - x) == 0
+    for e in (x / (x + 1) - 1, sp.sin(x) - x):
+        assert gc._residual(e) == sp.simplify(e) != 0
+
+
 def test_design_residuals_zero():
     fresh = not gc._DESIGN             # derived in this call, or kept from an earlier one
     steps: list[tuple[int, int]] = []

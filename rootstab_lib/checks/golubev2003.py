@@ -183,8 +183,19 @@ def _residual(expr: sp.Expr) -> sp.Expr:
     functions), also after sin x = tan x cos x is substituted (an identity of functions), so
     the result equals ``sp.simplify``'s whenever the difference is such an identity;
     otherwise ``sp.simplify`` decides as before.  This makes :func:`design_residuals` about
-    twice as fast.
+    twice as fast.  Cheapest of all, tried first: a rational function of its symbols is mapped
+    into sympy's sparse field of rational functions over QQ (exact and canonical, the test of
+    :mod:`rootstab_lib.checks.borovoy1990`), where "== 0" is decided at once; an expression
+    that is not one (a sine, a surd) goes on to the tests above.
     """
+    gens = sorted(sp.sympify(expr).free_symbols, key=str)
+    if gens:
+        try:
+            if sp.field(gens, sp.QQ)[0].from_expr(expr) == 0:
+                return sp.Integer(0)
+        except (sp.polys.polyerrors.PolynomialError, sp.polys.polyerrors.CoercionFailed,
+                ValueError):
+            pass
     if sp.expand(expr) == 0 or sp.cancel(sp.together(expr)) == 0:
         return sp.Integer(0)
     sines = {f for f in expr.atoms(sp.sin)}
