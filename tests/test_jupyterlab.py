@@ -65,6 +65,10 @@ _UNKNOWN = sorted(set(CHAPTERS) - set(ALL_CHAPTERS))
 if _UNKNOWN:
     raise ValueError(f"ROOTSTAB_LAB_CHAPTERS names no chapter: {_UNKNOWN} (known: {ALL_CHAPTERS})")
 SANITIZE = ROOT / "tests" / "nbval_sanitize.cfg"
+#: JupyterLab's notebook windowing: its default, "contentVisibility" (every cell in the DOM, the
+#: browser skips rendering the cells out of view), which a student has; "none" (every cell
+#: rendered: what the test used before) made each redraw lay out the whole notebook
+WINDOWING = os.environ.get("ROOTSTAB_LAB_WINDOWING", "contentVisibility")
 #: where the latency figures go (benchmarks/bench_jupyterlab_latency.py names another file)
 BENCH = Path(os.environ.get("ROOTSTAB_LAB_RESULTS",
                             ROOT / "benchmarks" / "results" / "jupyterlab_latency.json"))
@@ -112,8 +116,8 @@ def lab(tmp_path_factory: pytest.TempPathFactory):
     settings = tmp / "settings"
     tracker = settings / "@jupyterlab" / "notebook-extension" / "tracker.jupyterlab-settings"
     tracker.parent.mkdir(parents=True)
-    # every cell in the DOM (no windowing), and JupyterLab records each cell's execution times
-    tracker.write_text(json.dumps({"windowingMode": "none", "recordTiming": True}))
+    # JupyterLab's windowing (WINDOWING), and it records each cell's execution times
+    tracker.write_text(json.dumps({"windowingMode": WINDOWING, "recordTiming": True}))
     news = settings / "@jupyterlab" / "apputils-extension" / "notification.jupyterlab-settings"
     news.parent.mkdir(parents=True)
     news.write_text(json.dumps({"fetchNews": "false"}))  # no "official Jupyter news?" toast
@@ -211,8 +215,11 @@ _DIRTY_DIFF = f"""async ([base, token, name]) => {{
 }}"""
 
 _MYST_RENDERED = """() => {
-  const md = [...jupyterapp.shell.currentWidget.node.querySelectorAll('.jp-MarkdownCell')];
-  return md.length > 0 && md.every(c => c.querySelector('.jp-InputArea > .myst, .jp-MarkdownOutput'));
+  const w = jupyterapp.shell.currentWidget;
+  const n = w.content.widgets.filter(c => c.model.type === 'markdown').length;
+  const md = [...w.node.querySelectorAll('.jp-MarkdownCell')];  // attached one after another
+  return n > 0 && md.length === n &&
+         md.every(c => c.querySelector('.jp-InputArea > .myst, .jp-MarkdownOutput'));
 }"""
 
 _RUN_ALL_DONE = f"""() => {{
@@ -223,31 +230,42 @@ _RUN_ALL_DONE = f"""() => {{
 # The rendered Markdown's text, and what is left of the MyST source in it.
 _MYST = """() => {
   const PANEL = () => jupyterapp.shell.currentWidget.node;
+  // every cell rendered while its text is read (the browser skips the cells out of view in
+  // JupyterLab's default windowing, and their innerText would be empty)
+  const all = document.createElement('style');
+  all.textContent = '.jp-Notebook .jp-Cell { content-visibility: visible !important; }';
+  document.head.appendChild(all);
+  try {
   const cells = [...PANEL().querySelectorAll('.jp-MarkdownCell')];
   const raw = [];
   const pats = [/\\{eq\\}/, /\\{cite/, /\\{ref\\}/, /\\{term\\}/, /\\{numref\\}/, /```\\{/, /:::\\{/,
                 /\\{solution/, /\\{exercise/, /\\{dropdown/, /\\{admonition/];
-  let unrendered = 0;
+  let unrendered = 0; const missing = [];
   for (const c of cells) {
     const out = c.querySelector('.jp-InputArea > .myst, .jp-MarkdownOutput');
-    if (!out || out.offsetParent === null) { unrendered++; continue; }
+    if (!out || out.offsetParent === null) {
+      unrendered++;
+      missing.push((out ? 'hidden: ' : 'not rendered: ') + c.textContent.slice(0, 80));
+      continue;
+    }
     const text = out.innerText;
     for (const line of text.split('\\n')) {
       const s = line.trim();
       if (/^\\(ch\\d+-eq-[^)]*\\)$/.test(s) || pats.some(p => p.test(s))) raw.push(s.slice(0, 100));
     }
   }
-  return {cells: cells.length, unrendered, raw};
+  return {cells: cells.length, unrendered, missing, raw};
+  } finally { all.remove(); }
 }"""
 
 # The live widgets: each a box whose note starts with LIVE_NOTE_START; their controls.
 _LIVE = f"""() => {{
   const PANEL = () => jupyterapp.shell.currentWidget.node;
   const boxes = [...PANEL().querySelectorAll('.widget-vbox')]
-    .filter(b => [...b.children].some(c => c.innerText &&
-                                    c.innerText.startsWith({json.dumps(LIVE_NOTE_START)})));
+    .filter(b => [...b.children].some(c => c.textContent &&
+                                    c.textContent.startsWith({json.dumps(LIVE_NOTE_START)})));
   const reprs = [...PANEL().querySelectorAll('.jp-OutputArea-output')]
-    .filter(o => o.innerText.startsWith('VBox(children=')).length;
+    .filter(o => o.textContent.startsWith('VBox(children=')).length;
   return {{boxes: boxes.length, reprs,
           controls: boxes.map(b => [...b.children].map(c =>
             c.classList.contains('widget-slider') ? 'slider'
@@ -259,8 +277,8 @@ _LIVE = f"""() => {{
 _MOVE = f"""async ([i, j]) => {{
   const PANEL = () => jupyterapp.shell.currentWidget.node;
   const boxes = [...PANEL().querySelectorAll('.widget-vbox')]
-    .filter(b => [...b.children].some(c => c.innerText &&
-                                    c.innerText.startsWith({json.dumps(LIVE_NOTE_START)})));
+    .filter(b => [...b.children].some(c => c.textContent &&
+                                    c.textContent.startsWith({json.dumps(LIVE_NOTE_START)})));
   const box = boxes[i];
   // the reader has the widget in view before moving it: scroll, and let the page lay out and
   // draw what came into view before the clock starts (the first move of each widget measured
@@ -339,7 +357,7 @@ _MOVE = f"""async ([i, j]) => {{
 _WIDGET_ERRORS = """() => [...jupyterapp.shell.currentWidget.node.querySelectorAll(
   '.widget-output [data-mime-type="application/vnd.jupyter.error"],' +
   '.widget-output [data-mime-type="application/vnd.jupyter.stderr"]')]
-  .map(e => e.innerText.trim().slice(-300))"""
+  .map(e => e.textContent.trim().slice(-300))"""
 
 # live widgets whose in-place plot view took over from the Output (the Output copy is hidden)
 _PLOT_VIEWS = """() => [...jupyterapp.shell.currentWidget.node.querySelectorAll(
