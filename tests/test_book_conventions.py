@@ -22,6 +22,7 @@ bad variant per rule, each of which must be caught with a message naming what is
 from __future__ import annotations
 
 import ast
+import functools
 import re
 import sys
 from collections import Counter
@@ -81,6 +82,12 @@ def _directives(cells: list) -> list[Directive]:
                 options[om.group("key")] = om.group("value").strip()
             found.append(Directive(m.group("name"), m.group("arg").strip(), options, i))
     return found
+
+
+def book_cells(nb: nbformat.NotebookNode) -> list:
+    """The cells the book shows: all but those tagged ``remove-cell`` (myst-nb drops them; the
+    chapters' first cell is such a JupyterLab-only cell, written by tools/fix_myst_for_lab.py)."""
+    return [c for c in nb.cells if "remove-cell" not in c.metadata.get("tags", [])]
 
 
 def displays(markdown: str) -> list[tuple[str | None, str]]:
@@ -176,7 +183,7 @@ def chapter_problems(nb: nbformat.NotebookNode, chapter: int,
     problem, empty if the chapter follows every rule.
     """
     problems = equation_problems(nb, chapter, other_labels)
-    cells = nb.cells
+    cells = book_cells(nb)
     text = "\n\n".join(c.source for c in cells if c.cell_type == "markdown")
 
     # --- skeleton
@@ -397,7 +404,8 @@ def test_checker_reads_objectives_only_near_the_top() -> None:
     assert any("no 'Prerequisites'" in p for p in problems), problems
 
 
-# ------------------------------------------------------------------ JupyterLab folds what the book folds
+# ------------------------------------------------------------------ JupyterLab reads like the book
+@functools.cache
 def _lab_fixer():
     import importlib.util
 
@@ -408,13 +416,30 @@ def _lab_fixer():
 
 
 @pytest.mark.parametrize("path", sorted((ROOT / "notebooks").glob("0*.ipynb")), ids=lambda p: p.stem)
-def test_notebook_folds_in_jupyterlab_what_the_book_folds(path: Path) -> None:
-    """Every hide-input / hide-output tag is mirrored in jupyter.source_hidden / outputs_hidden.
+def test_notebook_reads_in_jupyterlab_as_in_the_book(path: Path) -> None:
+    """tools/fix_myst_for_lab.py has nothing left to do: every hide-input / hide-output tag is
+    mirrored in jupyter.source_hidden / outputs_hidden; the first cell is the JupyterLab-only
+    cell (frontmatter ``numbering: equation: false``, the chapter's citations); every ``{eq}``
+    reference to a tagged display reads ``(TAG) <label>``.
 
-    (JupyterLab ignores the tags; run ``.venv/bin/python tools/fix_myst_for_lab.py`` to fix.)
-    The full JupyterLab check is tests/test_jupyterlab.py; this one costs milliseconds.
+    (Run ``.venv/bin/python tools/fix_myst_for_lab.py`` to fix.) The full JupyterLab check is
+    tests/test_jupyterlab.py; this one costs milliseconds.
     """
-    assert _lab_fixer().fix_notebook(path, write=False) == 0
+    fixer = _lab_fixer()
+    assert fixer.fix_notebook(path, write=False, tags=_lab_tags()) == 0
+    nb = nbformat.read(path, as_version=4)
+    first = nb.cells[0]
+    assert first.id == fixer.LAB_CELL_ID and first.metadata["tags"] == ["remove-cell"]
+    assert first.source.startswith("---\nnumbering:\n  equation: false\n---\n")
+
+
+_TAGS: dict = {}
+
+
+def _lab_tags() -> dict:
+    if not _TAGS:
+        _TAGS.update(_lab_fixer().equation_tags())
+    return _TAGS
 
 
 def test_lab_fixer_fixes_a_tagged_cell() -> None:
@@ -425,3 +450,34 @@ def test_lab_fixer_fixes_a_tagged_cell() -> None:
     assert fixer.fix_cell(cell) is False  # idempotent
     md = nbformat.v4.new_markdown_cell("x", metadata={"tags": ["hide-output"]})
     assert fixer.fix_cell(md) is False  # a Markdown cell has no output to hide
+
+
+def test_lab_fixer_writes_the_tag_into_eq_references() -> None:
+    fixer = _lab_fixer()
+    nb = good_chapter()
+    tags = fixer.equation_tags_of(nb)
+    assert tags == {"ch7-eq-16": "16", "ch7-eq-A": "7.A", "ch7-eq-5-14": "5.14"}
+    assert fixer.fix_nb(nb, tags) > 0
+    text = "\n".join(c.source for c in nb.cells)
+    assert ("By {eq}`(16) <ch7-eq-16>`, {eq}`(7.A) <ch7-eq-A>`, {eq}`(5.14) <ch7-eq-5-14>` and "
+            "{eq}`notation-family`.") in text  # a stale text ('see') is replaced; untagged: kept
+    assert fixer.fix_nb(nb, tags) == 0  # idempotent
+    assert chapter_problems(nb, 7, OTHER) == []  # still a good chapter
+
+
+def test_lab_fixer_puts_the_lab_cell_first_once() -> None:
+    fixer = _lab_fixer()
+    nb = good_chapter()
+    nb.cells[0].source += "\n\nAs {cite:p}`bendrikov_1971,{see}cannon_1967{p. 2}` show."
+    assert fixer.fix_nb(nb, {}) == 1
+    first = nb.cells[0]
+    assert first.id == "jupyterlab-frontmatter" and first.metadata.tags == ["remove-cell"]
+    assert first.source.startswith("---\nnumbering:\n  equation: false\n---\n")
+    assert "- `bendrikov_1971`: (Bendrikov and Fonseca Araujo, 1971) *Investigation" in first.source
+    assert "- `cannon_1967`: (Cannon, 1967) *Dynamics of Physical Systems*" in first.source
+    assert fixer.fix_nb(nb, {}) == 0
+    assert sum(fixer.is_lab_cell(c) for c in nb.cells) == 1
+    nb.cells.append(nb.cells.pop(0))  # moved away: put back first, not duplicated
+    assert fixer.fix_nb(nb, {}) == 1 and fixer.is_lab_cell(nb.cells[0])
+    assert sum(fixer.is_lab_cell(c) for c in nb.cells) == 1
+    assert book_cells(nb)[0].source.startswith("# Chapter seven")

@@ -435,7 +435,7 @@ def test_chapter_intro_states_the_computed_errata_count():
 
     nb = nbformat.read(Path(__file__).resolve().parents[1] / "notebooks/03_balancing_robot.ipynb",
                        as_version=4)
-    intro = nb.cells[0].source
+    intro = next(c for c in nb.cells if "remove-cell" not in c.metadata.get("tags", [])).source
     m = re.search(r"We found (\d+) errata \((\d+) errors of the paper itself, (\d+) transcription "
                   r"notes, (\d+) omissions and (\d+) unstated conventions", intro)
     assert m, "the opening paragraph no longer states the errata count"

@@ -6,19 +6,37 @@ Idempotent: run it as often as you like; a notebook already fixed is not rewritt
     .venv/bin/python tools/fix_myst_for_lab.py notebooks/02_manipulator.ipynb
     .venv/bin/python tools/fix_myst_for_lab.py --check         # exit 1 if anything is left
 
-What it changes (cell metadata only, so the stored outputs stay valid and no
-notebook needs re-executing):
+What it changes (Markdown sources and cell metadata only, so the stored outputs stay valid and
+no notebook needs re-executing):
 
 1. **Folded code.** The book folds the code of cells tagged ``hide-input`` / ``hide-cell`` and
    the output of cells tagged ``hide-output`` / ``hide-cell``; JupyterLab ignores these tags but
    honours the standard ``metadata.jupyter.source_hidden`` / ``outputs_hidden``, so those are set
    to match (a student clicks the fold bar to see the code).
+2. **One equation number, the paper's.** jupyterlab-myst numbers every labelled display itself
+   ((1), (2), … beside the ``\tag`` that KaTeX draws) and an ``{eq}`` reference shows that
+   running number. The notebook's first cell becomes a JupyterLab-only cell (id
+   ``jupyterlab-frontmatter``, tagged ``remove-cell``, so myst-nb leaves it out of the book)
+   whose MyST frontmatter turns that numbering off (``numbering: equation: false``;
+   jupyterlab-myst reads the frontmatter of the first Markdown cell only, not the notebook
+   metadata); the display then shows its ``\tag`` alone.
+3. **References read the tag.** Every ``{eq}`label``` becomes ``{eq}`(TAG) <label>``` with the
+   ``\tag`` of the display that carries the label (in any chapter). Sphinx's math domain
+   ignores an explicit title (the book still prints the number rootstab_eqnum gives it, the
+   same tag), jupyterlab-myst prints the title and links it to the display (a display of
+   another chapter: the title, without a target). References to untagged displays (the
+   notation page) are left alone.
+4. **Citations.** jupyterlab-myst 2.7 resolves no citation: it gives the notebook an empty
+   citation table (``cite: {order: [], data: {}}``) and marks every ``{cite:p}`` without
+   rendered text "Citation Not Found", showing the key. It cannot read ``book/references.bib``
+   (the mystmd command line does that, the browser extension does not). So the
+   JupyterLab-only cell lists the keys this chapter cites with the book's author-year text,
+   title and year (from ``book/references.bib``): the reader sees ``bendrikov_1971`` flagged,
+   and its reference at the top of the chapter.
 
 Checked and left alone, because jupyterlab_myst 2.7 renders them as the book does: labelled
-``$$ … $$ (label)`` displays with ``\tag`` (also indented under a list item), ``{eq}``
-references, colon- and backtick-fenced admonitions and dropdowns, ``exercise`` / ``solution``
-and the gated ``solution-start`` / ``solution-end``, ``{ref}``. ``{cite:p}`` shows the key
-marked unresolved (the bibliography is the book's); nothing in a notebook can change that.
+``$$ … $$ (label)`` displays, colon- and backtick-fenced admonitions and dropdowns,
+``exercise`` / ``solution`` and the gated ``solution-start`` / ``solution-end``, ``{ref}``.
 
 Cells are edited with nbformat and written back only if something changed; untouched cells stay
 byte-identical.
@@ -27,24 +45,125 @@ byte-identical.
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 from pathlib import Path
 
 import nbformat
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "book" / "_ext"))
+from rootstab_eqnum import find_tags  # noqa: E402  (the book's own \tag reader)
+
 HIDE_INPUT = {"hide-input", "hide-cell"}
 HIDE_OUTPUT = {"hide-output", "hide-cell"}
+BIB = ROOT / "book" / "references.bib"
+#: the id and tag of the JupyterLab-only first cell (myst-nb drops ``remove-cell`` cells)
+LAB_CELL_ID = "jupyterlab-frontmatter"
+LAB_CELL_TAG = "remove-cell"
+#: the frontmatter jupyterlab-myst reads from the first Markdown cell: no running numbers
+FRONTMATTER = "---\nnumbering:\n  equation: false\n---\n"
+DISPLAY_RE = re.compile(r"\$\$(?P<body>.+?)\$\$(?:[ \t]*\((?P<label>[^)\s]+)\))?", re.S)
+EQREF_RE = re.compile(r"\{eq\}`(?:(?P<text>[^`<]*?)\s*<)?(?P<label>[^`<>]+?)>?`")
+CITE_RE = re.compile(r"\{cite(?::\w+)?\}`(?P<keys>[^`]+)`")
 
 
-def fix_cell(cell: nbformat.NotebookNode) -> bool:
-    """Fix one cell in place; True if it changed."""
+def equation_tags_of(nb: nbformat.NotebookNode) -> dict[str, str]:
+    """label -> ``\\tag`` of every labelled display with one ``\\tag`` in a notebook."""
+    tags: dict[str, str] = {}
+    for c in nb.cells:
+        if c.cell_type != "markdown":
+            continue
+        for m in DISPLAY_RE.finditer(c.source):
+            found = find_tags(m.group("body"))
+            if m.group("label") and len(found) == 1 and not found[0][0]:
+                tags[m.group("label")] = found[0][1]
+    return tags
+
+
+def equation_tags(paths: list[Path] | None = None) -> dict[str, str]:
+    """label -> ``\\tag`` of every labelled, tagged display of the chapters."""
+    tags: dict[str, str] = {}
+    for path in paths or sorted((ROOT / "notebooks").glob("0*.ipynb")):
+        tags.update(equation_tags_of(nbformat.read(path, as_version=nbformat.NO_CONVERT)))
+    return tags
+
+
+def eq_references(source: str, tags: dict[str, str]) -> str:
+    """``source`` with every ``{eq}`` reference to a tagged display written ``(TAG) <label>``."""
+    def sub(m: re.Match) -> str:
+        tag = tags.get(m.group("label"))
+        return m.group(0) if tag is None else f"{{eq}}`({tag}) <{m.group('label')}>`"
+    return EQREF_RE.sub(sub, source)
+
+
+def cited_keys(nb: nbformat.NotebookNode) -> list[str]:
+    """The bibliography keys the notebook's Markdown cites, in order of first citation."""
+    keys: list[str] = []
+    for c in nb.cells:
+        if c.cell_type == "markdown" and not is_lab_cell(c):
+            for m in CITE_RE.finditer(c.source):
+                for k in m.group("keys").split(","):
+                    k = re.sub(r"\{[^{}]*\}", "", k).strip()  # {pre}key{post}
+                    if k and k not in keys:
+                        keys.append(k)
+    return keys
+
+
+def author_year(key: str, bib: Path = BIB) -> tuple[str, str]:
+    """The book's author-year text of a key (``"Bendrikov and Fonseca Araujo, 1971"``, as
+    sphinxcontrib-bibtex's ``author_year`` style prints it) and the entry's title."""
+    entry = _bib(bib)[key]
+    names = [" ".join(p.prelast_names + p.last_names) for p in entry.persons.get("author", [])]
+    who = (names[0] if len(names) == 1 else " and ".join(names) if len(names) == 2
+           else f"{names[0]} et al.")
+    title = re.sub(r"[{}]", "", entry.fields.get("title", "")).replace("--", "–")
+    # a Russian title is stored "Transliteration [Кириллица; English]": the English reads best
+    m = re.fullmatch(r".*\[[^;\]]*;\s*([^\]]+)\]", title)
+    title = m.group(1).strip() if m else title
+    return f"{who}, {entry.fields.get('year', 'n.d.')}", title
+
+
+_BIBS: dict[Path, dict] = {}
+
+
+def _bib(bib: Path) -> dict:
+    if bib not in _BIBS:
+        from pybtex.database import parse_file
+
+        _BIBS[bib] = dict(parse_file(str(bib)).entries)
+    return _BIBS[bib]
+
+
+def lab_cell_source(keys: list[str], bib: Path = BIB) -> str:
+    """The JupyterLab-only first cell: the frontmatter and a note on what differs."""
+    text = (FRONTMATTER + "*Reading in JupyterLab* (this cell is not in the book): the "
+            "equation numbers are the book's: a paper's own numbers, and lettered ones such as "
+            "(1.A) for the book's own equations.")
+    if keys:
+        text += (" A citation shows its key, flagged *Citation Not Found*: jupyterlab-myst "
+                 "cannot read the book's bibliography (`book/references.bib`). This chapter "
+                 "cites:\n")
+        for k in keys:
+            who, title = author_year(k, bib)
+            text += f"\n- `{k}`: ({who}) *{title}*"
+    return text
+
+
+def is_lab_cell(cell: nbformat.NotebookNode) -> bool:
+    return cell.get("id") == LAB_CELL_ID or (
+        cell.cell_type == "markdown" and cell.source.startswith(FRONTMATTER)
+        and LAB_CELL_TAG in cell.metadata.get("tags", []))
+
+
+def fix_cell(cell: nbformat.NotebookNode, tags: dict[str, str] | None = None) -> bool:
+    """Fix one cell in place (folds; ``{eq}`` texts from ``tags``); True if it changed."""
     changed = False
-    tags = set(cell.metadata.get("tags", []))
+    meta_tags = set(cell.metadata.get("tags", []))
     want = {}
-    if tags & HIDE_INPUT:
+    if meta_tags & HIDE_INPUT:
         want["source_hidden"] = True
-    if cell.cell_type == "code" and tags & HIDE_OUTPUT:
+    if cell.cell_type == "code" and meta_tags & HIDE_OUTPUT:
         want["outputs_hidden"] = True
     if want:
         jup = cell.metadata.setdefault("jupyter", {})
@@ -52,13 +171,41 @@ def fix_cell(cell: nbformat.NotebookNode) -> bool:
             if jup.get(k) is not v:
                 jup[k] = v
                 changed = True
+    if tags and cell.cell_type == "markdown":
+        new = eq_references(cell.source, tags)
+        if new != cell.source:
+            cell.source = new
+            changed = True
     return changed
 
 
-def fix_notebook(path: Path, *, write: bool = True) -> int:
+def fix_lab_cell(nb: nbformat.NotebookNode, bib: Path = BIB) -> bool:
+    """Make the notebook's first cell the JupyterLab-only cell, up to date; True if changed."""
+    source = lab_cell_source(cited_keys(nb), bib)
+    old = [i for i, c in enumerate(nb.cells) if is_lab_cell(c)]
+    if old == [0] and nb.cells[0].source == source:
+        return False
+    for i in reversed(old):
+        del nb.cells[i]
+    cell = nbformat.v4.new_markdown_cell(source, metadata={"tags": [LAB_CELL_TAG]})
+    if (nb.nbformat, nb.nbformat_minor) >= (4, 5):
+        cell["id"] = LAB_CELL_ID
+    else:
+        cell.pop("id", None)
+    nb.cells.insert(0, cell)
+    return True
+
+
+def fix_nb(nb: nbformat.NotebookNode, tags: dict[str, str], bib: Path = BIB) -> int:
+    """Fix a notebook in memory; returns the number of cells changed."""
+    n = sum(fix_cell(c, tags) for c in nb.cells if not is_lab_cell(c))
+    return n + fix_lab_cell(nb, bib)
+
+
+def fix_notebook(path: Path, *, write: bool = True, tags: dict[str, str] | None = None) -> int:
     """Fix a notebook; returns the number of cells changed (written only if > 0)."""
     nb = nbformat.read(path, as_version=nbformat.NO_CONVERT)
-    n = sum(fix_cell(c) for c in nb.cells)
+    n = fix_nb(nb, equation_tags() if tags is None else tags)
     if n and write:
         nbformat.write(nb, path)
     return n
@@ -71,8 +218,9 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     paths = args.notebooks or sorted((ROOT / "notebooks").glob("0*.ipynb"))
     todo = 0
+    tags = equation_tags()
     for p in paths:
-        n = fix_notebook(p, write=not args.check)
+        n = fix_notebook(p, write=not args.check, tags=tags)
         todo += n
         print(f"{p.name}: {n} cell(s) {'to fix' if args.check else 'fixed'}")
     return 1 if args.check and todo else 0
