@@ -426,20 +426,26 @@ def test_notebook_reads_in_jupyterlab_as_in_the_book(path: Path) -> None:
     tests/test_jupyterlab.py; this one costs milliseconds.
     """
     fixer = _lab_fixer()
-    assert fixer.fix_notebook(path, write=False, tags=_lab_tags()) == 0
+    tags, titles = _lab_book()
+    assert fixer.fix_notebook(path, write=False, tags=tags, titles=titles) == 0
     nb = nbformat.read(path, as_version=4)
     first = nb.cells[0]
     assert first.id == fixer.LAB_CELL_ID and first.metadata["tags"] == ["remove-cell"]
-    assert first.source.startswith("---\nnumbering:\n  equation: false\n---\n")
+    numbering = _frontmatter(first.source)["numbering"]
+    n = fixer.chapter_number(path)
+    assert numbering["equation"] is False and numbering["exercise"] == {"enumerator": f"{n}.%s"}
 
 
-_TAGS: dict = {}
+def _frontmatter(source: str) -> dict:
+    """The YAML between the ``---`` lines that open a Markdown cell (as jupyterlab-myst reads it)."""
+    assert source.startswith("---\n"), source[:40]
+    return yaml.safe_load(source[4:source.index("\n---\n", 4)])
 
 
-def _lab_tags() -> dict:
-    if not _TAGS:
-        _TAGS.update(_lab_fixer().equation_tags())
-    return _TAGS
+@functools.cache
+def _lab_book() -> tuple[dict, dict]:
+    """The chapters' equation tags and the documents' titles (read once)."""
+    return _lab_fixer().equation_tags(), _lab_fixer().doc_titles()
 
 
 def test_lab_fixer_fixes_a_tagged_cell() -> None:
@@ -457,11 +463,11 @@ def test_lab_fixer_writes_the_tag_into_eq_references() -> None:
     nb = good_chapter()
     tags = fixer.equation_tags_of(nb)
     assert tags == {"ch7-eq-16": "16", "ch7-eq-A": "7.A", "ch7-eq-5-14": "5.14"}
-    assert fixer.fix_nb(nb, tags) > 0
+    assert fixer.fix_nb(nb, tags, 7) > 0
     text = "\n".join(c.source for c in nb.cells)
     assert ("By {eq}`(16) <ch7-eq-16>`, {eq}`(7.A) <ch7-eq-A>`, {eq}`(5.14) <ch7-eq-5-14>` and "
             "{eq}`notation-family`.") in text  # a stale text ('see') is replaced; untagged: kept
-    assert fixer.fix_nb(nb, tags) == 0  # idempotent
+    assert fixer.fix_nb(nb, tags, 7) == 0  # idempotent
     assert chapter_problems(nb, 7, OTHER) == []  # still a good chapter
 
 
@@ -469,15 +475,38 @@ def test_lab_fixer_puts_the_lab_cell_first_once() -> None:
     fixer = _lab_fixer()
     nb = good_chapter()
     nb.cells[0].source += "\n\nAs {cite:p}`bendrikov_1971,{see}cannon_1967{p. 2}` show."
-    assert fixer.fix_nb(nb, {}) == 1
+    assert fixer.fix_nb(nb, {}, 7) == 3  # the lab cell, and the two gated solutions' code folded
     first = nb.cells[0]
     assert first.id == "jupyterlab-frontmatter" and first.metadata.tags == ["remove-cell"]
-    assert first.source.startswith("---\nnumbering:\n  equation: false\n---\n")
+    assert _frontmatter(first.source) == {"numbering": {
+        "equation": False, "exercise": {"enumerator": "7.%s"},
+        **{f"heading_{k}": {"enabled": True, "enumerator": "7.%s."} for k in (1, 2, 3)}}}
     assert "- `bendrikov_1971`: (Bendrikov and Fonseca Araujo, 1971) *Investigation" in first.source
     assert "- `cannon_1967`: (Cannon, 1967) *Dynamics of Physical Systems*" in first.source
-    assert fixer.fix_nb(nb, {}) == 0
+    assert fixer.fix_nb(nb, {}, 7) == 0
     assert sum(fixer.is_lab_cell(c) for c in nb.cells) == 1
     nb.cells.append(nb.cells.pop(0))  # moved away: put back first, not duplicated
-    assert fixer.fix_nb(nb, {}) == 1 and fixer.is_lab_cell(nb.cells[0])
+    assert fixer.fix_nb(nb, {}, 7) == 1 and fixer.is_lab_cell(nb.cells[0])
     assert sum(fixer.is_lab_cell(c) for c in nb.cells) == 1
     assert book_cells(nb)[0].source.startswith("# Chapter seven")
+
+
+def test_lab_fixer_folds_gated_solutions_and_titles_doc_links() -> None:
+    fixer = _lab_fixer()
+    nb = good_chapter()
+    md = nbformat.v4.new_markdown_cell
+    # exercise 5's gated solution, with text after its code and the end marker in that cell
+    start = next(i for i, c in enumerate(nb.cells) if "{solution-start} ch7-ex-5" in c.source)
+    nb.cells[start + 2].source = "So it is 4.\n\n" + nb.cells[start + 2].source
+    nb.cells.insert(0, md("See {doc}`../notation` and {doc}`the notation <../notation>`."))
+    # (cells shifted by one) exercise 5's code and its end cell, exercise 6's code only
+    assert fixer.solution_cells(nb) == {start + 2, start + 3, start + 6}
+    fixer.fix_nb(nb, {}, 7, {"../notation": "Notation and conventions"})
+    nb.cells = nb.cells[1:]  # (the lab cell is now first)
+    for i in (start + 2, start + 6):
+        assert nb.cells[i].metadata.jupyter == {"source_hidden": True, "outputs_hidden": True}
+    assert nb.cells[start + 3].metadata.jupyter == {"source_hidden": True}  # "So it is 4."
+    assert "jupyter" not in nb.cells[start + 7].metadata  # the end marker alone stays
+    assert "jupyter" not in nb.cells[start + 4].metadata  # the next exercise
+    assert nb.cells[0].source == ("See {doc}`Notation and conventions <../notation>` and "
+                                  "{doc}`the notation <../notation>`.")

@@ -61,11 +61,63 @@ BIB = ROOT / "book" / "references.bib"
 #: the id and tag of the JupyterLab-only first cell (myst-nb drops ``remove-cell`` cells)
 LAB_CELL_ID = "jupyterlab-frontmatter"
 LAB_CELL_TAG = "remove-cell"
-#: the frontmatter jupyterlab-myst reads from the first Markdown cell: no running numbers
-FRONTMATTER = "---\nnumbering:\n  equation: false\n---\n"
+FRONTMATTER_START = "---\nnumbering:\n"
 DISPLAY_RE = re.compile(r"\$\$(?P<body>.+?)\$\$(?:[ \t]*\((?P<label>[^)\s]+)\))?", re.S)
 EQREF_RE = re.compile(r"\{eq\}`(?:(?P<text>[^`<]*?)\s*<)?(?P<label>[^`<>]+?)>?`")
 CITE_RE = re.compile(r"\{cite(?::\w+)?\}`(?P<keys>[^`]+)`")
+DOCREF_RE = re.compile(r"\{doc\}`(?P<target>[^`<>]+)`")
+SOLUTION_START_RE = re.compile(r"^[:`]{3,}\{solution-start\}", re.M)
+SOLUTION_END_RE = re.compile(r"^[:`]{3,}\{solution-end\}", re.M)
+
+
+def frontmatter(chapter: int) -> str:
+    """The MyST frontmatter jupyterlab-myst reads from the first Markdown cell of a notebook.
+
+    ``equation: false``: no running numbers beside the displays (each shows its ``\\tag``);
+    exercises and sections numbered as in the book (Exercise 1.2; sections 1.1., 1.2.1.):
+    jupyterlab-myst counts a notebook's ``##`` headings as level 1 (no title numbering).
+    """
+    n = chapter
+    lines = ["---", "numbering:", "  equation: false", "  exercise:", f'    enumerator: "{n}.%s"']
+    for level in (1, 2, 3):
+        lines += [f"  heading_{level}:", "    enabled: true", f'    enumerator: "{n}.%s."']
+    return "\n".join(lines + ["---", ""])
+
+
+def chapter_number(path: Path) -> int:
+    """The book's number of a chapter notebook: its place in the numbered part of _toc.yml."""
+    import yaml
+
+    toc = yaml.safe_load((ROOT / "book" / "_toc.yml").read_text())
+    for part in toc.get("parts", []):
+        if part.get("numbered"):
+            files = [c["file"] for c in part.get("chapters", [])]
+            if f"notebooks/{path.stem}" in files:
+                return files.index(f"notebooks/{path.stem}") + 1
+    return int(path.stem.split("_", 1)[0])
+
+
+def doc_titles() -> dict[str, str]:
+    """``{doc}`` target (as the chapters write it) -> the document's title, as Sphinx prints it."""
+    titles = {}
+    for path in sorted((ROOT / "notebooks").glob("0*.ipynb")):
+        nb = nbformat.read(path, as_version=nbformat.NO_CONVERT)
+        first = next(c for c in nb.cells if not is_lab_cell(c))
+        titles[path.stem] = first.source.split("\n", 1)[0].lstrip("#").strip()
+    for md in sorted((ROOT / "book").glob("*.md")):
+        head = next((ln for ln in md.read_text().splitlines() if ln.startswith("# ")), None)
+        if head:
+            titles[f"../{md.stem}"] = head[2:].strip()
+    return titles
+
+
+def doc_references(source: str, titles: dict[str, str]) -> str:
+    """``source`` with every ``{doc}`target``` written ``{doc}`Title <target>```: Sphinx prints
+    the same title, jupyterlab-myst would print the bare target."""
+    def sub(m: re.Match) -> str:
+        title = titles.get(m.group("target").strip())
+        return m.group(0) if title is None else f"{{doc}}`{title} <{m.group('target').strip()}>`"
+    return DOCREF_RE.sub(sub, source)
 
 
 def equation_tags_of(nb: nbformat.NotebookNode) -> dict[str, str]:
@@ -135,9 +187,9 @@ def _bib(bib: Path) -> dict:
     return _BIBS[bib]
 
 
-def lab_cell_source(keys: list[str], bib: Path = BIB) -> str:
+def lab_cell_source(keys: list[str], chapter: int, bib: Path = BIB) -> str:
     """The JupyterLab-only first cell: the frontmatter and a note on what differs."""
-    text = (FRONTMATTER + "*Reading in JupyterLab* (this cell is not in the book): the "
+    text = (frontmatter(chapter) + "*Reading in JupyterLab* (this cell is not in the book): the "
             "equation numbers are the book's: a paper's own numbers, and lettered ones such as "
             "(1.A) for the book's own equations.")
     if keys:
@@ -152,18 +204,23 @@ def lab_cell_source(keys: list[str], bib: Path = BIB) -> str:
 
 def is_lab_cell(cell: nbformat.NotebookNode) -> bool:
     return cell.get("id") == LAB_CELL_ID or (
-        cell.cell_type == "markdown" and cell.source.startswith(FRONTMATTER)
+        cell.cell_type == "markdown" and cell.source.startswith(FRONTMATTER_START)
         and LAB_CELL_TAG in cell.metadata.get("tags", []))
 
 
-def fix_cell(cell: nbformat.NotebookNode, tags: dict[str, str] | None = None) -> bool:
-    """Fix one cell in place (folds; ``{eq}`` texts from ``tags``); True if it changed."""
+def fix_cell(cell: nbformat.NotebookNode, tags: dict[str, str] | None = None,
+             titles: dict[str, str] | None = None, in_solution: bool = False) -> bool:
+    """Fix one cell in place; True if it changed.
+
+    Folds (``hide-*`` tags; ``in_solution``: a cell of a gated solution, folded with its
+    output, as the book collapses the solution), ``{eq}`` texts from ``tags``, ``{doc}``
+    titles from ``titles``."""
     changed = False
     meta_tags = set(cell.metadata.get("tags", []))
     want = {}
-    if meta_tags & HIDE_INPUT:
+    if meta_tags & HIDE_INPUT or in_solution:
         want["source_hidden"] = True
-    if cell.cell_type == "code" and meta_tags & HIDE_OUTPUT:
+    if cell.cell_type == "code" and (meta_tags & HIDE_OUTPUT or in_solution):
         want["outputs_hidden"] = True
     if want:
         jup = cell.metadata.setdefault("jupyter", {})
@@ -171,17 +228,17 @@ def fix_cell(cell: nbformat.NotebookNode, tags: dict[str, str] | None = None) ->
             if jup.get(k) is not v:
                 jup[k] = v
                 changed = True
-    if tags and cell.cell_type == "markdown":
-        new = eq_references(cell.source, tags)
+    if cell.cell_type == "markdown" and (tags or titles):
+        new = doc_references(eq_references(cell.source, tags or {}), titles or {})
         if new != cell.source:
             cell.source = new
             changed = True
     return changed
 
 
-def fix_lab_cell(nb: nbformat.NotebookNode, bib: Path = BIB) -> bool:
+def fix_lab_cell(nb: nbformat.NotebookNode, chapter: int, bib: Path = BIB) -> bool:
     """Make the notebook's first cell the JupyterLab-only cell, up to date; True if changed."""
-    source = lab_cell_source(cited_keys(nb), bib)
+    source = lab_cell_source(cited_keys(nb), chapter, bib)
     old = [i for i, c in enumerate(nb.cells) if is_lab_cell(c)]
     if old == [0] and nb.cells[0].source == source:
         return False
@@ -196,16 +253,44 @@ def fix_lab_cell(nb: nbformat.NotebookNode, bib: Path = BIB) -> bool:
     return True
 
 
-def fix_nb(nb: nbformat.NotebookNode, tags: dict[str, str], bib: Path = BIB) -> int:
-    """Fix a notebook in memory; returns the number of cells changed."""
-    n = sum(fix_cell(c, tags) for c in nb.cells if not is_lab_cell(c))
-    return n + fix_lab_cell(nb, bib)
+def solution_cells(nb: nbformat.NotebookNode) -> set[int]:
+    """Indices of the cells inside gated solutions: the cells after a ``{solution-start}``, and
+    the ``{solution-end}`` cell if the solution's text ends in it (a cell that goes on with the
+    next exercise after the end marker stays unfolded)."""
+    inside, found = False, set()
+    for i, c in enumerate(nb.cells):
+        src = c.source if c.cell_type == "markdown" else ""
+        if inside:
+            end = SOLUTION_END_RE.search(src)
+            if end is None:
+                found.add(i)
+                continue
+            after = src[end.end():].split(":::", 1)[-1] if ":::" in src[end.end():] else ""
+            if src[:end.start()].strip() and not after.strip():
+                found.add(i)
+            inside = False
+        starts = [m.start() for m in SOLUTION_START_RE.finditer(src)]
+        ends = [m.start() for m in SOLUTION_END_RE.finditer(src)]
+        if starts and (not ends or starts[-1] > ends[-1]):
+            inside = True
+    return found
 
 
-def fix_notebook(path: Path, *, write: bool = True, tags: dict[str, str] | None = None) -> int:
+def fix_nb(nb: nbformat.NotebookNode, tags: dict[str, str], chapter: int,
+           titles: dict[str, str] | None = None, bib: Path = BIB) -> int:
+    """Fix chapter ``chapter``'s notebook in memory; returns the number of cells changed."""
+    solution = solution_cells(nb)
+    n = sum(fix_cell(c, tags, titles, i in solution) for i, c in enumerate(nb.cells)
+            if not is_lab_cell(c))
+    return n + fix_lab_cell(nb, chapter, bib)
+
+
+def fix_notebook(path: Path, *, write: bool = True, tags: dict[str, str] | None = None,
+                 titles: dict[str, str] | None = None) -> int:
     """Fix a notebook; returns the number of cells changed (written only if > 0)."""
     nb = nbformat.read(path, as_version=nbformat.NO_CONVERT)
-    n = fix_nb(nb, equation_tags() if tags is None else tags)
+    n = fix_nb(nb, equation_tags() if tags is None else tags, chapter_number(path),
+               doc_titles() if titles is None else titles)
     if n and write:
         nbformat.write(nb, path)
     return n
@@ -218,9 +303,9 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     paths = args.notebooks or sorted((ROOT / "notebooks").glob("0*.ipynb"))
     todo = 0
-    tags = equation_tags()
+    tags, titles = equation_tags(), doc_titles()
     for p in paths:
-        n = fix_notebook(p, write=not args.check, tags=tags)
+        n = fix_notebook(p, write=not args.check, tags=tags, titles=titles)
         todo += n
         print(f"{p.name}: {n} cell(s) {'to fix' if args.check else 'fixed'}")
     return 1 if args.check and todo else 0
