@@ -453,6 +453,7 @@ def test_lab_fixer_fixes_a_tagged_cell() -> None:
     cell = nbformat.v4.new_code_cell("1", metadata={"tags": ["hide-input", "hide-output"]})
     assert fixer.fix_cell(cell) is True
     assert cell.metadata["jupyter"] == {"source_hidden": True, "outputs_hidden": True}
+    assert cell.metadata["collapsed"] is True  # as JupyterLab would write it on opening
     assert fixer.fix_cell(cell) is False  # idempotent
     md = nbformat.v4.new_markdown_cell("x", metadata={"tags": ["hide-output"]})
     assert fixer.fix_cell(md) is False  # a Markdown cell has no output to hide
@@ -505,6 +506,7 @@ def test_lab_fixer_folds_gated_solutions_and_titles_doc_links() -> None:
     nb.cells = nb.cells[1:]  # (the lab cell is now first)
     for i in (start + 2, start + 6):
         assert nb.cells[i].metadata.jupyter == {"source_hidden": True, "outputs_hidden": True}
+        assert nb.cells[i].metadata.collapsed is True
     assert nb.cells[start + 3].metadata.jupyter == {"source_hidden": True}  # "So it is 4."
     assert "jupyter" not in nb.cells[start + 7].metadata  # the end marker alone stays
     assert "jupyter" not in nb.cells[start + 4].metadata  # the next exercise

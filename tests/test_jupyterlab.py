@@ -13,6 +13,9 @@ in headless Debian Chromium (Playwright with ``executable_path``) and the test a
   ``{ref}``, ``{term}``, no ``(chN-eq-…)`` label line, no fence like "```{" or ":::{"; and the
   code the book folds (``hide-input``) is folded in JupyterLab too (``tools/fix_myst_for_lab.py``
   sets ``jupyter.source_hidden``);
+* equation numbers and citations as in the book: each display shows one number, its ``\\tag``;
+  each ``{eq}`` reference reads "(TAG)"; no unresolved reference; each citation (jupyterlab-myst
+  resolves none) is listed with its author-year text in the chapter's JupyterLab-only first cell;
 * Run All finishes with 0 error outputs;
 * every live control (slider, dropdown, text box) changes its figure: each is moved once, and
   the time from the move to the redrawn figure is recorded in
@@ -196,10 +199,13 @@ _DIRTY_DIFF = f"""async ([base, token, name]) => {{
   return diff;
 }}"""
 
-_MYST_RENDERED = """() => {
+# (a Markdown cell folded on purpose, the text of a gated solution, is rendered when unfolded)
+_FOLDED = "new Set(jupyterapp.shell.currentWidget.content.widgets.filter(w => w.inputHidden).map(w => w.node))"
+_MYST_RENDERED = f"""() => {{
   const md = [...jupyterapp.shell.currentWidget.node.querySelectorAll('.jp-MarkdownCell')];
-  return md.length > 0 && md.every(c => c.querySelector('.jp-InputArea > .myst, .jp-MarkdownOutput'));
-}"""
+  const folded = {_FOLDED};
+  return md.length > 0 && md.every(c => folded.has(c) || c.querySelector('.jp-InputArea > .myst, .jp-MarkdownOutput'));
+}}"""
 
 _RUN_ALL_DONE = f"""() => {{
   const s = ({_STATE})();
@@ -214,7 +220,10 @@ _MYST = """() => {
   const pats = [/\\{eq\\}/, /\\{cite/, /\\{ref\\}/, /\\{term\\}/, /\\{numref\\}/, /```\\{/, /:::\\{/,
                 /\\{solution/, /\\{exercise/, /\\{dropdown/, /\\{admonition/];
   let unrendered = 0;
+  // cells folded on purpose (a gated solution's text, as the book collapses it): not drawn
+  const folded = """ + _FOLDED + """;
   for (const c of cells) {
+    if (folded.has(c)) continue;
     const out = c.querySelector('.jp-InputArea > .myst, .jp-MarkdownOutput');
     if (!out || out.offsetParent === null) { unrendered++; continue; }
     const text = out.innerText;
@@ -225,6 +234,64 @@ _MYST = """() => {
   }
   return {cells: cells.length, unrendered, raw};
 }"""
+
+# Equation numbers and citations as the book has them: every display shows exactly one number,
+# its \tag (jupyterlab-myst's running number is off: the frontmatter of the chapter's first,
+# JupyterLab-only cell), every {eq} reference reads "(TAG)" (its explicit title, written by
+# tools/fix_myst_for_lab.py), no reference is unresolved, and every citation (jupyterlab-myst
+# resolves none: it shows the key, "Citation Not Found") is listed with the book's author-year
+# text in the first cell. Called with {label: tag} of every chapter.
+_MYST_NUMBERS = """(tags) => {
+  const panel = jupyterapp.shell.currentWidget.node;
+  const outs = [...panel.querySelectorAll('.jp-MarkdownCell')].map(c =>
+    c.querySelector('.jp-InputArea > .myst, .jp-MarkdownOutput')).filter(o => o);
+  const r = {displays: 0, refs: 0, cites: 0, bad: [], keys: []};
+  tags = Object.fromEntries(Object.entries(tags).map(([k, v]) => [k.toLowerCase(), v]));  // ids are lower case
+  const known = new Set(Object.values(tags).map(t => `(${t})`));
+  for (const out of outs) {
+    for (const d of out.querySelectorAll('.katex-display')) {
+      const tex = (d.querySelector('annotation[encoding="application/x-tex"]') || {}).textContent || '';
+      const m = /\\\\tag\\{([^{}]*)\\}/.exec(tex);
+      const box = d.closest('div[id]');
+      const label = box && out.contains(box) ? box.id.toLowerCase() : null;
+      // the numbers a reader sees: KaTeX's \\tag and jupyterlab-myst's own number beside it
+      const shown = [...d.querySelectorAll('.katex-html .tag')].map(t => t.textContent.trim());
+      if (box && out.contains(box))
+        shown.push(...[...box.querySelectorAll(':scope > div:not(.flex-grow)')].map(e => e.textContent.trim()).filter(t => t));
+      const want = label && tags[label] !== undefined ? [`(${tags[label]})`] : (m ? [`(${m[1]})`] : []);
+      if (label) r.displays++;
+      if (JSON.stringify(shown) !== JSON.stringify(want))
+        r.bad.push(`display ${label || tex.slice(0, 40)}: shows ${JSON.stringify(shown)}, want ${JSON.stringify(want)}`);
+    }
+    for (const a of out.querySelectorAll('span[data-state] > a.hover-link, a.hover-link')) {
+      const href = a.getAttribute('href') || '';
+      const t = a.textContent.trim();
+      const lab = href.startsWith('#') ? href.slice(1).toLowerCase() : '';
+      if (/^ch\\d+-eq-/.test(lab)) {
+        r.refs++;
+        if (t !== `(${tags[lab]})`) r.bad.push(`{eq} ${lab}: reads ${JSON.stringify(t)}, want "(${tags[lab]})"`);
+      } else if (href === '#' && /^\\(.*\\)$/.test(t)) {
+        r.refs++;  // a display of another chapter: no target here, the text is its tag
+        if (!known.has(t)) r.bad.push(`{eq} to another chapter reads ${JSON.stringify(t)}: no such tag`);
+      }
+    }
+    for (const s of out.querySelectorAll('span[title="Cross Reference Not Found"]')) r.bad.push(`unresolved reference ${s.textContent.trim()}`);
+    for (const s of out.querySelectorAll('span[title="Citation Not Found"]')) { r.cites++; r.keys.push(s.textContent.trim()); }
+  }
+  const first = outs.length ? outs[0].innerText : '';
+  for (const k of new Set(r.keys))
+    if (!new RegExp(`(^|\\\\n)\\\\s*${k}: \\\\([^)]*\\\\d{4}\\\\)`).test(first)) r.bad.push(`citation ${k}: not listed with its author-year in the first cell`);
+  return r;
+}"""
+
+
+def _equation_tags() -> dict[str, str]:
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("fix_myst_for_lab", ROOT / "tools/fix_myst_for_lab.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod.equation_tags()
 
 # The live widgets: each a box whose note starts with LIVE_NOTE_START; their controls.
 _LIVE = f"""() => {{
@@ -347,6 +414,10 @@ def test_chapter_runs_in_jupyterlab_like_the_book(lab, browser, chapter: str) ->
         assert before["cells"] > 0 and before["unrendered"] == 0, f"MyST not rendered: {before}"
         if before["raw"]:
             problems.append(f"raw MyST on open: {before['raw']}")
+        numbers = page.evaluate(_MYST_NUMBERS, _equation_tags())
+        assert numbers["displays"] > 0 and numbers["refs"] > 0, f"no equations found: {numbers}"
+        if numbers["bad"]:
+            problems.append(f"equation numbers / citations unlike the book: {numbers['bad'][:10]}")
         stored = page.evaluate(_LIVE)
         if chapter == STORED_CHAPTER:  # trusted: the stored widget state is drawn
             assert stored["reprs"] == 0 and stored["boxes"] > 0, f"stored widgets: {stored}"

@@ -228,6 +228,11 @@ def fix_cell(cell: nbformat.NotebookNode, tags: dict[str, str] | None = None,
             if jup.get(k) is not v:
                 jup[k] = v
                 changed = True
+        # JupyterLab mirrors outputs_hidden in the legacy ``collapsed`` (and would write it on
+        # opening, marking the notebook modified)
+        if want.get("outputs_hidden") and cell.metadata.get("collapsed") is not True:
+            cell.metadata["collapsed"] = True
+            changed = True
     if cell.cell_type == "markdown" and (tags or titles):
         new = doc_references(eq_references(cell.source, tags or {}), titles or {})
         if new != cell.source:
