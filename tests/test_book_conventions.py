@@ -496,19 +496,17 @@ def test_lab_fixer_folds_gated_solutions_and_titles_doc_links() -> None:
     fixer = _lab_fixer()
     nb = good_chapter()
     md = nbformat.v4.new_markdown_cell
-    # exercise 5's gated solution, with text after its code and the end marker in that cell
+    # exercise 5's gated solution, with text after its code, in the cell of the end marker
     start = next(i for i, c in enumerate(nb.cells) if "{solution-start} ch7-ex-5" in c.source)
     nb.cells[start + 2].source = "So it is 4.\n\n" + nb.cells[start + 2].source
     nb.cells.insert(0, md("See {doc}`../notation` and {doc}`the notation <../notation>`."))
-    # (cells shifted by one) exercise 5's code and its end cell, exercise 6's code only
-    assert fixer.solution_cells(nb) == {start + 2, start + 3, start + 6}
+    # (cells shifted by one) the code of exercises 5 and 6
+    assert fixer.solution_cells(nb) == {start + 2, start + 6}
     fixer.fix_nb(nb, {}, 7, {"../notation": "Notation and conventions"})
     nb.cells = nb.cells[1:]  # (the lab cell is now first)
     for i in (start + 2, start + 6):
         assert nb.cells[i].metadata.jupyter == {"source_hidden": True, "outputs_hidden": True}
         assert nb.cells[i].metadata.collapsed is True
-    assert nb.cells[start + 3].metadata.jupyter == {"source_hidden": True}  # "So it is 4."
-    assert "jupyter" not in nb.cells[start + 7].metadata  # the end marker alone stays
-    assert "jupyter" not in nb.cells[start + 4].metadata  # the next exercise
+    assert "jupyter" not in nb.cells[start + 3].metadata  # Markdown stays rendered
     assert nb.cells[0].source == ("See {doc}`Notation and conventions <../notation>` and "
                                   "{doc}`the notation <../notation>`.")

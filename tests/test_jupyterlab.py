@@ -199,13 +199,10 @@ _DIRTY_DIFF = f"""async ([base, token, name]) => {{
   return diff;
 }}"""
 
-# (a Markdown cell folded on purpose, the text of a gated solution, is rendered when unfolded)
-_FOLDED = "new Set(jupyterapp.shell.currentWidget.content.widgets.filter(w => w.inputHidden).map(w => w.node))"
-_MYST_RENDERED = f"""() => {{
+_MYST_RENDERED = """() => {
   const md = [...jupyterapp.shell.currentWidget.node.querySelectorAll('.jp-MarkdownCell')];
-  const folded = {_FOLDED};
-  return md.length > 0 && md.every(c => folded.has(c) || c.querySelector('.jp-InputArea > .myst, .jp-MarkdownOutput'));
-}}"""
+  return md.length > 0 && md.every(c => c.querySelector('.jp-InputArea > .myst, .jp-MarkdownOutput'));
+}"""
 
 _RUN_ALL_DONE = f"""() => {{
   const s = ({_STATE})();
@@ -220,10 +217,7 @@ _MYST = """() => {
   const pats = [/\\{eq\\}/, /\\{cite/, /\\{ref\\}/, /\\{term\\}/, /\\{numref\\}/, /```\\{/, /:::\\{/,
                 /\\{solution/, /\\{exercise/, /\\{dropdown/, /\\{admonition/];
   let unrendered = 0;
-  // cells folded on purpose (a gated solution's text, as the book collapses it): not drawn
-  const folded = """ + _FOLDED + """;
   for (const c of cells) {
-    if (folded.has(c)) continue;
     const out = c.querySelector('.jp-InputArea > .myst, .jp-MarkdownOutput');
     if (!out || out.offsetParent === null) { unrendered++; continue; }
     const text = out.innerText;

@@ -212,7 +212,7 @@ def fix_cell(cell: nbformat.NotebookNode, tags: dict[str, str] | None = None,
              titles: dict[str, str] | None = None, in_solution: bool = False) -> bool:
     """Fix one cell in place; True if it changed.
 
-    Folds (``hide-*`` tags; ``in_solution``: a cell of a gated solution, folded with its
+    Folds (``hide-*`` tags; ``in_solution``: a code cell of a gated solution, folded with its
     output, as the book collapses the solution), ``{eq}`` texts from ``tags``, ``{doc}``
     titles from ``titles``."""
     changed = False
@@ -259,23 +259,19 @@ def fix_lab_cell(nb: nbformat.NotebookNode, chapter: int, bib: Path = BIB) -> bo
 
 
 def solution_cells(nb: nbformat.NotebookNode) -> set[int]:
-    """Indices of the cells inside gated solutions: the cells after a ``{solution-start}``, and
-    the ``{solution-end}`` cell if the solution's text ends in it (a cell that goes on with the
-    next exercise after the end marker stays unfolded)."""
+    """Indices of the code cells inside gated solutions (between a ``{solution-start}`` and its
+    ``{solution-end}``). Only code is folded: JupyterLab shows a folded Markdown cell as the
+    first line of its source, raw MyST, so a solution's text stays rendered."""
     inside, found = False, set()
     for i, c in enumerate(nb.cells):
-        src = c.source if c.cell_type == "markdown" else ""
-        if inside:
-            end = SOLUTION_END_RE.search(src)
-            if end is None:
+        if c.cell_type == "code":
+            if inside:
                 found.add(i)
-                continue
-            after = src[end.end():].split(":::", 1)[-1] if ":::" in src[end.end():] else ""
-            if src[:end.start()].strip() and not after.strip():
-                found.add(i)
+            continue
+        starts = [m.start() for m in SOLUTION_START_RE.finditer(c.source)]
+        ends = [m.start() for m in SOLUTION_END_RE.finditer(c.source)]
+        if inside and ends:
             inside = False
-        starts = [m.start() for m in SOLUTION_START_RE.finditer(src)]
-        ends = [m.start() for m in SOLUTION_END_RE.finditer(src)]
         if starts and (not ends or starts[-1] > ends[-1]):
             inside = True
     return found
