@@ -11,32 +11,43 @@ no notebook needs re-executing):
 
 1. **Folded code.** The book folds the code of cells tagged ``hide-input`` / ``hide-cell`` and
    the output of cells tagged ``hide-output`` / ``hide-cell``; JupyterLab ignores these tags but
-   honours the standard ``metadata.jupyter.source_hidden`` / ``outputs_hidden``, so those are set
-   to match (a student clicks the fold bar to see the code).
-2. **One equation number, the paper's.** jupyterlab-myst numbers every labelled display itself
-   ((1), (2), … beside the ``\tag`` that KaTeX draws) and an ``{eq}`` reference shows that
-   running number. The notebook's first cell becomes a JupyterLab-only cell (id
+   honours the standard ``metadata.jupyter.source_hidden`` / ``outputs_hidden`` (and writes the
+   legacy ``collapsed`` beside ``outputs_hidden`` when it opens a notebook, so that is set too),
+   so those are set to match (a student clicks the fold bar to see the code). The code cells of
+   a gated solution (``solution-start`` … ``solution-end``), which the book collapses with the
+   solution, are folded the same way. (Not its Markdown cells: JupyterLab shows a folded
+   Markdown cell as the first line of its raw source.)
+2. **One equation number, the paper's.** jupyterlab-myst numbers every display itself ((1),
+   (2), … beside the ``\tag`` that KaTeX draws) and an ``{eq}`` reference shows that running
+   number. The notebook's first cell becomes a JupyterLab-only cell (id
    ``jupyterlab-frontmatter``, tagged ``remove-cell``, so myst-nb leaves it out of the book)
    whose MyST frontmatter turns that numbering off (``numbering: equation: false``;
    jupyterlab-myst reads the frontmatter of the first Markdown cell only, not the notebook
-   metadata); the display then shows its ``\tag`` alone.
+   metadata); a display then shows its ``\tag`` alone. The same frontmatter numbers
+   exercises and sections as the book does (``Exercise 1.2``; ``1.2.``, ``1.2.1.``).
 3. **References read the tag.** Every ``{eq}`label``` becomes ``{eq}`(TAG) <label>``` with the
    ``\tag`` of the display that carries the label (in any chapter). Sphinx's math domain
    ignores an explicit title (the book still prints the number rootstab_eqnum gives it, the
    same tag), jupyterlab-myst prints the title and links it to the display (a display of
    another chapter: the title, without a target). References to untagged displays (the
-   notation page) are left alone.
+   notation page) are left alone. Likewise ``{doc}`target``` gets the target's title (what
+   Sphinx prints; jupyterlab-myst would print the bare name).
 4. **Citations.** jupyterlab-myst 2.7 resolves no citation: it gives the notebook an empty
    citation table (``cite: {order: [], data: {}}``) and marks every ``{cite:p}`` without
    rendered text "Citation Not Found", showing the key. It cannot read ``book/references.bib``
    (the mystmd command line does that, the browser extension does not). So the
-   JupyterLab-only cell lists the keys this chapter cites with the book's author-year text,
-   title and year (from ``book/references.bib``): the reader sees ``bendrikov_1971`` flagged,
-   and its reference at the top of the chapter.
+   JupyterLab-only cell lists the keys this chapter cites with the book's author-year text and
+   title (from ``book/references.bib``): the reader sees ``bendrikov_1971`` flagged, and its
+   reference at the top of the chapter.
+
+The built book is unchanged: its HTML pages are byte-identical before and after (checked by
+building both; only the downloadable ``.ipynb`` sources differ).
 
 Checked and left alone, because jupyterlab_myst 2.7 renders them as the book does: labelled
-``$$ … $$ (label)`` displays, colon- and backtick-fenced admonitions and dropdowns,
-``exercise`` / ``solution`` and the gated ``solution-start`` / ``solution-end``, ``{ref}``.
+``$$ … $$ (label)`` displays, colon-fenced admonitions, ``exercise`` / ``solution`` (a
+dropdown) and ``{ref}`` to an exercise ("Exercise 1.2"). Not as the book: the chapter title
+has no number ("1."), a gated solution's "Start of Solution" bar opens on nothing (the
+solution's cells follow it) and its ``{solution-end}`` draws an empty box.
 
 Cells are edited with nbformat and written back only if something changed; untouched cells stay
 byte-identical.
