@@ -201,8 +201,8 @@ def _bib(bib: Path) -> dict:
 def lab_cell_source(keys: list[str], chapter: int, bib: Path = BIB) -> str:
     """The JupyterLab-only first cell: the frontmatter and a note on what differs."""
     text = (frontmatter(chapter) + "*Reading in JupyterLab* (this cell is not in the book): the "
-            "equation numbers are the book's: a paper's own numbers, and lettered ones such as "
-            "(1.A) for the book's own equations.")
+            "equation, exercise and section numbers are the book's (equations: a paper's own "
+            f"numbers, and lettered ones such as ({chapter}.A) for the book's own).")
     if keys:
         text += (" A citation shows its key, flagged *Citation Not Found*: jupyterlab-myst "
                  "cannot read the book's bibliography (`book/references.bib`). This chapter "
