@@ -22,6 +22,7 @@ bad variant per rule, each of which must be caught with a message naming what is
 from __future__ import annotations
 
 import ast
+import functools
 import re
 import sys
 from collections import Counter
@@ -81,6 +82,12 @@ def _directives(cells: list) -> list[Directive]:
                 options[om.group("key")] = om.group("value").strip()
             found.append(Directive(m.group("name"), m.group("arg").strip(), options, i))
     return found
+
+
+def book_cells(nb: nbformat.NotebookNode) -> list:
+    """The cells the book shows: all but those tagged ``remove-cell`` (myst-nb drops them; the
+    chapters' first cell is such a JupyterLab-only cell, written by tools/fix_myst_for_lab.py)."""
+    return [c for c in nb.cells if "remove-cell" not in c.metadata.get("tags", [])]
 
 
 def displays(markdown: str) -> list[tuple[str | None, str]]:
@@ -176,7 +183,7 @@ def chapter_problems(nb: nbformat.NotebookNode, chapter: int,
     problem, empty if the chapter follows every rule.
     """
     problems = equation_problems(nb, chapter, other_labels)
-    cells = nb.cells
+    cells = book_cells(nb)
     text = "\n\n".join(c.source for c in cells if c.cell_type == "markdown")
 
     # --- skeleton
@@ -397,7 +404,8 @@ def test_checker_reads_objectives_only_near_the_top() -> None:
     assert any("no 'Prerequisites'" in p for p in problems), problems
 
 
-# ------------------------------------------------------------------ JupyterLab folds what the book folds
+# ------------------------------------------------------------------ JupyterLab reads like the book
+@functools.cache
 def _lab_fixer():
     import importlib.util
 
@@ -408,13 +416,36 @@ def _lab_fixer():
 
 
 @pytest.mark.parametrize("path", sorted((ROOT / "notebooks").glob("0*.ipynb")), ids=lambda p: p.stem)
-def test_notebook_folds_in_jupyterlab_what_the_book_folds(path: Path) -> None:
-    """Every hide-input / hide-output tag is mirrored in jupyter.source_hidden / outputs_hidden.
+def test_notebook_reads_in_jupyterlab_as_in_the_book(path: Path) -> None:
+    """tools/fix_myst_for_lab.py has nothing left to do: every hide-input / hide-output tag is
+    mirrored in jupyter.source_hidden / outputs_hidden; the first cell is the JupyterLab-only
+    cell (frontmatter ``numbering: equation: false``, the chapter's citations); every ``{eq}``
+    reference to a tagged display reads ``(TAG) <label>``.
 
-    (JupyterLab ignores the tags; run ``.venv/bin/python tools/fix_myst_for_lab.py`` to fix.)
-    The full JupyterLab check is tests/test_jupyterlab.py; this one costs milliseconds.
+    (Run ``.venv/bin/python tools/fix_myst_for_lab.py`` to fix.) The full JupyterLab check is
+    tests/test_jupyterlab.py; this one costs milliseconds.
     """
-    assert _lab_fixer().fix_notebook(path, write=False) == 0
+    fixer = _lab_fixer()
+    tags, titles = _lab_book()
+    assert fixer.fix_notebook(path, write=False, tags=tags, titles=titles) == 0
+    nb = nbformat.read(path, as_version=4)
+    first = nb.cells[0]
+    assert first.id == fixer.LAB_CELL_ID and first.metadata["tags"] == ["remove-cell"]
+    numbering = _frontmatter(first.source)["numbering"]
+    n = fixer.chapter_number(path)
+    assert numbering["equation"] is False and numbering["exercise"] == {"enumerator": f"{n}.%s"}
+
+
+def _frontmatter(source: str) -> dict:
+    """The YAML between the ``---`` lines that open a Markdown cell (as jupyterlab-myst reads it)."""
+    assert source.startswith("---\n"), source[:40]
+    return yaml.safe_load(source[4:source.index("\n---\n", 4)])
+
+
+@functools.cache
+def _lab_book() -> tuple[dict, dict]:
+    """The chapters' equation tags and the documents' titles (read once)."""
+    return _lab_fixer().equation_tags(), _lab_fixer().doc_titles()
 
 
 def test_lab_fixer_fixes_a_tagged_cell() -> None:
@@ -422,6 +453,60 @@ def test_lab_fixer_fixes_a_tagged_cell() -> None:
     cell = nbformat.v4.new_code_cell("1", metadata={"tags": ["hide-input", "hide-output"]})
     assert fixer.fix_cell(cell) is True
     assert cell.metadata["jupyter"] == {"source_hidden": True, "outputs_hidden": True}
+    assert cell.metadata["collapsed"] is True  # as JupyterLab would write it on opening
     assert fixer.fix_cell(cell) is False  # idempotent
     md = nbformat.v4.new_markdown_cell("x", metadata={"tags": ["hide-output"]})
     assert fixer.fix_cell(md) is False  # a Markdown cell has no output to hide
+
+
+def test_lab_fixer_writes_the_tag_into_eq_references() -> None:
+    fixer = _lab_fixer()
+    nb = good_chapter()
+    tags = fixer.equation_tags_of(nb)
+    assert tags == {"ch7-eq-16": "16", "ch7-eq-A": "7.A", "ch7-eq-5-14": "5.14"}
+    assert fixer.fix_nb(nb, tags, 7) > 0
+    text = "\n".join(c.source for c in nb.cells)
+    assert ("By {eq}`(16) <ch7-eq-16>`, {eq}`(7.A) <ch7-eq-A>`, {eq}`(5.14) <ch7-eq-5-14>` and "
+            "{eq}`notation-family`.") in text  # a stale text ('see') is replaced; untagged: kept
+    assert fixer.fix_nb(nb, tags, 7) == 0  # idempotent
+    assert chapter_problems(nb, 7, OTHER) == []  # still a good chapter
+
+
+def test_lab_fixer_puts_the_lab_cell_first_once() -> None:
+    fixer = _lab_fixer()
+    nb = good_chapter()
+    nb.cells[0].source += "\n\nAs {cite:p}`bendrikov_1971,{see}cannon_1967{p. 2}` show."
+    assert fixer.fix_nb(nb, {}, 7) == 3  # the lab cell, and the two gated solutions' code folded
+    first = nb.cells[0]
+    assert first.id == "jupyterlab-frontmatter" and first.metadata.tags == ["remove-cell"]
+    assert _frontmatter(first.source) == {"numbering": {
+        "equation": False, "exercise": {"enumerator": "7.%s"},
+        **{f"heading_{k}": {"enabled": True, "enumerator": "7.%s."} for k in (1, 2, 3)}}}
+    assert "- `bendrikov_1971`: (Bendrikov and Fonseca Araujo, 1971) *Investigation" in first.source
+    assert "- `cannon_1967`: (Cannon, 1967) *Dynamics of Physical Systems*" in first.source
+    assert fixer.fix_nb(nb, {}, 7) == 0
+    assert sum(fixer.is_lab_cell(c) for c in nb.cells) == 1
+    nb.cells.append(nb.cells.pop(0))  # moved away: put back first, not duplicated
+    assert fixer.fix_nb(nb, {}, 7) == 1 and fixer.is_lab_cell(nb.cells[0])
+    assert sum(fixer.is_lab_cell(c) for c in nb.cells) == 1
+    assert book_cells(nb)[0].source.startswith("# Chapter seven")
+
+
+def test_lab_fixer_folds_gated_solutions_and_titles_doc_links() -> None:
+    fixer = _lab_fixer()
+    nb = good_chapter()
+    md = nbformat.v4.new_markdown_cell
+    # exercise 5's gated solution, with text after its code, in the cell of the end marker
+    start = next(i for i, c in enumerate(nb.cells) if "{solution-start} ch7-ex-5" in c.source)
+    nb.cells[start + 2].source = "So it is 4.\n\n" + nb.cells[start + 2].source
+    nb.cells.insert(0, md("See {doc}`../notation` and {doc}`the notation <../notation>`."))
+    # (cells shifted by one) the code of exercises 5 and 6
+    assert fixer.solution_cells(nb) == {start + 2, start + 6}
+    fixer.fix_nb(nb, {}, 7, {"../notation": "Notation and conventions"})
+    nb.cells = nb.cells[1:]  # (the lab cell is now first)
+    for i in (start + 2, start + 6):
+        assert nb.cells[i].metadata.jupyter == {"source_hidden": True, "outputs_hidden": True}
+        assert nb.cells[i].metadata.collapsed is True
+    assert "jupyter" not in nb.cells[start + 3].metadata  # Markdown stays rendered
+    assert nb.cells[0].source == ("See {doc}`Notation and conventions <../notation>` and "
+                                  "{doc}`the notation <../notation>`.")
