@@ -436,6 +436,18 @@ def test_notebook_reads_in_jupyterlab_as_in_the_book(path: Path) -> None:
     assert numbering["equation"] is False and numbering["exercise"] == {"enumerator": f"{n}.%s"}
 
 
+@pytest.mark.parametrize("path", sorted((ROOT / "notebooks").glob("0*.ipynb")), ids=lambda p: p.stem)
+def test_no_equation_reference_in_parentheses(path: Path) -> None:
+    """``{eq}`` already prints the parentheses, in the book "(7)" and in JupyterLab its title
+    "(7)": a source written ``({eq}`…`)`` showed "((7))" (26 such references before)."""
+    import re
+
+    nb = nbformat.read(path, as_version=4)
+    bad = [m.group(0) for c in nb.cells if c.cell_type == "markdown"
+           for m in re.finditer(r"\(\{eq\}`[^`]*`\)", c.source)]
+    assert not bad, f"write {{eq}}`…` without parentheses: {bad}"
+
+
 def _frontmatter(source: str) -> dict:
     """The YAML between the ``---`` lines that open a Markdown cell (as jupyterlab-myst reads it)."""
     assert source.startswith("---\n"), source[:40]
