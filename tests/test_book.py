@@ -99,6 +99,36 @@ def test_book_has_search_bibliography_errata_and_notation(built_book: Path) -> N
     assert "theme-switch" in (built_book / "intro.html").read_text()
 
 
+def test_progress_bars_read_as_one_line_in_the_book(built_book: Path) -> None:
+    """A viz.progress bar is printed a block at a time (many stream outputs); the book joins
+    them as Jupyter does (rootstab_ext.coalesce_streams_exactly), not one block per line."""
+    import re
+
+    page = (built_book / "notebooks" / "01_root_trajectories.html").read_text()
+    bars = re.findall(r"\[(█+)\] (\d+)/(\d+)", page)
+    assert bars and all(len(b) == 30 and n == t for b, n, t in bars), bars
+    assert "█\n█" not in page
+
+
+def test_stream_merge_joins_texts_exactly() -> None:
+    import sys
+
+    sys.path.insert(0, str(ROOT / "book" / "_ext"))
+    try:
+        from rootstab_ext import coalesce_streams_exactly
+    finally:
+        sys.path.pop(0)
+    outs = [{"output_type": "stream", "name": "stdout", "text": "⏳ x …\n["},
+            {"output_type": "display_data", "data": {"text/plain": "t"}, "metadata": {}},
+            *({"output_type": "stream", "name": "stdout", "text": "█"} for _ in range(3)),
+            {"output_type": "stream", "name": "stderr", "text": "w\n"},
+            {"output_type": "stream", "name": "stdout", "text": "] 3/3\n\n"}]
+    merged = coalesce_streams_exactly(outs)
+    assert [o["output_type"] for o in merged] == ["stream", "display_data", "stream"]
+    assert merged[0]["text"] == "⏳ x …\n[███] 3/3\n" and merged[2]["text"] == "w\n"
+    assert outs[0]["text"] == "⏳ x …\n["  # copies: the notebook's own outputs are kept
+
+
 class _QuietHandler(http.server.SimpleHTTPRequestHandler):
     def log_message(self, *args: object) -> None:  # noqa: D102
         pass

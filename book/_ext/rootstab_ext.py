@@ -52,7 +52,8 @@ place* (``myst_nb.core.render`` calls ``coalesce_streams`` on the notebook's own
 the first stream gets every stream's text while the others stay), so the executed copy that
 myst-nb writes to ``_build/jupyter_execute`` held duplicated text. The merge is made on copies:
 the page renders as before, and the executed copy is what the kernel printed (the tests compare
-it with the stored notebook, ``tests/nbcompare.py``).
+it with the stored notebook, ``tests/nbcompare.py``). And the texts are joined exactly
+(:func:`coalesce_streams_exactly`), not with a newline after every piece as myst-nb joins them.
 """
 
 from __future__ import annotations
@@ -131,14 +132,35 @@ def _page_scripts(app: Sphinx, pagename: str, templatename: str, context: dict[s
         app.add_js_file(None, body=MATHJAX2_SHIM, priority=1)
 
 
+def coalesce_streams_exactly(outputs: list[Any]) -> list[Any]:
+    """A cell's stream outputs merged per stream name at the first one's place, their texts
+    joined as a Jupyter front end joins them (exactly: myst-nb's own merge ends every piece
+    with a newline, so a progress bar printed a block at a time stood one block per line); only
+    the merged text's trailing whitespace is normalised to one newline. Works on copies."""
+    merged: list[Any] = []
+    streams: dict[str, Any] = {}
+    for out in outputs:
+        if out.get("output_type") != "stream":
+            merged.append(out)
+        elif out["name"] in streams:
+            streams[out["name"]]["text"] += out["text"]
+        else:
+            out = copy.deepcopy(out)
+            streams[out["name"]] = out
+            merged.append(out)
+    for out in streams.values():
+        out["text"] = out["text"].rstrip() + "\n"
+    return merged
+
+
 def _merge_streams_on_copies() -> None:
-    from myst_nb.core import render, utils
+    from myst_nb.core import render
 
     if getattr(render.coalesce_streams, "_rootstab_copies", False):
         return
 
     def coalesce_copies(outputs: list[Any]) -> list[Any]:
-        return utils.coalesce_streams(copy.deepcopy(outputs))
+        return coalesce_streams_exactly(outputs)
 
     coalesce_copies._rootstab_copies = True  # type: ignore[attr-defined]
     render.coalesce_streams = coalesce_copies
