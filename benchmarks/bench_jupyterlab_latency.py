@@ -7,7 +7,10 @@ arrow key, a dropdown's choice, a text box's entry) to its figure redrawn with t
 load both cores (a chapter's moves run while the other worker executes another chapter) and the
 kernels run with perturbed numerics; this script runs the same test alone, one chapter after
 the other (``-p no:xdist``), with the numerics a student has (``ROOTSTAB_LAB_NUMERICS=native``),
-and prints the table. Run it on an otherwise idle machine (it prints the load average first):
+moving each control 3 times (``make test``: 2), and prints the table. Run it on an otherwise
+idle machine (it prints the load average first). The latency is measured from the key press on
+a control the reader has focused (clicking a control makes JupyterLab activate its cell, once,
+~150 ms, not counted) to the frame painted after the redraw:
 
     .venv/bin/python benchmarks/bench_jupyterlab_latency.py [01_root_trajectories.ipynb ...]
 
@@ -33,6 +36,7 @@ def main(argv: list[str]) -> int:
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
     RESULTS.unlink(missing_ok=True)
     env = dict(os.environ, ROOTSTAB_LAB_NUMERICS="native", ROOTSTAB_LAB_RESULTS=str(RESULTS),
+               ROOTSTAB_LAB_MOVES="3",
                ROOTSTAB_LAB_CHAPTERS=",".join(argv) or "all")
     res = subprocess.run([sys.executable, "-m", "pytest", "-p", "no:cacheprovider", "-p",
                           "no:xdist", "-q", "-k", "test_chapter_runs_in_jupyterlab",

@@ -82,7 +82,11 @@ RUN_ALL_TIMEOUT_MS = 300_000
 #: stripped, to save CPU): its stored live widgets must render, and opening it may change
 #: nothing but the PNG snapshots jupyterlab-plotly stores of the figures it draws
 STORED_CHAPTER = "05_your_own_system.ipynb"
-MOVES_PER_CONTROL = 3  # each control is moved 3 times (a median per chapter, not one sample)
+#: each control is moved this often (a median per chapter, not one sample): 2 in `make test`,
+#: 3 in benchmarks/bench_jupyterlab_latency.py (``ROOTSTAB_LAB_MOVES``)
+MOVES_PER_CONTROL = int(os.environ.get("ROOTSTAB_LAB_MOVES", "2"))
+if MOVES_PER_CONTROL < 1:
+    raise ValueError(f"ROOTSTAB_LAB_MOVES must be >= 1, got {MOVES_PER_CONTROL}")
 PLOTLY_SNAPSHOT = re.compile(r"/cells/\d+/outputs/\d+/data/image/png: undefined -> ")
 
 pytestmark = pytest.mark.slow
@@ -363,7 +367,8 @@ _MOVE = f"""async ([i, j]) => {{
   const focusable = ctl.querySelector('.noUi-handle, select, input');
   focusable.focus();
   await new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)));
-  await new Promise(r => requestIdleCallback(r, {{timeout: 2000}}));
+  // (at most 300 ms: on a loaded machine the page may never be idle)
+  await new Promise(r => requestIdleCallback(r, {{timeout: 300}}));
   const plot = () => [...box.querySelectorAll('.js-plotly-plot')].filter(g => g.offsetParent !== null).pop();
   const sig = g => g ? JSON.stringify([g.data, g.layout && g.layout.title]) : '';
   for (let k = 0; k < 400 && !(plot() && plot()._fullLayout); k++)
