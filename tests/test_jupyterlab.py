@@ -50,6 +50,7 @@ from pathlib import Path
 
 import nbcompare
 import pytest
+from guard_notebooks import raising_widget_notebook
 from perturbed_numerics import perturbed_env
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -235,14 +236,9 @@ _RUN_ALL_DONE = f"""() => {{
 }}"""
 
 # The rendered Markdown's text, and what is left of the MyST source in it.
+# (read with every cell rendered: _rendered_evaluate)
 _MYST = """() => {
   const PANEL = () => jupyterapp.shell.currentWidget.node;
-  // every cell rendered while its text is read (the browser skips the cells out of view in
-  // JupyterLab's default windowing, and their innerText would be empty)
-  const all = document.createElement('style');
-  all.textContent = '.jp-Notebook .jp-Cell { content-visibility: visible !important; }';
-  document.head.appendChild(all);
-  try {
   const cells = [...PANEL().querySelectorAll('.jp-MarkdownCell')];
   const raw = [];
   const pats = [/\\{eq\\}/, /\\{cite/, /\\{ref\\}/, /\\{term\\}/, /\\{numref\\}/, /```\\{/, /:::\\{/,
@@ -262,7 +258,6 @@ _MYST = """() => {
     }
   }
   return {cells: cells.length, unrendered, missing, raw};
-  } finally { all.remove(); }
 }"""
 
 # Equation numbers and citations as the book has them: every display shows exactly one number,
@@ -326,6 +321,38 @@ _RENDER_ALL = """(on) => {
   all.textContent = '.jp-Notebook .jp-Cell { content-visibility: visible !important; }';
   document.head.appendChild(all);
 }"""
+
+
+def _rendered_evaluate(page, script: str, arg: object = None) -> object:
+    """``page.evaluate(script, arg)`` with every cell rendered, so that ``innerText`` reads the
+    cells out of view too (JupyterLab's default windowing lets the browser skip them)."""
+    page.evaluate(_RENDER_ALL, True)
+    try:
+        return page.evaluate(script, arg)
+    finally:
+        page.evaluate(_RENDER_ALL, False)
+
+
+def _open(page, base: str, token: str, name: str) -> None:
+    """Open notebook ``name`` in a fresh JupyterLab workspace; return when its kernel is idle."""
+    # ?reset: a fresh workspace, so the notebooks opened before are not reopened
+    page.goto(f"{base}/lab/tree/{name}?reset&token={token}", wait_until="load")
+    page.wait_for_function(_KERNEL_READY, polling=200)
+
+
+def _run_all(page) -> dict:
+    """Run All; return the notebook's state once every cell ran (or one failed)."""
+    page.evaluate("() => { jupyterapp.commands.execute('notebook:run-all-cells'); }")
+    return page.wait_for_function(_RUN_ALL_DONE, polling=200,
+                                  timeout=RUN_ALL_TIMEOUT_MS).json_value()
+
+
+def _close(page) -> None:
+    """Shut the kernel down (its CPU and memory go to the next notebook), close the page."""
+    try:
+        page.evaluate(f"() => {_NB}.sessionContext.shutdown()")
+    finally:
+        page.close()
 
 
 def _equation_tags() -> dict[str, str]:
@@ -468,9 +495,7 @@ def test_chapter_runs_in_jupyterlab_like_the_book(lab, browser, chapter: str) ->
     page.set_default_timeout(120_000)
     try:
         t_open = time.monotonic()
-        # ?reset: a fresh workspace, so the chapters opened before are not reopened
-        page.goto(f"{base}/lab/tree/{chapter}?reset&token={token}", wait_until="load")
-        page.wait_for_function(_KERNEL_READY, polling=200)
+        _open(page, base, token, chapter)
         page.wait_for_function(_MYST_RENDERED, polling=200)
         opened = page.evaluate(_STATE)
         if opened["dirty"]:
@@ -483,15 +508,11 @@ def test_chapter_runs_in_jupyterlab_like_the_book(lab, browser, chapter: str) ->
         if opened["unfolded"]:
             problems.append(f"{opened['unfolded']} cells tagged hide-input show their code in "
                             "JupyterLab: run tools/fix_myst_for_lab.py")
-        before = page.evaluate(_MYST)
+        before = _rendered_evaluate(page, _MYST)
         assert before["cells"] > 0 and before["unrendered"] == 0, f"MyST not rendered: {before}"
         if before["raw"]:
             problems.append(f"raw MyST on open: {before['raw']}")
-        page.evaluate(_RENDER_ALL, True)  # its innerText reads the first cell's lines
-        try:
-            numbers = page.evaluate(_MYST_NUMBERS, _equation_tags())
-        finally:
-            page.evaluate(_RENDER_ALL, False)
+        numbers = _rendered_evaluate(page, _MYST_NUMBERS, _equation_tags())
         assert numbers["displays"] > 0 and numbers["refs"] > 0, f"no equations found: {numbers}"
         if numbers["bad"]:
             problems.append(f"equation numbers / citations unlike the book: {numbers['bad'][:10]}")
@@ -499,9 +520,7 @@ def test_chapter_runs_in_jupyterlab_like_the_book(lab, browser, chapter: str) ->
         if chapter == STORED_CHAPTER:  # trusted: the stored widget state is drawn
             assert stored["reprs"] == 0 and stored["boxes"] > 0, f"stored widgets: {stored}"
         t_run = time.monotonic()
-        page.evaluate("() => { jupyterapp.commands.execute('notebook:run-all-cells'); }")
-        state = page.wait_for_function(_RUN_ALL_DONE, polling=200,
-                                       timeout=RUN_ALL_TIMEOUT_MS).json_value()
+        state = _run_all(page)
         run_all = time.monotonic() - t_run
         assert not state["errors"], f"error outputs: {state['errors']}"
         assert not page.evaluate(_WIDGET_ERRORS), \
@@ -516,7 +535,7 @@ def test_chapter_runs_in_jupyterlab_like_the_book(lab, browser, chapter: str) ->
         if compared:
             problems.append("outputs differ from the stored ones:\n"
                             + "\n\n".join(map(str, compared))[-6000:])
-        after = page.evaluate(_MYST)
+        after = _rendered_evaluate(page, _MYST)
         if after["raw"] or after["unrendered"]:
             problems.append(f"raw MyST after Run All: {after}")
         shots = os.environ.get("ROOTSTAB_LAB_SHOTS")
@@ -567,10 +586,7 @@ def test_chapter_runs_in_jupyterlab_like_the_book(lab, browser, chapter: str) ->
         })
         assert not problems, "\n".join(problems)
     finally:
-        try:  # the kernel is not needed any more: free its CPU and memory for the next one
-            page.evaluate(f"() => {_NB}.sessionContext.shutdown()")
-        finally:
-            page.close()
+        _close(page)
 
 
 def test_an_error_inside_a_widget_callback_fails_the_jupyterlab_run(lab, browser) -> None:
@@ -579,30 +595,20 @@ def test_an_error_inside_a_widget_callback_fails_the_jupyterlab_run(lab, browser
     import nbformat
 
     base, token, lab_tmp = lab
-    nb = nbformat.v4.new_notebook()
-    nb.cells = [nbformat.v4.new_code_cell(
-        "import ipywidgets as W\n"
-        "def f(x):\n"
-        "    raise RuntimeError('boom in callback')\n"
-        "W.interact(f, x=(0, 10));"),
-        # and which numerics the kernel has (the perturbed pass must really be perturbed)
-        nbformat.v4.new_code_cell(
-            "import json, os\n"
-            "from numpy._core import _multiarray_umath as m\n"
-            "print(json.dumps({'on': [f for f, v in m.__cpu_features__.items() if v],\n"
-            "                  'core': os.environ.get('OPENBLAS_CORETYPE')}))")]
-    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
-                                 "language": "python"}
+    nb = raising_widget_notebook()
+    # and which numerics the kernel has (the perturbed pass must really be perturbed)
+    nb.cells.append(nbformat.v4.new_code_cell(
+        "import json, os\n"
+        "from numpy._core import _multiarray_umath as m\n"
+        "print(json.dumps({'on': [f for f, v in m.__cpu_features__.items() if v],\n"
+        "                  'core': os.environ.get('OPENBLAS_CORETYPE')}))"))
     name = "guard_raising_widget.ipynb"
     nbformat.write(nb, Path(lab_tmp) / "notebooks" / name)
     page = browser.new_page(viewport={"width": 1366, "height": 900})
     page.set_default_timeout(120_000)
     try:
-        page.goto(f"{base}/lab/tree/{name}?reset&token={token}", wait_until="load")
-        page.wait_for_function(_KERNEL_READY, polling=200)
-        page.evaluate("() => { jupyterapp.commands.execute('notebook:run-all-cells'); }")
-        state = page.wait_for_function(_RUN_ALL_DONE, polling=200,
-                                       timeout=RUN_ALL_TIMEOUT_MS).json_value()
+        _open(page, base, token, name)
+        state = _run_all(page)
         assert not state["errors"], state  # the cell itself succeeds
         found = page.wait_for_function(f"() => {{ const e = ({_WIDGET_ERRORS})();"
                                        " return e.length ? e : false; }", polling=200,
@@ -616,7 +622,4 @@ def test_an_error_inside_a_widget_callback_fails_the_jupyterlab_run(lab, browser
             assert not set(expected.get("NPY_DISABLE_CPU_FEATURES", "").split()) \
                 & set(probe["on"]), probe
     finally:
-        try:
-            page.evaluate(f"() => {_NB}.sessionContext.shutdown()")
-        finally:
-            page.close()
+        _close(page)

@@ -29,6 +29,7 @@ from pathlib import Path
 
 import nbcompare
 import pytest
+from guard_notebooks import raising_widget_notebook
 from perturbed_numerics import found_simd_features, perturbed_env
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -103,29 +104,13 @@ def test_no_wall_clock_assertion_in_notebooks() -> None:
                         f"{nb_path.name} cell {i}: assertion in a timed cell: {line}"
 
 
-def _raising_widget_notebook():
-    import nbformat
-
-    nb = nbformat.v4.new_notebook()
-    nb.cells = [nbformat.v4.new_code_cell(
-        "import ipywidgets as W\n"
-        "def f(x):\n"
-        "    raise RuntimeError('boom in callback')\n"
-        "W.interact(f, x=(0, 10));"
-    )]
-    nb.cells[0].metadata["tags"] = ["nbval-ignore-output"]
-    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
-                                 "language": "python"}
-    return nb
-
-
 def test_comparison_fails_on_an_exception_inside_a_widget_callback(tmp_path: Path) -> None:
     """The guard of pass 1: executed as the book build executes (myst-nb's direct path), a
     notebook whose interact callback raises is reported by nbcompare."""
     import nbformat
     from jupyter_cache.executors.utils import single_nb_execution
 
-    nb = _raising_widget_notebook()
+    nb = raising_widget_notebook()
     stored = tmp_path / "stored.ipynb"
     nbformat.write(nb, stored)
     res = single_nb_execution(nb, cwd=str(tmp_path), timeout=120, allow_errors=False)
